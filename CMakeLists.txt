@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.25)
+project(ssltool VERSION 0.1.0 LANGUAGES CXX)
+
+# Options (ARCHITECTURE.md): one per optional backend, plus sanitizers and -Werror for CI.
+set(SSL_CUDA AUTO CACHE STRING "Build the CUDA compute backend: AUTO (when nvcc is found), ON, OFF")
+set_property(CACHE SSL_CUDA PROPERTY STRINGS AUTO ON OFF)
+set(SSL_SANITIZE OFF CACHE STRING "Sanitizer build: OFF, address, undefined")
+set_property(CACHE SSL_SANITIZE PROPERTY STRINGS OFF address undefined)
+option(SSL_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(SSL_BUILD_TESTS "Build the Catch2 tests and benchmarks" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Dependencies: Debian packages only, nothing downloaded or vendored.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 2.1 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Protobuf 3.21 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(NOT Protobuf_PROTOC_EXECUTABLE)
+  message(FATAL_ERROR "protoc not found: install Debian's protobuf-compiler")
+endif()
+
+# CUDA backend: compiled when nvcc is found (AUTO) or required (ON).
+set(SSL_HAVE_CUDA OFF)
+if(NOT SSL_CUDA STREQUAL "OFF")
+  include(CheckLanguage)
+  if(NOT CMAKE_CUDA_COMPILER AND EXISTS /usr/local/cuda/bin/nvcc)
+    set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
+  endif()
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      # Hopper (H100/H200) and a PTX fallback that the driver can JIT for newer cards.
+      set(CMAKE_CUDA_ARCHITECTURES 90)
+    endif()
+    enable_language(CUDA)
+    find_package(CUDAToolkit REQUIRED)
+    # CMake 3.25 has no CUDA20 dialect for nvcc; C++17 device code, C++20 passed by hand where needed.
+    set(CMAKE_CUDA_STANDARD 17)
+    set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+    set(SSL_HAVE_CUDA ON)
+  elseif(SSL_CUDA STREQUAL "ON")
+    message(FATAL_ERROR "SSL_CUDA=ON but no CUDA compiler (nvcc) was found")
+  endif()
+endif()
+message(STATUS "ssltool: CUDA backend ${SSL_HAVE_CUDA}, sanitizer ${SSL_SANITIZE}, -Werror ${SSL_WERROR}")
+
+# Warning flags and sanitizers for our own targets only.
+add_library(ssl_warnings INTERFACE)
+target_compile_options(ssl_warnings INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<BOOL:${SSL_WERROR}>>:-Werror>)
+if(NOT SSL_SANITIZE STREQUAL "OFF")
+  if(NOT SSL_SANITIZE MATCHES "^(address|undefined)$")
+    message(FATAL_ERROR "SSL_SANITIZE must be OFF, address or undefined, got '${SSL_SANITIZE}'")
+  endif()
+  target_compile_options(ssl_warnings INTERFACE
+    $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=${SSL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all>)
+  target_link_options(ssl_warnings INTERFACE -fsanitize=${SSL_SANITIZE})
+endif()
+
+add_subdirectory(firmware)
+add_subdirectory(lib)
+add_subdirectory(cli)
+
+if(SSL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,116 @@
+// ssltool: registers the subcommands, parses, loads the parameters, runs, and decides the exit code.
+//
+// Exit codes are decided here alone: 0 success (and --help, --version); 2 a usage or input error
+// (CLI11's parse errors, ssl::InputError); 1 a failure while running (anything else). Every error
+// is printed once, as `ssltool <cmd>: error: <message>`.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "compute/backends.hpp"
+#include "core/error.hpp"
+#include "core/params.hpp"
+
+namespace {
+
+// The OpenMP version of the _OPENMP date macro.
+std::string openmpVersion(int date) {
+  switch (date) {
+    case 201307: return "4.0";
+    case 201511: return "4.5";
+    case 201811: return "5.0";
+    case 202011: return "5.1";
+    case 202111: return "5.2";
+    default: return fmt::format("({})", date);
+  }
+}
+
+std::string versionText() {
+  const ssl::BackendInfo info = ssl::backendInfo();
+  std::string text = fmt::format("ssltool {}\n", info.version);
+  text += "backends: serial, omp";
+  text += fmt::format(" (OpenMP {}, {} threads)", openmpVersion(info.openmp_version), info.openmp_max_threads);
+  if (info.cuda_compiled) {
+    text += fmt::format(", cuda (compiled; {} device{}: {})", info.cuda_devices,
+                        info.cuda_devices == 1 ? "" : "s", info.cuda_status);
+  } else {
+    text += ", cuda: no (" + info.cuda_status + ")";
+  }
+  return text;
+}
+
+void printError(std::string_view command, std::string_view message) {
+  std::fprintf(stderr, "ssltool%s%s: error: %.*s\n", command.empty() ? "" : " ",
+               std::string(command).c_str(), static_cast<int>(message.size()), message.data());
+}
+
+struct Registered {
+  CLI::App* app;
+  ssl::cli::Runner run;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ssltool: prediction, simulation and calibration tools for RoboCup SSL teams", "ssltool"};
+  app.set_version_flag("--version", versionText, "Print the version and the compute backends, then exit");
+  app.footer("Run 'ssltool <subcommand> --help' for a subcommand's options.");
+  app.require_subcommand(0, 1);
+
+  ssl::ParamsSource source;
+  std::vector<Registered> registered;
+  for (const ssl::cli::Command& command : ssl::cli::commands()) {
+    CLI::App* sub = app.add_subcommand(std::string(command.name), std::string(command.summary));
+    sub->add_option("--params", source.params_file,
+                    "JSON file overlaid on the default parameters (only the keys it names change)");
+    sub->add_option("--division", source.division, "Field of Division A or B, or a field geometry JSON file")
+        ->capture_default_str();
+    registered.push_back({sub, command.attach(*sub)});
+  }
+
+  auto parsedName = [&]() -> std::string {
+    for (const Registered& r : registered) {
+      if (r.app->parsed()) return r.app->get_name();
+    }
+    return "";
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
+      return app.exit(e);  // --help, --help-all, --version
+    }
+    std::string message = e.what();
+    const std::string name = parsedName();
+    if (name.empty() && argc > 1 && argv[1][0] != '-' && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+      message = fmt::format("unknown subcommand '{}' (see 'ssltool --help')", argv[1]);
+    }
+    printError(name, message);
+    return 2;
+  }
+
+  for (const Registered& r : registered) {
+    if (!r.app->parsed()) continue;
+    const std::string name = r.app->get_name();
+    try {
+      const ssl::Params params = ssl::loadParams(source);
+      r.run(ssl::cli::Context{params, name});
+      return 0;
+    } catch (const ssl::InputError& e) {
+      printError(name, e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      printError(name, e.what());
+      return 1;
+    }
+  }
+
+  std::fputs(app.help().c_str(), stderr);
+  printError("", "no subcommand given");
+  return 2;
+}

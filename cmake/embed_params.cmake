@@ -1,0 +1,12 @@
+# Writes a header that holds the parameter JSON files as string literals (run with cmake -P).
+function(ssl_embed var file out_var)
+  file(READ ${file} content)
+  set(${out_var} "${${out_var}}inline constexpr std::string_view ${var} = R\"ssljson(${content})ssljson\";\n" PARENT_SCOPE)
+endfunction()
+set(body "// Generated from data/params by cmake/embed_params.cmake: do not edit.\n#pragma once\n#include <string_view>\nnamespace ssl::detail {\n")
+ssl_embed(kDefaultParamsJson ${DEFAULTS} body)
+ssl_embed(kFieldAJson ${FIELD_A} body)
+ssl_embed(kFieldBJson ${FIELD_B} body)
+string(APPEND body "}  // namespace ssl::detail\n")
+file(WRITE ${OUT}.tmp "${body}")
+file(RENAME ${OUT}.tmp ${OUT})

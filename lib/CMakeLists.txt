@@ -1,0 +1,43 @@
+# The ssl library: every algorithm of ssltool. Sources listed per module (ARCHITECTURE.md).
+
+# The parameter defaults are compiled in, so the binary needs no data directory at run time.
+set(SSL_PARAM_FILES
+  ${PROJECT_SOURCE_DIR}/data/params/defaults.json
+  ${PROJECT_SOURCE_DIR}/data/params/field-a.json
+  ${PROJECT_SOURCE_DIR}/data/params/field-b.json)
+set(SSL_EMBEDDED_HPP ${CMAKE_CURRENT_BINARY_DIR}/generated/core/embedded_params.hpp)
+add_custom_command(
+  OUTPUT ${SSL_EMBEDDED_HPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${SSL_EMBEDDED_HPP} -DDEFAULTS=${PROJECT_SOURCE_DIR}/data/params/defaults.json
+          -DFIELD_A=${PROJECT_SOURCE_DIR}/data/params/field-a.json -DFIELD_B=${PROJECT_SOURCE_DIR}/data/params/field-b.json
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
+  DEPENDS ${SSL_PARAM_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
+  COMMENT "Embedding data/params/*.json")
+
+add_library(ssl SHARED
+  core/error.cpp
+  core/angles.cpp
+  core/field.cpp
+  core/params.cpp
+  core/atomic_file.cpp
+  model/ball_model.cpp
+  model/robot_motion_1d.cpp
+  model/robot_motion_2d.cpp
+  compute/backends.cpp
+  ${SSL_EMBEDDED_HPP})
+add_library(ssl::ssl ALIAS ssl)
+target_compile_features(ssl PUBLIC cxx_std_20)
+target_include_directories(ssl PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated
+  ${PROJECT_SOURCE_DIR}/firmware/include)
+target_link_libraries(ssl
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
+  PRIVATE ssl_warnings)
+target_compile_definitions(ssl PRIVATE SSL_VERSION="${PROJECT_VERSION}")
+if(SSL_HAVE_CUDA)
+  target_sources(ssl PRIVATE compute/cuda_device.cu)
+  target_compile_definitions(ssl PRIVATE SSL_HAVE_CUDA=1)
+  target_link_libraries(ssl PRIVATE CUDA::cudart)
+  set_target_properties(ssl PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
+endif()

@@ -1,0 +1,75 @@
+#include "core/atomic_file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace ssl {
+namespace {
+std::runtime_error ioError(std::string_view what, const std::string& path) {
+  return std::runtime_error(fmt::format("{}: {}: {}", path, what, std::strerror(errno)));
+}
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  std::string pattern = path_ + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) {
+    throw ioError("cannot create file", path_);
+  }
+  tmp_path_ = pattern;
+  file_ = ::fdopen(fd, "wb");
+  if (file_ == nullptr) {
+    ::close(fd);
+    ::unlink(tmp_path_.c_str());
+    throw ioError("cannot open file", path_);
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+  }
+  if (!committed_) {
+    ::unlink(tmp_path_.c_str());
+  }
+}
+
+void AtomicFile::write(std::string_view data) {
+  if (file_ == nullptr || std::fwrite(data.data(), 1, data.size(), file_) != data.size()) {
+    throw ioError("write failed", path_);
+  }
+}
+
+void AtomicFile::commit() {
+  if (file_ == nullptr) {
+    throw std::runtime_error(fmt::format("{}: commit of a closed file", path_));
+  }
+  // mkstemp creates 0600; a result file should be readable like any other the user writes.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(::fileno(file_), 0666 & ~mask);
+  const bool flushed = std::fflush(file_) == 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!flushed || !closed) {
+    throw ioError("write failed", path_);
+  }
+  if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
+    throw ioError("cannot rename into place", path_);
+  }
+  committed_ = true;
+}
+
+void writeFileAtomic(const std::string& path, std::string_view data) {
+  AtomicFile file(path);
+  file.write(data);
+  file.commit();
+}
+
+}  // namespace ssl

@@ -1,0 +1,334 @@
+#include "core/params.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/embedded_params.hpp"
+#include "core/error.hpp"
+
+namespace ssl {
+namespace {
+
+using nlohmann::json;
+
+enum class Rule { kPositive, kNegative, kNonNegative, kUnitInterval, kPositiveList };
+
+struct Entry {
+  std::string_view section;
+  std::string_view name;
+  Rule rule;
+  ParamSpec spec;
+  double& (*scalar)(Params&);
+  std::vector<double>& (*list)(Params&);
+};
+
+std::string_view ruleText(Rule rule) {
+  switch (rule) {
+    case Rule::kPositive: return "a positive number";
+    case Rule::kNegative: return "a negative number";
+    case Rule::kNonNegative: return "a number >= 0";
+    case Rule::kUnitInterval: return "a number in [0, 1]";
+    case Rule::kPositiveList: return "a non-empty list of positive numbers";
+  }
+  return "";
+}
+
+#define SSL_PARAM(SECTION, NAME, RULE, UNIT, DOC)                                              \
+  Entry {                                                                                      \
+    #SECTION, #NAME, Rule::RULE, ParamSpec{#SECTION "." #NAME, UNIT, {}, DOC},                 \
+        +[](Params& p) -> double& { return p.SECTION.NAME; }, nullptr                         \
+  }
+
+// The one schema of every tunable key. Defaults are in data/params/*.json; the docs say where each
+// default comes from (ssl-facts.md sections in brackets).
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = [] {
+    std::vector<Entry> t = {
+        SSL_PARAM(ball, acc_slide, kNegative, "m/s^2",
+                  "deceleration while the ball slides; default -3.0, TIGERs Sumatra BallParameters accSlide [2]"),
+        SSL_PARAM(ball, acc_roll, kNegative, "m/s^2",
+                  "deceleration while the ball rolls; default -0.26, TIGERs Sumatra accRoll [2]"),
+        SSL_PARAM(ball, k_switch, kUnitInterval, "",
+                  "sliding ends when the speed has fallen to k_switch x the initial speed; default 0.64, "
+                  "TIGERs Sumatra kSwitch [2]"),
+        SSL_PARAM(robot, v_max, kPositive, "m/s", "translation speed limit; default 3.0, ZJUNlict velMax [3]"),
+        SSL_PARAM(robot, a_max, kPositive, "m/s^2",
+                  "one acceleration limit for speeding up and braking; default 3.5, ZJUNlict accMax [3]"),
+        SSL_PARAM(pursuit, dt, kPositive, "s",
+                  "Algorithm 1's step; default 0.01: finer than one 74 Hz vision frame (13.5 ms)"),
+        SSL_PARAM(pursuit, t_thres, kPositive, "s",
+                  "accept the first step with |T_k - k dt| <= t_thres; default 0.02: two steps, so a "
+                  "crossing of T(t) = t between steps is never skipped at robot speeds below v_max"),
+        SSL_PARAM(pursuit, w1, kNonNegative, "s",
+                  "detour cost weight: the extra time of going round a ball met head on at r = 0; "
+                  "default 0.5, about the time to swing 0.3 m round the ball at a_max"),
+        SSL_PARAM(pursuit, w2, kPositive, "m",
+                  "detour cost length scale: the cost falls by e every w2 of distance; default 0.5, "
+                  "a little more than two robot diameters"),
+        SSL_PARAM(field, length, kPositive, "m", "between the goal lines (rules: A 12, B 9) [1e]"),
+        SSL_PARAM(field, width, kPositive, "m", "between the touch lines (rules: A 9, B 6) [1e]"),
+        SSL_PARAM(field, goal_width, kPositive, "m", "goal inner width (A 1.8, B 1.0) [1e]"),
+        SSL_PARAM(field, goal_depth, kPositive, "m", "goal inner depth (0.18) [1e]"),
+        SSL_PARAM(field, defense_depth, kPositive, "m", "defense area along x (A 1.8, B 1.0) [1e]"),
+        SSL_PARAM(field, defense_width, kPositive, "m", "defense area along y (A 3.6, B 2.0) [1e]"),
+        SSL_PARAM(field, boundary_width_touch, kNonNegative, "m", "carpet beyond the touch lines (0.3) [1e]"),
+        SSL_PARAM(field, boundary_width_goal, kNonNegative, "m", "carpet beyond the goal lines (A 0.6, B 0.3) [1e]"),
+        SSL_PARAM(field, center_circle_radius, kPositive, "m", "centre circle radius (0.5) [1e]"),
+        SSL_PARAM(field, ball_radius, kPositive, "m", "ball radius (0.0215) [1e]"),
+        SSL_PARAM(field, robot_radius, kPositive, "m", "assumed robot radius (0.09) [1e]"),
+        SSL_PARAM(dribbler, m, kPositive, "kg", "ball mass m (paper Table 1: 0.046)"),
+        SSL_PARAM(dribbler, k1, kPositive, "N/m", "ball-bar contact stiffness k1 (Table 1: 4000)"),
+        SSL_PARAM(dribbler, k2, kPositive, "N/m", "dribbler suspension stiffness k2 (Table 1: 100)"),
+        SSL_PARAM(dribbler, c1, kNonNegative, "N*s/m", "ball-bar contact damping c1 (Table 1: 5)"),
+        SSL_PARAM(dribbler, c2, kNonNegative, "N*s/m", "dribbler suspension damping c2 (Table 1: 20)"),
+        SSL_PARAM(dribbler, v0, kNonNegative, "m/s", "ball speed at first contact v0 (Table 1: 2)"),
+        SSL_PARAM(dribbler, f, kNonNegative, "N", "force pushing the ball into the bar f (Table 1: 0.13524)"),
+        SSL_PARAM(dribbler, dt, kPositive, "s", "integration step (the paper's 0.0001)"),
+    };
+    t.push_back(Entry{"dribbler", "M", Rule::kPositiveList,
+                      ParamSpec{"dribbler.M", "kg", {}, "dribbler masses M to compare (Table 1: 0.05, 0.15, 0.25)"},
+                      nullptr, +[](Params& p) -> std::vector<double>& { return p.dribbler.M; }});
+    for (Entry& e : t) {
+      e.spec.rule = ruleText(e.rule);
+    }
+    return t;
+  }();
+  return table;
+}
+#undef SSL_PARAM
+
+constexpr std::string_view kSections[] = {"ball", "robot", "pursuit", "field", "dribbler"};
+
+std::string show(const json& value) { return value.dump(); }
+
+std::string showNumber(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return fmt::format("{}", value);
+}
+
+[[noreturn]] void fail(std::string_view label, std::string_view key, std::string_view message) {
+  throw InputError(fmt::format("{}: {}: {}", label, key, message));
+}
+
+bool satisfies(Rule rule, double v) {
+  if (!std::isfinite(v)) return false;
+  switch (rule) {
+    case Rule::kPositive: return v > 0;
+    case Rule::kNegative: return v < 0;
+    case Rule::kNonNegative: return v >= 0;
+    case Rule::kUnitInterval: return v >= 0 && v <= 1;
+    case Rule::kPositiveList: return v > 0;
+  }
+  return false;
+}
+
+double readNumber(const json& value, std::string_view label, const Entry& e, std::string_view what) {
+  if (!value.is_number()) {
+    fail(label, e.spec.key, fmt::format("expected {}, got {}", what, show(value)));
+  }
+  return value.get<double>();
+}
+
+void assign(Params& params, const Entry& e, const json& value, std::string_view label) {
+  if (e.scalar != nullptr) {
+    e.scalar(params) = readNumber(value, label, e, ruleText(e.rule));
+    return;
+  }
+  if (!value.is_array() || value.empty()) {
+    fail(label, e.spec.key, fmt::format("expected {}, got {}", ruleText(e.rule), show(value)));
+  }
+  std::vector<double> list;
+  for (const json& item : value) {
+    list.push_back(readNumber(item, label, e, ruleText(e.rule)));
+  }
+  e.list(params) = std::move(list);
+}
+
+std::string sectionKeys(std::string_view section) {
+  std::string keys;
+  for (const Entry& e : entries()) {
+    if (e.section == section) {
+      keys += keys.empty() ? "" : ", ";
+      keys += e.name;
+    }
+  }
+  return keys;
+}
+
+// Applies the keys of one section object. With `require_all`, every key of the section must appear
+// (the built-in defaults and a --division field file are complete descriptions, not overlays).
+void applySection(Params& params, std::string_view section, const json& object, std::string_view label,
+                  bool require_all) {
+  if (!object.is_object()) {
+    fail(label, section, fmt::format("expected an object, got {}", show(object)));
+  }
+  for (const auto& [name, value] : object.items()) {
+    const Entry* found = nullptr;
+    for (const Entry& e : entries()) {
+      if (e.section == section && e.name == name) found = &e;
+    }
+    if (found == nullptr) {
+      fail(label, fmt::format("{}.{}", section, name),
+           fmt::format("unknown key ({} has: {})", section, sectionKeys(section)));
+    }
+    assign(params, *found, value, label);
+  }
+  if (require_all) {
+    for (const Entry& e : entries()) {
+      if (e.section == section && !object.contains(std::string(e.name))) {
+        fail(label, e.spec.key, "missing key");
+      }
+    }
+  }
+}
+
+json parseJson(std::string_view text, std::string_view label) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message carries the line and column of the problem.
+    throw InputError(fmt::format("{}: not valid JSON: {}", label, e.what()));
+  }
+}
+
+json readJsonFile(const std::string& path, std::string_view label) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(fmt::format("{}: cannot read the file", label));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw InputError(fmt::format("{}: cannot read the file", label));
+  }
+  return parseJson(text.str(), label);
+}
+
+void validateSections(const Params& params, std::string_view label, std::string_view only_section);
+
+FieldGeometry fieldFromJson(const json& object, std::string_view label) {
+  Params params;
+  applySection(params, "field", object, label, /*require_all=*/true);
+  validateSections(params, label, "field");
+  return params.field;
+}
+
+}  // namespace
+
+void validateParams(const Params& params, std::string_view label) { validateSections(params, label, ""); }
+
+namespace {
+void validateSections(const Params& params_in, std::string_view label, std::string_view only_section) {
+  Params params = params_in;  // the accessors of the schema table take a mutable reference
+  for (const Entry& e : entries()) {
+    if (!only_section.empty() && e.section != only_section) continue;
+    if (e.scalar != nullptr) {
+      const double v = e.scalar(params);
+      if (!satisfies(e.rule, v)) {
+        fail(label, e.spec.key, fmt::format("expected {}, got {}", ruleText(e.rule), showNumber(v)));
+      }
+    } else {
+      const std::vector<double>& list = e.list(params);
+      if (list.empty()) fail(label, e.spec.key, fmt::format("expected {}, got []", ruleText(e.rule)));
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!satisfies(e.rule, list[i])) {
+          fail(label, fmt::format("{}[{}]", e.spec.key, i),
+               fmt::format("expected a positive number, got {}", showNumber(list[i])));
+        }
+      }
+    }
+  }
+  const FieldGeometry& f = params.field;
+  auto atMost = [&](std::string_view key, double v, std::string_view bound_key, double bound) {
+    if (v > bound) {
+      fail(label, key, fmt::format("expected at most {} ({}), got {}", bound_key, showNumber(bound), showNumber(v)));
+    }
+  };
+  atMost("field.goal_width", f.goal_width, "field.width", f.width);
+  atMost("field.defense_width", f.defense_width, "field.width", f.width);
+  atMost("field.defense_depth", f.defense_depth, "field.length / 2", 0.5 * f.length);
+}
+}  // namespace
+
+Params overlayParams(const Params& base, const json& overlay, std::string_view label) {
+  if (!overlay.is_object()) {
+    throw InputError(fmt::format("{}: expected a JSON object at the top level, got {}", label, show(overlay)));
+  }
+  Params params = base;
+  for (const auto& [section, object] : overlay.items()) {
+    bool known = false;
+    for (std::string_view s : kSections) known = known || s == section;
+    if (!known) {
+      fail(label, section, "unknown section (expected ball, robot, pursuit, field or dribbler)");
+    }
+    applySection(params, section, object, label, /*require_all=*/false);
+  }
+  validateParams(params, label);
+  return params;
+}
+
+Params Params::defaults() {
+  // Parsed once; an immutable value, not state.
+  static const Params kDefaults = [] {
+    constexpr std::string_view kLabel = "built-in defaults (data/params/defaults.json)";
+    const json object = parseJson(detail::kDefaultParamsJson, kLabel);
+    Params params;
+    params.field = fieldFromJson(parseJson(detail::kFieldAJson, "data/params/field-a.json"), "data/params/field-a.json");
+    for (std::string_view section : kSections) {
+      if (section == "field") continue;
+      if (!object.contains(std::string(section))) fail(kLabel, section, "missing section");
+      applySection(params, section, object.at(std::string(section)), kLabel, /*require_all=*/true);
+    }
+    validateParams(params, kLabel);
+    return params;
+  }();
+  return kDefaults;
+}
+
+Params loadParams(const ParamsSource& source) {
+  Params params = Params::defaults();
+  if (source.division == "B" || source.division == "b") {
+    params.field = fieldFromJson(parseJson(detail::kFieldBJson, "data/params/field-b.json"), "data/params/field-b.json");
+  } else if (source.division != "A" && source.division != "a") {
+    if (source.division.empty()) {
+      throw InputError("--division: expected A, B or a field JSON file, got ''");
+    }
+    const std::string label = fmt::format("--division {} (expected A, B or a field JSON file)", source.division);
+    params.field = fieldFromJson(readJsonFile(source.division, label), label);
+  }
+  if (!source.params_file.empty()) {
+    const std::string label = fmt::format("--params {}", source.params_file);
+    params = overlayParams(params, readJsonFile(source.params_file, label), label);
+  }
+  return params;
+}
+
+json toJson(const Params& params_in) {
+  Params params = params_in;
+  json out = json::object();
+  for (const Entry& e : entries()) {
+    json& section = out[std::string(e.section)];
+    if (e.scalar != nullptr) {
+      section[std::string(e.name)] = e.scalar(params);
+    } else {
+      section[std::string(e.name)] = e.list(params);
+    }
+  }
+  return out;
+}
+
+std::span<const ParamSpec> paramSpecs() {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> s;
+    for (const Entry& e : entries()) s.push_back(e.spec);
+    return s;
+  }();
+  return specs;
+}
+
+}  // namespace ssl

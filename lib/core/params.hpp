@@ -1,0 +1,97 @@
+// Tunable parameters of every algorithm, loaded from JSON and validated in one place.
+//
+// Defaults live in data/params/defaults.json (sections ball, robot, pursuit, dribbler) and the field
+// geometry in data/params/field-a.json / field-b.json; all three are compiled into the library, so a
+// binary needs no data directory. A user file overlays a JSON object on the defaults: only the keys
+// it names change. Units are SI and are listed, with each key's range, by paramSpecs().
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/field.hpp"
+
+namespace ssl {
+
+/// The two-phase straight ball model (ssl-facts.md §2): slide, then roll.
+struct BallParams {
+  double acc_slide = 0;  ///< deceleration while sliding [m/s²], < 0
+  double acc_roll = 0;   ///< deceleration while rolling [m/s²], < 0
+  double k_switch = 0;   ///< sliding ends at k_switch × initial speed, in [0, 1]
+};
+
+/// Robot translation limits: one acceleration bound for speeding up and braking.
+struct RobotParams {
+  double v_max = 0;  ///< [m/s], > 0
+  double a_max = 0;  ///< [m/s²], > 0
+};
+
+/// The paper's Algorithm 1 and its detour cost ω1·e^(−r/ω2)·(1 − cos θ).
+struct PursuitParams {
+  double dt = 0;       ///< search step Δt [s], > 0
+  double t_thres = 0;  ///< acceptance threshold |T_k − kΔt| [s], > 0
+  double w1 = 0;       ///< detour cost weight ω1 [s], ≥ 0
+  double w2 = 0;       ///< detour cost length scale ω2 [m], > 0
+};
+
+/// The paper's 2-DOF dribbler contact model, eqs. (1)-(2), Table 1.
+struct DribblerParams {
+  double m = 0;               ///< ball mass [kg], > 0
+  std::vector<double> M;      ///< dribbler masses to simulate [kg], each > 0, at least one
+  double k1 = 0;              ///< ball–bar contact stiffness [N/m], > 0
+  double k2 = 0;              ///< dribbler suspension stiffness [N/m], > 0
+  double c1 = 0;              ///< ball–bar contact damping [N·s/m], ≥ 0
+  double c2 = 0;              ///< dribbler suspension damping [N·s/m], ≥ 0
+  double v0 = 0;              ///< ball speed at first contact [m/s], ≥ 0
+  double f = 0;               ///< force pushing the ball into the bar [N], ≥ 0
+  double dt = 0;              ///< integration step [s], > 0
+};
+
+struct Params {
+  BallParams ball;
+  RobotParams robot;
+  PursuitParams pursuit;
+  FieldGeometry field;
+  DribblerParams dribbler;
+
+  /// The compiled-in defaults with Division A's field.
+  static Params defaults();
+};
+
+/// Where a set of parameters comes from: a division (or a field file) and an optional overlay.
+struct ParamsSource {
+  std::string division = "A";  ///< "A", "B", or the path of a field geometry JSON file
+  std::string params_file;     ///< JSON overlay; empty for none
+};
+
+/// Loads the defaults, the field of `source.division`, then overlays `source.params_file`.
+/// @throws InputError naming the option, the file, the key and the value on any unreadable file,
+///         invalid JSON, unknown key, wrong type or out-of-range, NaN or infinite value.
+Params loadParams(const ParamsSource& source);
+
+/// Overlays the JSON object `overlay` on `base`; `label` prefixes error messages ("--params p.json").
+/// Only the keys `overlay` names change; the result is validated whole.
+/// @throws InputError as loadParams.
+Params overlayParams(const Params& base, const nlohmann::json& overlay, std::string_view label);
+
+/// Checks every field of `params` against its range.
+/// @throws InputError naming `label`, the key and the value.
+void validateParams(const Params& params, std::string_view label);
+
+/// The parameters as JSON, in the file schema (so a dump can be edited and passed back).
+nlohmann::json toJson(const Params& params);
+
+/// One tunable key: its dotted name, unit and rule, for documentation and --help.
+struct ParamSpec {
+  std::string_view key;   ///< e.g. "robot.v_max"
+  std::string_view unit;  ///< e.g. "m/s"; "" for dimensionless
+  std::string_view rule;  ///< e.g. "positive number"
+  std::string_view doc;   ///< what it means and where its default comes from
+};
+std::span<const ParamSpec> paramSpecs();
+
+}  // namespace ssl

@@ -1,0 +1,49 @@
+// Time-optimal-in-family 2D robot motion: two 1D bang-bang axes synchronised by splitting the limits.
+//
+// The limits are split between the field axes by an angle α ∈ [0, π/2]: x gets (v_max·cos α,
+// a_max·cos α), y gets (v_max·sin α, a_max·sin α), so the combined velocity and acceleration stay
+// within the circles |v| ≤ v_max and |a| ≤ a_max. α is found by bisection so that both axes arrive
+// together (Purwin & D'Andrea 2006; TIGERs' BangBangTrajectory2D and RoboTeam Twente bisect α the
+// same way, ssl-facts.md §3). α is restricted to the range where each axis can still reach its
+// component of the target velocity (cos α ≥ |vt_x|/v_max, sin α ≥ |vt_y|/v_max).
+//
+// Where no α makes the axes meet exactly — an axis that needs no motion at all, or a jump in one
+// axis's time as α varies (a start velocity that just can or just cannot stop in time) — the
+// bisection ends at the α where the slower axis is fastest; `time` is then the slower axis's time,
+// `synchronized` is false, and the faster axis, having arrived early, moves on with its target
+// velocity component (holding its target when that component is zero, the usual case).
+// Units: m, s, m/s, m/s², in the field frame F. Not modelled: obstacles, rotation, jerk.
+#pragma once
+
+#include "core/params.hpp"
+#include "core/vec2.hpp"
+#include "model/robot_motion_1d.hpp"
+
+namespace ssl {
+
+struct Profile2D {
+  Profile1D x;
+  Profile1D y;
+  double alpha = 0;           ///< split angle [rad], in [0, π/2]
+  double time = 0;            ///< arrival time [s], max of the axes' times; ∞ when unreachable
+  bool synchronized = true;   ///< both axes arrive within kSyncTolerance_s of each other
+  bool reachable = true;      ///< false when |v_target| > v_max
+};
+
+/// How close the two axes' arrival times must be for `synchronized` [s].
+inline constexpr double kSyncTolerance_s = 1e-5;
+
+/// The synchronised profile from (p0, v0) to (p_target, v_target) under `robot`'s limits.
+/// @pre all inputs finite; robot params validated. |v_target| > v_max gives reachable = false.
+Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F, const Vec2& v_target_F,
+                       const RobotParams& robot);
+
+/// The paper's predictRobotArrivalTime(P_r, v_r, P_k, v_k) [s]: planMotion2D(...).time.
+double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
+                               const Vec2& v_target_F, const RobotParams& robot);
+
+Vec2 positionAt(const Profile2D& profile, double t);
+Vec2 velocityAt(const Profile2D& profile, double t);
+Vec2 accelerationAt(const Profile2D& profile, double t);
+
+}  // namespace ssl

@@ -1,0 +1,26 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(ssl_test_main STATIC test_main.cpp)
+target_link_libraries(ssl_test_main PUBLIC Catch2::Catch2)
+
+# One executable per library module, one ctest test per TEST_CASE (catch_discover_tests).
+function(ssl_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ssl::ssl ssl_test_main ssl_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>"
+                                             SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 120)
+endfunction()
+
+ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp)
+ssl_add_test(model_test model/ball_model_test.cpp model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
+ssl_add_test(cli_test cli/ssltool_test.cpp)
+add_dependencies(cli_test ssltool)
+
+add_executable(firmware_test firmware/yaw_correction_test.cpp)
+target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)
+catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:")
+
+add_subdirectory(bench)

@@ -1,0 +1,5 @@
+# Benchmarks: separate executables, never run by ctest (tests check results, benchmarks speed).
+find_package(benchmark REQUIRED)
+add_executable(model_bench model_bench.cpp)
+target_link_libraries(model_bench PRIVATE ssl::ssl benchmark::benchmark ssl_warnings)
+set_target_properties(model_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
