@@ -9,7 +9,7 @@ bool isInsideField(const FieldGeometry& field, const Vec2& p_F) {
   return std::abs(p_F.x()) <= 0.5 * field.length && std::abs(p_F.y()) <= 0.5 * field.width;
 }
 
-bool isInsideCarpet(const FieldGeometry& field, const Vec2& p_F) {
+bool isInsideBoundary(const FieldGeometry& field, const Vec2& p_F) {
   return std::abs(p_F.x()) <= 0.5 * field.length + field.boundary_width_goal &&
          std::abs(p_F.y()) <= 0.5 * field.width + field.boundary_width_touch;
 }

@@ -27,8 +27,8 @@ struct FieldGeometry {
 /// True when `p_F` lies on or within the field lines (the playing area, goals excluded).
 bool isInsideField(const FieldGeometry& field, const Vec2& p_F);
 
-/// True when `p_F` lies on the carpet: the playing area plus its boundary.
-bool isInsideCarpet(const FieldGeometry& field, const Vec2& p_F);
+/// True when `p_F` lies within the playing area plus its boundary (the run-off up to the field walls).
+bool isInsideBoundary(const FieldGeometry& field, const Vec2& p_F);
 
 /// True when `p_F` lies in either defense area (on its border counts as inside).
 bool isInsideDefenseArea(const FieldGeometry& field, const Vec2& p_F);

@@ -193,6 +193,9 @@ json parseJson(std::string_view text, std::string_view label) {
   } catch (const json::parse_error& e) {
     // nlohmann's message carries the line and column of the problem.
     throw InputError(fmt::format("{}: not valid JSON: {}", label, e.what()));
+  } catch (const json::exception& e) {
+    // out_of_range.406: a number too large for a double (1e999), which would be infinite.
+    throw InputError(fmt::format("{}: not a finite number: {}", label, e.what()));
   }
 }
 

@@ -1,1 +1,157 @@
+#include "core/params.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace ssl {
+namespace {
+
+using nlohmann::json;
+
+// A JSON file in the test's temporary directory, removed at the end of the scope.
+struct TempFile {
+  std::filesystem::path path;
+  explicit TempFile(const std::string& text, const std::string& name = "params.json") {
+    path = std::filesystem::temp_directory_path() / ("ssl_params_test_" + std::to_string(::getpid()) + "_" + name);
+    std::ofstream(path) << text;
+  }
+  ~TempFile() { std::filesystem::remove(path); }
+};
+
+std::string overlayError(const json& overlay) {
+  try {
+    overlayParams(Params::defaults(), overlay, "--params p.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("defaults hold the documented values", "[core][params]") {
+  const Params p = Params::defaults();
+  // data/params/defaults.json: TIGERs' ball model, ZJUNlict's robot limits, the paper's Table 1.
+  CHECK(p.ball.acc_slide == -3.0);
+  CHECK(p.ball.acc_roll == -0.26);
+  CHECK(p.ball.k_switch == 0.64);
+  CHECK(p.robot.v_max == 3.0);
+  CHECK(p.robot.a_max == 3.5);
+  CHECK(p.pursuit.dt == 0.01);
+  CHECK(p.dribbler.m == 0.046);
+  CHECK(p.dribbler.k1 == 4000.0);
+  CHECK(p.dribbler.f == 0.13524);
+  REQUIRE(p.dribbler.M.size() == 3);
+  CHECK(p.dribbler.M[2] == 0.25);
+  CHECK(p.field.length == 12.0);  // Division A
+}
+
+TEST_CASE("an overlay changes only the keys it names", "[core][params]") {
+  const Params p = overlayParams(Params::defaults(), json::parse(R"({"robot": {"v_max": 2.5}, "dribbler": {"M": [0.1]}})"), "t");
+  CHECK(p.robot.v_max == 2.5);
+  CHECK(p.robot.a_max == 3.5);
+  REQUIRE(p.dribbler.M.size() == 1);
+  CHECK(p.dribbler.M[0] == 0.1);
+  CHECK(p.ball.acc_slide == -3.0);
+  const Params q = overlayParams(Params::defaults(), json::parse(R"({"field": {"goal_width": 1.2}})"), "t");
+  CHECK(q.field.goal_width == 1.2);
+  CHECK(q.field.length == 12.0);
+}
+
+TEST_CASE("bad overlays are refused naming the file, the key and the value", "[core][params]") {
+  CHECK(overlayError(json::parse(R"({"robot": {"v_max": "fast"}})")) ==
+        "--params p.json: robot.v_max: expected a positive number, got \"fast\"");
+  CHECK(overlayError(json::parse(R"({"robot": {"v_max": -1}})")) ==
+        "--params p.json: robot.v_max: expected a positive number, got -1");
+  CHECK(overlayError(json::parse(R"({"robot": {"v_max": 0}})")) ==
+        "--params p.json: robot.v_max: expected a positive number, got 0");
+  CHECK(overlayError(json::parse(R"({"ball": {"acc_roll": 0.3}})")) ==
+        "--params p.json: ball.acc_roll: expected a negative number, got 0.3");
+  CHECK(overlayError(json::parse(R"({"ball": {"k_switch": 1.5}})")) ==
+        "--params p.json: ball.k_switch: expected a number in [0, 1], got 1.5");
+  CHECK(overlayError(json::parse(R"({"robot": {"vmax": 3}})")) ==
+        "--params p.json: robot.vmax: unknown key (robot has: v_max, a_max)");
+  CHECK(overlayError(json::parse(R"({"robots": {}})")) ==
+        "--params p.json: robots: unknown section (expected ball, robot, pursuit, field or dribbler)");
+  CHECK(overlayError(json::parse(R"({"robot": 3})")) == "--params p.json: robot: expected an object, got 3");
+  CHECK(overlayError(json::parse(R"({"robot": {"v_max": true}})")) ==
+        "--params p.json: robot.v_max: expected a positive number, got true");
+  CHECK(overlayError(json::parse(R"({"robot": {"v_max": null}})")) ==
+        "--params p.json: robot.v_max: expected a positive number, got null");
+  CHECK(overlayError(json::parse(R"({"dribbler": {"M": []}})")) ==
+        "--params p.json: dribbler.M: expected a non-empty list of positive numbers, got []");
+  CHECK(overlayError(json::parse(R"({"dribbler": {"M": [0.1, -2]}})")) ==
+        "--params p.json: dribbler.M[1]: expected a positive number, got -2");
+  CHECK(overlayError(json::parse(R"({"field": {"goal_width": 10}})")) ==
+        "--params p.json: field.goal_width: expected at most field.width (9), got 10");
+  CHECK(overlayError(json::parse("[1, 2]")) == "--params p.json: expected a JSON object at the top level, got [1,2]");
+}
+
+TEST_CASE("infinite and NaN values are refused", "[core][params]") {
+  // JSON has no NaN or Infinity literal; a number too large for a double would be infinite.
+  const TempFile file(R"({"robot": {"a_max": 1e999}})");
+  CHECK_THROWS_WITH(loadParams({"A", file.path.string()}), Catch::Contains("not a finite number") && Catch::Contains("1e999"));
+  // Values set in code (not through JSON) meet the same validation.
+  Params p = Params::defaults();
+  p.robot.a_max = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(validateParams(p, "code"), "code: robot.a_max: expected a positive number, got inf");
+  p.robot.a_max = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(validateParams(p, "code"), "code: robot.a_max: expected a positive number, got NaN");
+  const TempFile nan_file(R"({"robot": {"a_max": NaN}})", "nan.json");
+  CHECK_THROWS_WITH(loadParams({"A", nan_file.path.string()}), Catch::Contains("not valid JSON"));
+}
+
+TEST_CASE("loadParams reads files and reports unreadable ones", "[core][params]") {
+  const TempFile file(R"({"pursuit": {"w1": 0.25}})");
+  const Params p = loadParams({"B", file.path.string()});
+  CHECK(p.pursuit.w1 == 0.25);
+  CHECK(p.field.length == 9.0);
+  CHECK_THROWS_WITH(loadParams({"A", "/nonexistent/p.json"}), "--params /nonexistent/p.json: cannot read the file");
+  const TempFile broken("{\"robot\": ", "broken.json");
+  CHECK_THROWS_WITH(loadParams({"A", broken.path.string()}), Catch::StartsWith("--params " + broken.path.string() + ": not valid JSON"));
+}
+
+TEST_CASE("a field JSON file selects a venue's field", "[core][params][field]") {
+  // A complete field description in the schema of data/params/field-a.json.
+  const TempFile field(R"({"length": 10.0, "width": 7.0, "goal_width": 1.2, "goal_depth": 0.18,
+    "defense_depth": 1.2, "defense_width": 2.4, "boundary_width_touch": 0.3, "boundary_width_goal": 0.3,
+    "center_circle_radius": 0.5, "ball_radius": 0.0215, "robot_radius": 0.09})", "field.json");
+  const Params p = loadParams({field.path.string(), ""});
+  CHECK(p.field.length == 10.0);
+  CHECK(p.field.defense_width == 2.4);
+  const TempFile partial(R"({"length": 10.0})", "partial.json");
+  CHECK_THROWS_WITH(loadParams({partial.path.string(), ""}), Catch::Contains("field.width: missing key"));
+  CHECK_THROWS_AS(loadParams({"C", ""}), InputError);
+}
+
+TEST_CASE("toJson round-trips through overlayParams", "[core][params]") {
+  Params changed = Params::defaults();
+  changed.robot.v_max = 2.25;
+  changed.dribbler.M = {0.07, 0.09};
+  const Params back = overlayParams(Params::defaults(), toJson(changed), "round trip");
+  CHECK(back.robot.v_max == 2.25);
+  CHECK(back.dribbler.M == changed.dribbler.M);
+  CHECK(toJson(back) == toJson(changed));
+}
+
+TEST_CASE("every key is documented with a unit and a rule", "[core][params]") {
+  const json all = toJson(Params::defaults());
+  std::size_t keys = 0;
+  for (const auto& [section, object] : all.items()) keys += object.size();
+  CHECK(paramSpecs().size() == keys);
+  for (const ParamSpec& spec : paramSpecs()) {
+    CAPTURE(spec.key);
+    CHECK_FALSE(spec.doc.empty());
+    CHECK_FALSE(spec.rule.empty());
+  }
+}
+
+}  // namespace ssl

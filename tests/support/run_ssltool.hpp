@@ -1,0 +1,20 @@
+// Runs the built ssltool binary in a shell and captures its exit code, stdout and stderr.
+#pragma once
+
+#include <string>
+
+namespace ssl::test {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `ssltool <args>` (args are passed to /bin/sh as written) with stdin from /dev/null.
+RunResult runSsltool(const std::string& args);
+
+/// A fresh, empty temporary directory for one test.
+std::string freshTempDir(const std::string& name);
+
+}  // namespace ssl::test
