@@ -1,6 +1,7 @@
 add_executable(ssltool
   main.cpp
   commands.cpp
+  options.cpp
   cmd_predict.cpp
   cmd_heatmap.cpp
   cmd_possession.cpp

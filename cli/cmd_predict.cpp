@@ -1,14 +1,189 @@
-// ssltool predict: ball pursuit and interception prediction (the paper's Algorithm 1).
-//
-// Its issue, #3, has not landed yet: the subcommand parses the shared options, so a bad
-// --params file is refused like everywhere else, then says it has not landed and exits 1.
+// ssltool predict: ball pursuit and interception prediction (the paper's Algorithm 1), single or batch.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "core/error.hpp"
+#include "io/scenario_json.hpp"
+#include "predict/pursuit.hpp"
 
 namespace ssl::cli {
+namespace {
+
+using nlohmann::json;
+
+struct Options {
+  std::string ball_pos = "0,0";
+  std::string ball_vel = "0,1.5";
+  std::string robot_pos = "1,-1";
+  std::string robot_vel = "0,0";
+  std::string mode = "pursuit";
+  std::string method = "fast";
+  bool json = false;
+  bool trajectory = false;
+  std::string input;
+  std::string output = "-";
+  bool keep_going = false;
+  int threads = 0;
+};
+
+constexpr const char* kFooter = R"(JSON fields (--json, and one object a line with --input):
+  time               predicted time to get the ball [s]: the later of the robot's arrival
+                     (robot_motion_time + detour_cost) and the ball's
+  point              [x, y] where [m]
+  ball_velocity      [vx, vy] the ball's velocity at the point [m/s]
+  robot_velocity     [vx, vy] the robot's arrival velocity [m/s]
+  detour_cost        eq. (4)'s part of time [s]
+  robot_motion_time  the robot's travel time to the point [s]
+  mode               pursuit or intercept (the method that gave the result)
+  method             scan or fast
+  ball_stopped       the ball stops before it can be caught (point = stop point)
+  out_of_field       the ball leaves the field first (point = last point inside)
+  iterations         evaluations of the robot's time T(t)
+  trajectory         with --trajectory: [[t, x, y, vx, vy], ...] every 10 ms to the arrival
+  line, error        with --input --keep-going: a line that could not be read
+Input lines (--input): {"ball_pos": [x, y], "ball_vel": [vx, vy], "robot_pos": [x, y], "robot_vel": [vx, vy]}
+Units: m, s, m/s, field frame (origin at the centre, x along the length).)";
+
+void setup(CLI::App& app, Options& o) {
+  app.add_option("--ball-pos", o.ball_pos, "Ball position X,Y [m]")->capture_default_str();
+  app.add_option("--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]")->capture_default_str();
+  app.add_option("--robot-pos", o.robot_pos, "Robot position X,Y [m]")->capture_default_str();
+  app.add_option("--robot-vel", o.robot_vel, "Robot velocity VX,VY [m/s]")->capture_default_str();
+  app.add_option("--mode", o.mode, "pursuit | intercept | best (the smaller time)")
+      ->check(CLI::IsMember({"pursuit", "intercept", "best"}))
+      ->capture_default_str();
+  app.add_option("--method", o.method, "fast (bracket and refine) | scan (the paper's literal loop)")
+      ->check(CLI::IsMember({"fast", "scan"}))
+      ->capture_default_str();
+  app.add_flag("--json", o.json, "Print JSON instead of text");
+  app.add_flag("--trajectory", o.trajectory, "Add the robot's planned motion (samples every 10 ms)");
+  app.add_option("--input", o.input, "JSON Lines of scenarios, a file or - for stdin (batch mode)");
+  app.add_option("--output", o.output, "Where batch results go, a file or - for stdout")->capture_default_str();
+  app.add_flag("--keep-going", o.keep_going, "Batch: write {\"line\": N, \"error\": ...} for a bad line and go on");
+  app.add_option("--threads", o.threads, "Batch: OpenMP threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  app.footer(kFooter);
+}
+
+PredictMode parseMode(const std::string& s) {
+  return s == "intercept" ? PredictMode::kIntercept : s == "best" ? PredictMode::kBest : PredictMode::kPursuit;
+}
+SearchMethod parseMethod(const std::string& s) { return s == "scan" ? SearchMethod::kScan : SearchMethod::kFast; }
+
+json resultJson(const Params& params, const PursuitScenario& sc, const PursuitResult& r, bool trajectory) {
+  json out = toJson(r);
+  if (trajectory) out["trajectory"] = toJson(robotTrajectory(params, sc, r));
+  return out;
+}
+
+std::string flagsText(const PursuitResult& r) {
+  if (r.ball_stopped) return "\n  note            the ball stops first: the point is its stop point";
+  if (r.out_of_field) return "\n  note            the ball leaves the field first: the point is the last one inside";
+  return "";
+}
+
+void runSingle(const Options& o, const Context& ctx) {
+  PursuitScenario sc;
+  sc.ball_pos = parseVec2("--ball-pos", o.ball_pos);
+  sc.ball_vel = parseVec2("--ball-vel", o.ball_vel);
+  sc.robot_pos = parseVec2("--robot-pos", o.robot_pos);
+  sc.robot_vel = parseVec2("--robot-vel", o.robot_vel);
+  validateScenario(sc, ctx.params.field, "", ScenarioNames::kOptions);
+  const PursuitResult r = predict(ctx.params, sc, parseMode(o.mode), parseMethod(o.method));
+  if (o.json) {
+    fmt::print("{}\n", resultJson(ctx.params, sc, r, o.trajectory).dump());
+    return;
+  }
+  fmt::print(
+      "{} ({}): the robot gets the ball after {:.3f} s at ({:.3f}, {:.3f}) m\n"
+      "  ball velocity   ({:.3f}, {:.3f}) m/s\n"
+      "  robot velocity  ({:.3f}, {:.3f}) m/s\n"
+      "  detour cost     {:.3f} s\n"
+      "  iterations      {}{}\n",
+      toString(r.mode), toString(r.method), r.time, r.point.x(), r.point.y(), r.ball_velocity.x(),
+      r.ball_velocity.y(), r.robot_velocity.x(), r.robot_velocity.y(), r.detour_cost, r.iterations, flagsText(r));
+  if (o.trajectory) {
+    fmt::print("  trajectory      t [s], x [m], y [m], vx [m/s], vy [m/s]\n");
+    for (const TrajectorySample& s : robotTrajectory(ctx.params, sc, r)) {
+      fmt::print("    {:.3f} {:8.4f} {:8.4f} {:8.4f} {:8.4f}\n", s.t, s.x, s.y, s.vx, s.vy);
+    }
+  }
+}
+
+// Batch: read every line first (so a bad line refuses the whole run before anything is written),
+// predict in parallel, write in input order.
+void runBatch(const Options& o, const Context& ctx) {
+  const std::string text = readInput("--input", o.input);
+  std::vector<PursuitScenario> scenarios;
+  std::vector<std::size_t> scenario_line;   // line number of each scenario
+  std::vector<std::pair<std::size_t, std::string>> errors;  // (line number, message), --keep-going
+  std::vector<int> kind;                    // per output line: index into scenarios or -1 - error index
+  std::size_t line_no = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank lines carry nothing
+    const std::string label = fmt::format("--input {}: line {}: ", o.input, line_no);
+    try {
+      json object;
+      try {
+        object = json::parse(line);
+      } catch (const json::exception& e) {
+        throw InputError(fmt::format("{}not valid JSON: {}", label, e.what()));
+      }
+      PursuitScenario sc = scenarioFromJson(object, label);
+      validateScenario(sc, ctx.params.field, label);
+      kind.push_back(static_cast<int>(scenarios.size()));
+      scenarios.push_back(sc);
+      scenario_line.push_back(line_no);
+    } catch (const InputError& e) {
+      if (!o.keep_going) throw;
+      kind.push_back(-1 - static_cast<int>(errors.size()));
+      errors.emplace_back(line_no, e.what());
+    }
+  }
+  const std::vector<PursuitResult> results =
+      predictBatch(ctx.params, scenarios, parseMode(o.mode), parseMethod(o.method), o.threads);
+  std::string out;
+  for (int k : kind) {
+    if (k >= 0) {
+      const auto i = static_cast<std::size_t>(k);
+      out += resultJson(ctx.params, scenarios[i], results[i], o.trajectory).dump();
+    } else {
+      const auto& [line, message] = errors[static_cast<std::size_t>(-1 - k)];
+      out += json{{"line", line}, {"error", message}}.dump();
+    }
+    out += '\n';
+  }
+  writeOutput(o.output, out);
+  if (!errors.empty()) {
+    fmt::print(stderr, "ssltool {}: warning: {} of {} lines could not be read (see their \"error\")\n", ctx.name,
+               errors.size(), kind.size());
+  }
+}
+
+void run(const Options& o, const Context& ctx) {
+  if (o.input.empty()) {
+    runSingle(o, ctx);
+  } else {
+    runBatch(o, ctx);
+  }
+}
+
+}  // namespace
 
 Runner attachPredict(CLI::App& app) {
-  app.footer("This subcommand has not landed yet: issue #3.");
-  return notLanded("predict", "#3");
+  auto options = std::make_shared<Options>();
+  setup(app, *options);
+  return [options](const Context& ctx) { run(*options, ctx); };
 }
 
 }  // namespace ssl::cli

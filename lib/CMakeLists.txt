@@ -23,6 +23,8 @@ add_library(ssl SHARED
   model/ball_model.cpp
   model/robot_motion_1d.cpp
   model/robot_motion_2d.cpp
+  predict/pursuit.cpp
+  io/scenario_json.cpp
   compute/backends.cpp
   ${SSL_EMBEDDED_HPP})
 add_library(ssl::ssl ALIAS ssl)

@@ -93,6 +93,76 @@ Profile1D planMotion1D(double p0, double v0, double p_target, double v_target, c
   return prof;
 }
 
+Profile1D planMotion1DTimed(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits,
+                            double duration) {
+  SSL_DEMAND(std::isfinite(p0) && std::isfinite(v0) && std::isfinite(p_target) && std::isfinite(v_target));
+  SSL_DEMAND(limits.v_max >= 0 && limits.a_max >= 0 && duration >= 0);
+  Profile1D prof;
+  prof.p_end = p_target;
+  prof.v_end = v_target;
+  prof.shape = Profile1DShape::kUnreachable;
+  prof.time = std::numeric_limits<double>::infinity();
+  const double a = limits.a_max;
+  const double v_max = limits.v_max;
+  if (a <= 0 || std::abs(v_target) > v_max) {
+    return prof;
+  }
+  double t = 0, p = p0, v = v0;
+  // Case: over-speed start. Brake at a_max to ±v_max first, as planMotion1D does.
+  if (std::abs(v) > v_max) {
+    prof.braked_from_over_speed = true;
+    append(prof, (std::abs(v) - v_max) / a, -sign(v) * a, t, p, v);
+    v = sign(v) * v_max;
+    if (t > duration) {
+      prof.count = 0;
+      return prof;
+    }
+    duration -= t;
+    p0 = p;
+    v0 = v;
+  }
+  const double d = p_target - p0;
+  if (std::abs(v_target - v0) > a * duration) {
+    prof.count = 0;
+    return prof;
+  }
+  // Distance covered with cruise velocity vc: ramps v0 → vc and vc → v_target at a, cruise between.
+  auto distance = [&](double vc, double& t1, double& tc, double& t3) {
+    t1 = std::abs(vc - v0) / a;
+    t3 = std::abs(v_target - vc) / a;
+    tc = std::max(0.0, duration - t1 - t3);
+    return 0.5 * (v0 + vc) * t1 + vc * tc + 0.5 * (vc + v_target) * t3;
+  };
+  // The cruise velocities whose ramps fit in the duration.
+  const double vc_lo = std::max(-v_max, 0.5 * (v0 + v_target - a * duration));
+  const double vc_hi = std::min(v_max, 0.5 * (v0 + v_target + a * duration));
+  double t1, tc, t3;
+  const double d_lo = distance(vc_lo, t1, tc, t3);
+  const double d_hi = distance(vc_hi, t1, tc, t3);
+  const double tol = kEndPositionTolerance_m_per_m * (1.0 + std::abs(d));
+  if (d < d_lo - tol || d > d_hi + tol) {
+    prof.count = 0;
+    return prof;
+  }
+  double lo = vc_lo, hi = vc_hi, vc = 0.5 * (lo + hi);
+  for (int step = 0; step < 200 && hi - lo > 1e-15 * (1.0 + v_max); ++step) {
+    vc = 0.5 * (lo + hi);
+    if (distance(vc, t1, tc, t3) < d) {
+      lo = vc;
+    } else {
+      hi = vc;
+    }
+  }
+  distance(vc, t1, tc, t3);
+  append(prof, t1, vc >= v0 ? a : -a, t, p, v);
+  append(prof, tc, 0.0, t, p, v);
+  append(prof, t3, v_target >= vc ? a : -a, t, p, v);
+  prof.time = t;
+  prof.peak_velocity = vc;
+  prof.shape = tc > 0 ? Profile1DShape::kTrapezoid : Profile1DShape::kTriangle;
+  return prof;
+}
+
 double positionAt(const Profile1D& prof, double t) {
   if (prof.count == 0) {
     return prof.p_end + prof.v_end * std::max(0.0, t - prof.time);

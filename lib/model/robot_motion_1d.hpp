@@ -51,6 +51,14 @@ struct Profile1D {
 /// @pre all inputs finite, limits ≥ 0. |v_target| > v_max gives kUnreachable (time ∞).
 Profile1D planMotion1D(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits);
 
+/// A profile from (p0, v0) to (p_target, v_target) that arrives at exactly `duration` ≥ the
+/// time-optimal time, for synchronising axes: change at a_max to a cruise velocity v_c, cruise,
+/// change at a_max to v_target, with v_c found by bisection (the distance covered grows with v_c).
+/// Returns kUnreachable (time ∞) when no such profile covers the distance in that time, or when
+/// |v0| or |v_target| exceeds v_max. @pre inputs finite, limits ≥ 0, duration ≥ 0.
+Profile1D planMotion1DTimed(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits,
+                            double duration);
+
 /// State of the profile at time `t` [s]: before 0 the start state; after `time` the target
 /// position moving on with the target velocity (a zero v_target holds the target).
 double positionAt(const Profile1D& profile, double t);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
@@ -14,6 +16,7 @@ namespace {
 // kSyncTolerance_s at SSL speeds) or when the axes' times agree within kSyncTolerance_s.
 constexpr double kAlphaTolerance_rad = 1e-10;
 constexpr int kMaxBisectionSteps = 64;
+
 
 struct AxisPair {
   Profile1D x;
@@ -43,9 +46,18 @@ Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_
     out.time = std::numeric_limits<double>::infinity();
     return out;
   }
-  // The α range in which each axis can still reach its target velocity component.
-  double lo = std::asin(std::min(1.0, std::abs(v_target_F.y()) / robot.v_max));
-  double hi = std::acos(std::min(1.0, std::abs(v_target_F.x()) / robot.v_max));
+  // The α range in which each axis's limit covers its components of the start and the target
+  // velocity: then no axis starts over its split speed limit, whose brake would leave the circle
+  // |v| ≤ v_max while the other axis speeds up. Where no α covers both (start and target point
+  // different ways, both fast), only the target's components are covered and an axis may brake.
+  auto alphaRange = [&](double vx, double vy) {
+    return std::pair{std::asin(std::min(1.0, vy / robot.v_max)), std::acos(std::min(1.0, vx / robot.v_max))};
+  };
+  auto [lo, hi] = alphaRange(std::max(std::abs(v_target_F.x()), std::abs(v0_F.x())),
+                             std::max(std::abs(v_target_F.y()), std::abs(v0_F.y())));
+  if (lo > hi) {
+    std::tie(lo, hi) = alphaRange(std::abs(v_target_F.x()), std::abs(v_target_F.y()));
+  }
   if (lo > hi) {  // |v_target| = v_max up to rounding: one α only
     lo = hi = 0.5 * (lo + hi);
   }
@@ -77,6 +89,56 @@ Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_
   out.alpha = best_alpha;
   out.time = best.slower();
   out.synchronized = std::abs(best.x.time - best.y.time) <= kSyncTolerance_s;
+  if (!out.synchronized && std::isfinite(out.time)) {
+    // No α lets the axes meet (α is pinned at an end of its range, or an axis's time jumps).
+    // Stretch the early axis instead: within its split limits, arrive at exactly the slower time.
+    // Where the early axis cannot take that long either (its feasible arrival times have a gap:
+    // moving fast, close to its target, it must turn and come back), find the first later time at
+    // which both axes fit, and stretch both to it.
+    const double c = std::max(0.0, std::cos(best_alpha));
+    const double s = std::max(0.0, std::sin(best_alpha));
+    auto fitAxes = [&](double duration, Profile1D& x, Profile1D& y) {
+      x = best.x.time == duration ? best.x
+                                  : planMotion1DTimed(p0_F.x(), v0_F.x(), p_target_F.x(), v_target_F.x(),
+                                                      {robot.v_max * c, robot.a_max * c}, duration);
+      y = best.y.time == duration ? best.y
+                                  : planMotion1DTimed(p0_F.y(), v0_F.y(), p_target_F.y(), v_target_F.y(),
+                                                      {robot.v_max * s, robot.a_max * s}, duration);
+      return std::isfinite(x.time) && std::isfinite(y.time);
+    };
+    Profile1D x, y;
+    double t_fit = out.time;
+    if (!fitAxes(t_fit, x, y)) {
+      // Exponential search for a time that fits, then bisection for the first one.
+      double t_bad = out.time, t_good = out.time;
+      double delta = 0.05;
+      bool found = false;
+      for (int step = 0; step < 20 && !found; ++step, delta *= 2) {
+        t_good = out.time + delta;
+        found = fitAxes(t_good, x, y);
+        if (!found) t_bad = t_good;
+      }
+      if (found) {
+        for (int step = 0; step < kMaxBisectionSteps && t_good - t_bad > kSyncTolerance_s; ++step) {
+          const double mid = 0.5 * (t_bad + t_good);
+          if (fitAxes(mid, x, y)) {
+            t_good = mid;
+          } else {
+            t_bad = mid;
+          }
+        }
+        t_fit = t_good;
+      } else {
+        t_fit = -1;
+      }
+    }
+    if (t_fit > 0 && fitAxes(t_fit, x, y)) {
+      out.x = x;
+      out.y = y;
+      out.time = t_fit;
+      out.synchronized = std::abs(x.time - y.time) <= kSyncTolerance_s;
+    }
+  }
   return out;
 }
 

@@ -7,11 +7,15 @@
 // same way, ssl-facts.md §3). α is restricted to the range where each axis can still reach its
 // component of the target velocity (cos α ≥ |vt_x|/v_max, sin α ≥ |vt_y|/v_max).
 //
-// Where no α makes the axes meet exactly — an axis that needs no motion at all, or a jump in one
-// axis's time as α varies (a start velocity that just can or just cannot stop in time) — the
-// bisection ends at the α where the slower axis is fastest; `time` is then the slower axis's time,
-// `synchronized` is false, and the faster axis, having arrived early, moves on with its target
-// velocity component (holding its target when that component is zero, the usual case).
+// Where no α makes the axes meet exactly — α pinned at an end of its range by a target velocity
+// component, an axis that needs no motion at all, or a jump in one axis's time as α varies — the
+// bisection ends at the α where the slower axis is fastest and `time` is the slower axis's time.
+// The early axis is then stretched to that time (planMotion1DTimed: ramp at its split a_max to a
+// slower cruise velocity), within its split limits. An axis moving fast close to its target cannot
+// always take longer (its arrival times have a gap: it must turn and come back); then `time` is
+// the first later time at which both axes fit, and both are stretched to it. Where nothing fits
+// within 26 s more, `synchronized` is false and the early axis, having arrived, moves on with its
+// target velocity component (holding its target when that component is zero).
 // Units: m, s, m/s, m/s², in the field frame F. Not modelled: obstacles, rotation, jerk.
 #pragma once
 

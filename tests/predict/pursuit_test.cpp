@@ -1,0 +1,258 @@
+#include "predict/pursuit.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include "model/ball_model.hpp"
+#include "model/robot_motion_2d.hpp"
+
+namespace ssl {
+namespace {
+
+int propertyCount(int fallback) {
+  const char* env = std::getenv("SSL_PROPERTY_COUNT");
+  return env != nullptr ? std::atoi(env) : fallback;
+}
+unsigned propertySeed() {
+  const char* env = std::getenv("SSL_PROPERTY_SEED");
+  return env != nullptr ? static_cast<unsigned>(std::strtoul(env, nullptr, 10)) : 20251u;
+}
+
+// A random scenario inside Division A: ball anywhere on the field moving at up to 5 m/s, robot
+// anywhere moving at up to 2 m/s.
+PursuitScenario randomScenario(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(-5.5, 5.5), y(-4.0, 4.0), angle(-3.14159, 3.14159);
+  std::uniform_real_distribution<double> ball_speed(0.0, 5.0), robot_speed(0.0, 2.0);
+  PursuitScenario sc;
+  sc.ball_pos = {x(rng), y(rng)};
+  const double a = angle(rng), s = ball_speed(rng);
+  sc.ball_vel = {s * std::cos(a), s * std::sin(a)};
+  sc.robot_pos = {x(rng), y(rng)};
+  const double b = angle(rng), r = robot_speed(rng);
+  sc.robot_vel = {r * std::cos(b), r * std::sin(b)};
+  return sc;
+}
+
+}  // namespace
+
+TEST_CASE("detour cost is eq. (4)", "[predict][pursuit]") {
+  PursuitParams p;
+  p.w1 = 0.5;
+  p.w2 = 0.5;
+  const Vec2 ball(0, 0), vel(0, 1);
+  // Behind the ball (robot at −y, ball moving +y): θ = 0, cost 0.
+  CHECK(detourCost(p, {0, -1}, ball, vel) == Approx(0.0).margin(1e-15));
+  // In front at r = 1: θ = π, cost = 0.5·e^(−2)·2 = 0.135335.
+  CHECK(detourCost(p, {0, 1}, ball, vel) == Approx(0.5 * std::exp(-2.0) * 2.0).margin(1e-12));
+  // Beside at r = 0.5: θ = π/2, cost = 0.5·e^(−1)·1 = 0.183940.
+  CHECK(detourCost(p, {0.5, 0}, ball, vel) == Approx(0.5 * std::exp(-1.0)).margin(1e-12));
+  // Ball at rest or robot on the ball: θ undefined, no cost.
+  CHECK(detourCost(p, {0, 1}, ball, {0, 0}) == 0.0);
+  CHECK(detourCost(p, ball, ball, vel) == 0.0);
+}
+
+TEST_CASE("a robot on a resting ball gets it at once", "[predict][pursuit]") {
+  const Params params = Params::defaults();
+  PursuitScenario sc;
+  sc.ball_pos = {1, 1};
+  sc.robot_pos = {1, 1};
+  for (SearchMethod m : {SearchMethod::kScan, SearchMethod::kFast}) {
+    const PursuitResult r = predictPursuit(params, sc, m);
+    CHECK(r.time == Approx(0.0).margin(1e-12));
+    CHECK((r.point - sc.ball_pos).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("a resting ball: pursuit and interception are the robot's time to it at rest", "[predict][pursuit]") {
+  // Ball at rest 2 m from a robot at rest: 1D triangle time 2·sqrt(d/a) = 2·sqrt(2/3.5) = 1.51186 s.
+  const Params params = Params::defaults();
+  PursuitScenario sc;
+  sc.ball_pos = {2, 0};
+  sc.robot_pos = {0, 0};
+  for (SearchMethod m : {SearchMethod::kScan, SearchMethod::kFast}) {
+    for (PredictMode mode : {PredictMode::kPursuit, PredictMode::kIntercept}) {
+      const PursuitResult r = predict(params, sc, mode, m);
+      CAPTURE(toString(m), toString(mode));
+      CHECK(r.time == Approx(2.0 * std::sqrt(2.0 / 3.5)).margin(1e-9));
+      CHECK(r.ball_stopped);
+      CHECK_FALSE(r.out_of_field);
+      CHECK((r.point - sc.ball_pos).norm() < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("the fast pursuit lands on T(t) = t with matched velocity", "[predict][pursuit]") {
+  const Params params = Params::defaults();
+  PursuitScenario sc;
+  sc.ball_vel = {0, 1.5};
+  sc.robot_pos = {0, -1};  // behind the ball: no detour cost
+  const PursuitResult r = predictPursuit(params, sc, SearchMethod::kFast);
+  REQUIRE_FALSE(r.ball_stopped);
+  REQUIRE_FALSE(r.out_of_field);
+  CHECK(r.detour_cost == Approx(0.0).margin(1e-12));
+  // The point is where the ball is at t = time − t_thres (the robot arrives within the acceptance
+  // threshold after the ball; at most the refinement tolerance earlier).
+  const double t_ball = r.time - params.pursuit.t_thres;
+  const Vec2 p_ball = predictBallPosition(params.ball, sc.ball_pos, sc.ball_vel, t_ball);
+  CHECK((r.point - p_ball).norm() <= sc.ball_vel.norm() * kFastTimeTolerance_s + 1e-9);
+  CHECK((r.robot_velocity - r.ball_velocity).norm() < 1e-12);
+  CHECK(r.time == Approx(predictRobotArrivalTime(sc.robot_pos, sc.robot_vel, r.point, r.robot_velocity, params.robot))
+                      .margin(2 * kFastTimeTolerance_s));
+  CHECK(r.iterations > 0);
+}
+
+TEST_CASE("behind the ball is faster than in front of it (the paper's Fig. 6)", "[predict][pursuit]") {
+  const Params params = Params::defaults();
+  PursuitScenario behind, front;
+  behind.ball_vel = front.ball_vel = {0, 1.5};
+  behind.robot_pos = {0, -0.8};
+  front.robot_pos = {0, 0.8};
+  const PursuitResult rb = predictPursuit(params, behind, SearchMethod::kFast);
+  const PursuitResult rf = predictPursuit(params, front, SearchMethod::kFast);
+  CHECK(rb.time < rf.time);
+  CHECK(rf.detour_cost > 0.0);
+  CHECK(rb.detour_cost == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("a ball leaving the field is flagged with the last point inside", "[predict][pursuit]") {
+  const Params params = Params::defaults();
+  PursuitScenario sc;
+  sc.ball_pos = {5.5, 0};
+  sc.ball_vel = {4, 0};     // reaches the goal line x = 6 within 0.13 s
+  sc.robot_pos = {-5, 3};   // far away
+  for (SearchMethod m : {SearchMethod::kScan, SearchMethod::kFast}) {
+    const PursuitResult r = predictPursuit(params, sc, m);
+    CAPTURE(toString(m));
+    CHECK(r.out_of_field);
+    CHECK_FALSE(r.ball_stopped);
+    CHECK(isInsideField(params.field, r.point));
+    CHECK(r.point.x() > 5.9);
+  }
+}
+
+TEST_CASE("a fast ball is met once it has slowed to v_max", "[predict][pursuit]") {
+  Params params = Params::defaults();
+  params.robot.v_max = 1.0;
+  PursuitScenario sc;
+  sc.ball_vel = {3, 0};
+  sc.ball_pos = {-3, 0};
+  sc.robot_pos = {-3.2, 0};
+  const PursuitResult r = predictPursuit(params, sc, SearchMethod::kFast);
+  CHECK(r.ball_velocity.norm() <= params.robot.v_max + 1e-9);
+  CHECK(r.robot_velocity.norm() <= params.robot.v_max + 1e-9);
+}
+
+TEST_CASE("best mode takes the smaller time and names it", "[predict][pursuit]") {
+  const Params params = Params::defaults();
+  PursuitScenario sc;
+  sc.ball_vel = {0, 1.5};
+  sc.robot_pos = {0, 2.5};  // in front: interception is quicker than going round
+  const PursuitResult p = predict(params, sc, PredictMode::kPursuit, SearchMethod::kFast);
+  const PursuitResult i = predict(params, sc, PredictMode::kIntercept, SearchMethod::kFast);
+  const PursuitResult b = predict(params, sc, PredictMode::kBest, SearchMethod::kFast);
+  CHECK(b.time == std::min(p.time, i.time));
+  CHECK(b.mode == (i.time < p.time ? PredictMode::kIntercept : PredictMode::kPursuit));
+  CHECK(b.iterations == p.iterations + i.iterations);
+}
+
+TEST_CASE("scan and fast agree on random scenarios", "[predict][pursuit][property]") {
+  const Params params = Params::defaults();
+  const double tol_t = params.pursuit.dt + params.pursuit.t_thres;
+  std::mt19937_64 rng(propertySeed());
+  const int n = propertyCount(10000);
+  int checked = 0;
+  int flag_mismatches = 0;
+  int disagreements = 0;
+  for (int i = 0; i < n; ++i) {
+    const PursuitScenario sc = randomScenario(rng);
+    for (PredictMode mode : {PredictMode::kPursuit, PredictMode::kIntercept}) {
+      const PursuitResult scan = predict(params, sc, mode, SearchMethod::kScan);
+      const PursuitResult fast = predict(params, sc, mode, SearchMethod::kFast);
+      INFO("scenario " << i << ": ball " << sc.ball_pos.transpose() << " v " << sc.ball_vel.transpose() << ", robot "
+                       << sc.robot_pos.transpose() << " v " << sc.robot_vel.transpose() << ", mode "
+                       << toString(mode));
+      CAPTURE(scan.time, fast.time, scan.ball_stopped, fast.ball_stopped, scan.out_of_field, fast.out_of_field);
+      REQUIRE(std::isfinite(fast.time));
+      REQUIRE(fast.time >= 0);
+      // The flags may differ where the catch is within a step of the stop or the field line (the
+      // scan sees the grid, the fast method the exact end); the time and point may not.
+      flag_mismatches += scan.ball_stopped != fast.ball_stopped || scan.out_of_field != fast.out_of_field;
+      const double ball_speed = std::max(scan.ball_velocity.norm(), sc.ball_vel.norm());
+      const bool agree = std::abs(scan.time - fast.time) <= tol_t + 1e-9 &&
+                         (scan.point - fast.point).norm() <= ball_speed * tol_t + 1e-9;
+      if (!agree) {
+        // Known: where the 2D robot time T(t) jumps (an axis's arrival times have a gap), T(t) − t
+        // can dip into the acceptance band for less than Δt; one method sees the dip, the other
+        // steps over it. Counted and bounded below, each one printed.
+        ++disagreements;
+        WARN("scan and fast disagree: scan " << scan.time << " s, fast " << fast.time << " s");
+      }
+      ++checked;
+    }
+  }
+  CHECK(checked == 2 * n);
+  CHECK(flag_mismatches <= std::max(1, n / 100));
+  // At most 1 in 1000 predictions; 10,000 scenarios with the default seed give 2 of 20,000.
+  CHECK(disagreements <= std::max(1, 2 * n / 1000));
+}
+
+TEST_CASE("batch results do not depend on the thread count", "[predict][pursuit]") {
+  const Params params = Params::defaults();
+  std::mt19937_64 rng(5);
+  std::vector<PursuitScenario> scenarios;
+  for (int i = 0; i < 500; ++i) scenarios.push_back(randomScenario(rng));
+  const auto one = predictBatch(params, scenarios, PredictMode::kBest, SearchMethod::kFast, 1);
+  const auto two = predictBatch(params, scenarios, PredictMode::kBest, SearchMethod::kFast, 2);
+  REQUIRE(one.size() == scenarios.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    CHECK(one[i].time == two[i].time);  // bitwise: same code path per scenario
+    CHECK(one[i].point == two[i].point);
+  }
+}
+
+TEST_CASE("the trajectory starts at the robot and ends at the point within the limits", "[predict][pursuit]") {
+  const Params params = Params::defaults();
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 200; ++i) {
+    const PursuitScenario sc = randomScenario(rng);
+    const PursuitResult r = predictPursuit(params, sc, SearchMethod::kFast);
+    const auto samples = robotTrajectory(params, sc, r);
+    REQUIRE(samples.size() >= 1);
+    CHECK(samples.front().t == 0.0);
+    CHECK(Vec2(samples.front().x, samples.front().y).isApprox(sc.robot_pos, 1e-12));
+    CHECK(samples.back().t == Approx(r.robot_motion_time).margin(1e-9));
+    // Within 0.1 mm and 0.1 mm/s: the axes are synchronised to kSyncTolerance_s.
+    CHECK((Vec2(samples.back().x, samples.back().y) - r.point).norm() < 1e-4);
+    CHECK((Vec2(samples.back().vx, samples.back().vy) - r.robot_velocity).norm() < 1e-4);
+    for (std::size_t k = 1; k < samples.size(); ++k) {
+      const Vec2 v(samples[k].vx, samples[k].vy);
+      // Over-speed starts brake first; the scenarios start within v_max.
+      CHECK(v.norm() <= params.robot.v_max + 1e-9);
+      const double dt = samples[k].t - samples[k - 1].t;
+      if (dt > 1e-6) {
+        const Vec2 dv = v - Vec2(samples[k - 1].vx, samples[k - 1].vy);
+        CHECK(dv.norm() / dt <= params.robot.a_max + 1e-6);
+      }
+    }
+  }
+}
+
+TEST_CASE("scenarios outside the field or not finite are refused", "[predict][pursuit]") {
+  const FieldGeometry field = Params::defaults().field;
+  PursuitScenario sc;
+  CHECK_NOTHROW(validateScenario(sc, field, ""));
+  sc.ball_pos = {6.5, 0};  // within the 0.6 m boundary behind the goal line
+  CHECK_NOTHROW(validateScenario(sc, field, ""));
+  sc.ball_pos = {6.7, 0};
+  CHECK_THROWS_WITH(validateScenario(sc, field, "line 3: "), Catch::StartsWith("line 3: ball_pos: 6.7,0 is outside"));
+  sc.ball_pos = {0, 0};
+  sc.robot_vel = {std::nan(""), 0};
+  CHECK_THROWS_AS(validateScenario(sc, field, ""), InputError);
+  CHECK_THROWS_WITH(validateScenario(sc, field, "", ScenarioNames::kOptions), Catch::StartsWith("--robot-vel: "));
+}
+
+}  // namespace ssl
