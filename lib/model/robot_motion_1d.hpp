@@ -51,6 +51,9 @@ struct Profile1D {
 /// @pre all inputs finite, limits ≥ 0. |v_target| > v_max gives kUnreachable (time ∞).
 Profile1D planMotion1D(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits);
 
+/// planMotion1D(...).time without building the segments (for searches that call it often).
+double motionTime1D(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits);
+
 /// A profile from (p0, v0) to (p_target, v_target) that arrives at exactly `duration` ≥ the
 /// time-optimal time, for synchronising axes: change at a_max to a cruise velocity v_c, cruise,
 /// change at a_max to v_target, with v_c found by bisection (the distance covered grows with v_c).

@@ -12,39 +12,47 @@
 namespace ssl {
 namespace {
 
-// Bisection on α stops when the bracket is this narrow [rad] (well below what changes a time by
+// The search on α stops when the bracket is this narrow [rad] (well below what changes a time by
 // kSyncTolerance_s at SSL speeds) or when the axes' times agree within kSyncTolerance_s.
 constexpr double kAlphaTolerance_rad = 1e-10;
 constexpr int kMaxBisectionSteps = 64;
 
 
-struct AxisPair {
-  Profile1D x;
-  Profile1D y;
-  double slower() const { return std::max(x.time, y.time); }
+// The two axes' time-optimal times for a split angle α (no segments built).
+struct AxisTimes {
+  double x = 0;
+  double y = 0;
+  double slower() const { return std::max(x, y); }
 };
 
-AxisPair planAxes(double alpha, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
-                  const RobotParams& robot) {
+AxisTimes axisTimes(double alpha, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
+                    const RobotParams& robot) {
   // Clamp the tiny negative cosines of α = π/2 in floating point.
   const double c = std::max(0.0, std::cos(alpha));
   const double s = std::max(0.0, std::sin(alpha));
-  return {planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * c, robot.a_max * c}),
-          planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s, robot.a_max * s})};
+  return {motionTime1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * c, robot.a_max * c}),
+          motionTime1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s, robot.a_max * s})};
 }
 
-}  // namespace
 
-Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F, const Vec2& v_target_F,
-                       const RobotParams& robot) {
+struct AlphaSearch {
+  bool reachable = true;
+  double alpha = 0;
+  AxisTimes times;
+};
+
+// The split angle whose axes' times are closest to equal (or, without a crossing, the end where
+// the slower axis is fastest).
+AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F, const Vec2& v_target_F,
+                        const RobotParams& robot) {
+  AlphaSearch result;
+
   SSL_DEMAND(p0_F.allFinite() && v0_F.allFinite() && p_target_F.allFinite() && v_target_F.allFinite());
   SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
-  Profile2D out;
   if (v_target_F.norm() > robot.v_max) {
-    out.reachable = false;
-    out.synchronized = false;
-    out.time = std::numeric_limits<double>::infinity();
-    return out;
+    result.reachable = false;
+    result.times = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    return result;
   }
   // The α range in which each axis's limit covers its components of the start and the target
   // velocity: then no axis starts over its split speed limit, whose brake would leave the circle
@@ -62,33 +70,69 @@ Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_
     lo = hi = 0.5 * (lo + hi);
   }
 
-  // Tx(α) never decreases with α (x's limits shrink), Ty(α) never increases: bisect on Tx − Ty.
-  AxisPair best = planAxes(lo, p0_F, v0_F, p_target_F, v_target_F, robot);
-  double best_alpha = lo;
-  auto consider = [&](double alpha, const AxisPair& axes) {
-    if (axes.slower() < best.slower()) {
-      best = axes;
-      best_alpha = alpha;
-    }
-  };
-  const AxisPair at_hi = planAxes(hi, p0_F, v0_F, p_target_F, v_target_F, robot);
-  consider(hi, at_hi);
-  for (int step = 0; step < kMaxBisectionSteps && hi - lo > kAlphaTolerance_rad; ++step) {
-    const double mid = 0.5 * (lo + hi);
-    const AxisPair axes = planAxes(mid, p0_F, v0_F, p_target_F, v_target_F, robot);
-    consider(mid, axes);
-    if (std::abs(axes.x.time - axes.y.time) <= kSyncTolerance_s) break;
-    if (axes.x.time > axes.y.time) {
-      hi = mid;
-    } else {
-      lo = mid;
+  // Tx(α) never decreases with α (x's limits shrink), Ty(α) never increases: find the root of
+  // f(α) = Tx − Ty by regula falsi (Illinois variant), with a bisection step whenever a value is
+  // infinite or the bracket fails to shrink by half, so a jump in f is bracketed like a root.
+  const Vec2 &p0 = p0_F, &v0 = v0_F, &pt = p_target_F, &vt = v_target_F;
+  AxisTimes t_lo = axisTimes(lo, p0, v0, pt, vt, robot);
+  AxisTimes t_hi = axisTimes(hi, p0, v0, pt, vt, robot);
+  AxisTimes best = t_lo.slower() <= t_hi.slower() ? t_lo : t_hi;
+  double best_alpha = t_lo.slower() <= t_hi.slower() ? lo : hi;
+  double f_lo = t_lo.x - t_lo.y;
+  double f_hi = t_hi.x - t_hi.y;
+  if (f_lo < 0 && f_hi > 0) {
+    int side = 0;
+    double width = hi - lo;
+    for (int step = 0; step < kMaxBisectionSteps && hi - lo > kAlphaTolerance_rad; ++step) {
+      const bool finite = std::isfinite(f_lo) && std::isfinite(f_hi);
+      double mid = finite ? (lo * f_hi - hi * f_lo) / (f_hi - f_lo) : 0.5 * (lo + hi);
+      if (!(mid > lo && mid < hi) || (step % 4 == 3 && hi - lo > 0.5 * width)) mid = 0.5 * (lo + hi);
+      if (step % 4 == 3) width = hi - lo;
+      const AxisTimes t = axisTimes(mid, p0, v0, pt, vt, robot);
+      if (t.slower() < best.slower()) {
+        best = t;
+        best_alpha = mid;
+      }
+      const double f = t.x - t.y;
+      if (std::abs(f) <= kSyncTolerance_s) break;
+      if (f > 0) {
+        hi = mid;
+        f_hi = f;
+        if (side == 1) f_lo *= 0.5;
+        side = 1;
+      } else {
+        lo = mid;
+        f_lo = f;
+        if (side == -1) f_hi *= 0.5;
+        side = -1;
+      }
     }
   }
-  out.x = best.x;
-  out.y = best.y;
+  result.alpha = best_alpha;
+  result.times = best;
+  return result;
+}
+
+// The profiles for the split that searchAlpha found, the early axis stretched where needed.
+Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F,
+                       const Vec2& v_target_F, const RobotParams& robot) {
+  Profile2D out;
+  if (!found.reachable) {
+    out.reachable = false;
+    out.synchronized = false;
+    out.time = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const Vec2 &p0 = p0_F, &v0 = v0_F, &pt = p_target_F, &vt = v_target_F;
+  const double best_alpha = found.alpha;
+  const AxisTimes best = found.times;
+  const double c_best = std::max(0.0, std::cos(best_alpha));
+  const double s_best = std::max(0.0, std::sin(best_alpha));
+  out.x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * c_best, robot.a_max * c_best});
+  out.y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s_best, robot.a_max * s_best});
   out.alpha = best_alpha;
   out.time = best.slower();
-  out.synchronized = std::abs(best.x.time - best.y.time) <= kSyncTolerance_s;
+  out.synchronized = std::abs(best.x - best.y) <= kSyncTolerance_s;
   if (!out.synchronized && std::isfinite(out.time)) {
     // No α lets the axes meet (α is pinned at an end of its range, or an axis's time jumps).
     // Stretch the early axis instead: within its split limits, arrive at exactly the slower time.
@@ -97,11 +141,12 @@ Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_
     // which both axes fit, and stretch both to it.
     const double c = std::max(0.0, std::cos(best_alpha));
     const double s = std::max(0.0, std::sin(best_alpha));
+    const Profile1D best_x = out.x, best_y = out.y;
     auto fitAxes = [&](double duration, Profile1D& x, Profile1D& y) {
-      x = best.x.time == duration ? best.x
+      x = best_x.time == duration ? best_x
                                   : planMotion1DTimed(p0_F.x(), v0_F.x(), p_target_F.x(), v_target_F.x(),
                                                       {robot.v_max * c, robot.a_max * c}, duration);
-      y = best.y.time == duration ? best.y
+      y = best_y.time == duration ? best_y
                                   : planMotion1DTimed(p0_F.y(), v0_F.y(), p_target_F.y(), v_target_F.y(),
                                                       {robot.v_max * s, robot.a_max * s}, duration);
       return std::isfinite(x.time) && std::isfinite(y.time);
@@ -112,13 +157,13 @@ Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_
       // Exponential search for a time that fits, then bisection for the first one.
       double t_bad = out.time, t_good = out.time;
       double delta = 0.05;
-      bool found = false;
-      for (int step = 0; step < 20 && !found; ++step, delta *= 2) {
+      bool fits = false;
+      for (int step = 0; step < 20 && !fits; ++step, delta *= 2) {
         t_good = out.time + delta;
-        found = fitAxes(t_good, x, y);
-        if (!found) t_bad = t_good;
+        fits = fitAxes(t_good, x, y);
+        if (!fits) t_bad = t_good;
       }
-      if (found) {
+      if (fits) {
         for (int step = 0; step < kMaxBisectionSteps && t_good - t_bad > kSyncTolerance_s; ++step) {
           const double mid = 0.5 * (t_bad + t_good);
           if (fitAxes(mid, x, y)) {
@@ -142,9 +187,26 @@ Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_
   return out;
 }
 
+}  // namespace
+
+Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F, const Vec2& v_target_F,
+                       const RobotParams& robot) {
+  SSL_DEMAND(p0_F.allFinite() && v0_F.allFinite() && p_target_F.allFinite() && v_target_F.allFinite());
+  SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
+  return buildProfile(searchAlpha(p0_F, v0_F, p_target_F, v_target_F, robot), p0_F, v0_F, p_target_F, v_target_F,
+                      robot);
+}
+
 double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
                                const Vec2& v_target_F, const RobotParams& robot) {
-  return planMotion2D(p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
+  SSL_DEMAND(p_robot_F.allFinite() && v_robot_F.allFinite() && p_target_F.allFinite() && v_target_F.allFinite());
+  SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
+  // Times only; the profiles are built (and the early axis stretched) only when the axes do not
+  // meet, where the stretching may move the arrival time.
+  const AlphaSearch found = searchAlpha(p_robot_F, v_robot_F, p_target_F, v_target_F, robot);
+  if (!found.reachable) return std::numeric_limits<double>::infinity();
+  if (std::abs(found.times.x - found.times.y) <= kSyncTolerance_s) return found.times.slower();
+  return buildProfile(found, p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
 }
 
 Vec2 positionAt(const Profile2D& profile, double t) { return {positionAt(profile.x, t), positionAt(profile.y, t)}; }

@@ -161,7 +161,7 @@ PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, doubl
     // bounded here by 2·(ball speed)/v_max, or what the last step measured, whichever is larger.
     const double ball_speed = ballSpeedAt(path.phases, path.params, t_lo);
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
-    const double step = std::isfinite(g_lo) ? std::clamp(0.5 * g_lo / rate, h_min, kFastMaxStep_s) : kFastMaxStep_s;
+    const double step = std::isfinite(g_lo) ? std::clamp(g_lo / rate, h_min, kFastMaxStep_s) : kFastMaxStep_s;
     const double t_hi = std::min(t_lo + step, path.t_end);
     const double g_hi = open(t_hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (t_hi - t_lo) : 0.0;

@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(model_bench model_bench.cpp)
 target_link_libraries(model_bench PRIVATE ssl::ssl benchmark::benchmark ssl_warnings)
 set_target_properties(model_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(predict_bench predict_bench.cpp)
+target_link_libraries(predict_bench PRIVATE ssl::ssl ssl_warnings)
+set_target_properties(predict_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -1,0 +1,141 @@
+// End-to-end tests of `ssltool predict`: text, --json fields, batches, bad input.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "support/run_ssltool.hpp"
+
+namespace ssl::test {
+namespace {
+using nlohmann::json;
+
+std::vector<json> jsonLines(const std::string& text) {
+  std::vector<json> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(json::parse(line));
+  return out;
+}
+}  // namespace
+
+TEST_CASE("predict prints a readable answer by default", "[cli][predict]") {
+  const RunResult r = runSsltool("predict --ball-pos 0,0 --ball-vel 0,1.5 --robot-pos 0,-1");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("pursuit (fast): the robot gets the ball after "));
+  CHECK_THAT(r.out, Catch::Contains("iterations"));
+  CHECK(r.err.empty());
+}
+
+TEST_CASE("predict --json has the documented fields", "[cli][predict]") {
+  const RunResult r = runSsltool("predict --json --trajectory --mode best --ball-vel 0,1.5 --robot-pos 0.5,-1");
+  REQUIRE(r.exit_code == 0);
+  const json j = json::parse(r.out);
+  for (const char* key : {"time", "point", "ball_velocity", "robot_velocity", "detour_cost", "mode", "method",
+                          "ball_stopped", "out_of_field", "iterations", "trajectory"}) {
+    CAPTURE(key);
+    CHECK(j.contains(key));
+  }
+  CHECK(j["point"].size() == 2);
+  CHECK(j["method"] == "fast");
+  CHECK((j["mode"] == "pursuit" || j["mode"] == "intercept"));
+  const json& traj = j["trajectory"];
+  REQUIRE(traj.size() >= 2);
+  // Starts at the robot, at rest; samples every 10 ms.
+  CHECK(traj[0][0].get<double>() == 0.0);
+  CHECK(traj[0][1].get<double>() == Approx(0.5));
+  CHECK(traj[0][2].get<double>() == Approx(-1.0));
+  CHECK(traj[1][0].get<double>() == Approx(0.01));
+  // Ends at the point with the arrival velocity.
+  const json& last = traj.back();
+  CHECK(last[1].get<double>() == Approx(j["point"][0].get<double>()).margin(1e-4));
+  CHECK(last[2].get<double>() == Approx(j["point"][1].get<double>()).margin(1e-4));
+  CHECK(last[3].get<double>() == Approx(j["robot_velocity"][0].get<double>()).margin(1e-4));
+  CHECK(last[4].get<double>() == Approx(j["robot_velocity"][1].get<double>()).margin(1e-4));
+}
+
+TEST_CASE("predict refuses bad numbers with one line and exit 2", "[cli][predict]") {
+  const RunResult nan = runSsltool("predict --ball-vel nan,0");
+  CHECK(nan.exit_code == 2);
+  CHECK(nan.err == "ssltool predict: error: --ball-vel: expected two numbers, got 'nan,0'\n");
+  CHECK(nan.out.empty());
+  const RunResult three = runSsltool("predict --robot-pos 1,2,3");
+  CHECK(three.exit_code == 2);
+  CHECK(three.err == "ssltool predict: error: --robot-pos: expected two numbers, got '1,2,3'\n");
+  const RunResult inf = runSsltool("predict --robot-vel inf,0");
+  CHECK(inf.exit_code == 2);
+  const RunResult outside = runSsltool("predict --ball-pos 7,0");
+  CHECK(outside.exit_code == 2);
+  CHECK_THAT(outside.err, Catch::StartsWith("ssltool predict: error: --ball-pos: 7,0 is outside the field"));
+  const RunResult mode = runSsltool("predict --mode chase");
+  CHECK(mode.exit_code == 2);
+  CHECK_THAT(mode.err, Catch::StartsWith("ssltool predict: error: --mode"));
+}
+
+TEST_CASE("predict --input runs a batch in order, the same on 1 and 2 threads", "[cli][predict]") {
+  const std::string dir = freshTempDir("predict_batch");
+  const std::string in = dir + "/in.jsonl";
+  {
+    std::ofstream f(in);
+    f << R"({"ball_pos": [0, 0], "ball_vel": [0, 1.5], "robot_pos": [0, -1], "robot_vel": [0, 0]})" << "\n";
+    f << R"({"ball_pos": [1, 1], "ball_vel": [0, 0], "robot_pos": [3, 1], "robot_vel": [0, 0]})" << "\n";
+    f << "\n";
+    f << R"({"ball_pos": [-2, 0], "ball_vel": [2, 0.5], "robot_pos": [0, 2], "robot_vel": [1, 0]})" << "\n";
+  }
+  const RunResult one = runSsltool("predict --input " + in + " --output " + dir + "/one.jsonl --threads 1");
+  const RunResult two = runSsltool("predict --input " + in + " --output " + dir + "/two.jsonl --threads 2");
+  REQUIRE(one.exit_code == 0);
+  REQUIRE(two.exit_code == 0);
+  std::ifstream a(dir + "/one.jsonl"), b(dir + "/two.jsonl");
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  CHECK(sa.str() == sb.str());
+  const std::vector<json> lines = jsonLines(sa.str());
+  REQUIRE(lines.size() == 3);
+  // The second scenario: a ball at rest 2 m away, 2·sqrt(2/3.5) s.
+  CHECK(lines[1]["time"].get<double>() == Approx(1.511858).margin(1e-5));
+  CHECK(lines[1]["ball_stopped"] == true);
+  // stdout when --output is left out.
+  const RunResult out = runSsltool("predict --input " + in);
+  CHECK(out.out == sa.str());
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a bad input line refuses the batch and writes no file", "[cli][predict]") {
+  const std::string dir = freshTempDir("predict_bad");
+  const std::string in = dir + "/in.jsonl";
+  {
+    std::ofstream f(in);
+    f << R"({"ball_pos": [0, 0], "ball_vel": [0, 1.5], "robot_pos": [0, -1], "robot_vel": [0, 0]})" << "\n";
+    f << R"({"ball_pos": [0, 0], "ball_vel": [0, 1.5], "robot_pos": [0, -1]})" << "\n";
+    f << R"({"ball_pos": [0, 0], "ball_vel": [0, 1.5], "robot_pos": [0, -1], "robot_vel": [0, 0]})" << "\n";
+    f << R"({"ball_pos": [0, 0 "ball_vel"})" << "\n";
+  }
+  const std::string out = dir + "/out.jsonl";
+  const RunResult r = runSsltool("predict --input " + in + " --output " + out);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "ssltool predict: error: --input " + in + ": line 2: robot_vel: missing key\n");
+  CHECK_FALSE(std::filesystem::exists(out));
+  CHECK(std::filesystem::directory_iterator(dir) != std::filesystem::directory_iterator());  // only in.jsonl
+
+  const RunResult kept = runSsltool("predict --keep-going --input " + in + " --output " + out);
+  CHECK(kept.exit_code == 0);
+  std::ifstream f(out);
+  std::stringstream s;
+  s << f.rdbuf();
+  const std::vector<json> lines = jsonLines(s.str());
+  REQUIRE(lines.size() == 4);
+  CHECK(lines[0].contains("time"));
+  CHECK(lines[1]["line"] == 2);
+  CHECK_THAT(lines[1]["error"].get<std::string>(), Catch::Contains("robot_vel: missing key"));
+  CHECK(lines[2].contains("time"));
+  CHECK(lines[3]["line"] == 4);
+  CHECK_THAT(lines[3]["error"].get<std::string>(), Catch::Contains("not valid JSON"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace ssl::test
