@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <utility>
 
 #include "core/angles.hpp"
@@ -16,6 +15,8 @@ namespace {
 // kSyncTolerance_s at SSL speeds) or when the axes' times agree within kSyncTolerance_s.
 constexpr double kAlphaTolerance_rad = 1e-10;
 constexpr int kMaxBisectionSteps = 64;
+// Splits sampled to find those that keep |v| ≤ v_max when the split found does not.
+constexpr int kScanSplits = 32;
 
 
 // The two axes' time-optimal times for a split angle α (no segments built).
@@ -34,6 +35,28 @@ AxisTimes axisTimes(double alpha, const Vec2& p0, const Vec2& v0, const Vec2& pt
           motionTime1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s, robot.a_max * s})};
 }
 
+// Whether the split α keeps the combined speed within v_max (+1e-9) until the slower axis arrives.
+// Both axes are piecewise linear in v, so |v|² is convex between segment ends: checking those is
+// exact. A split where no axis starts over its speed limit always passes (checked first, cheaply).
+bool keepsSpeedLimit(double alpha, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
+                     const RobotParams& robot) {
+  const double c = std::max(0.0, std::cos(alpha));
+  const double s = std::max(0.0, std::sin(alpha));
+  if (std::abs(v0.x()) <= robot.v_max * c && std::abs(v0.y()) <= robot.v_max * s) return true;
+  const Profile1D x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * c, robot.a_max * c});
+  const Profile1D y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s, robot.a_max * s});
+  const double t_end = std::max(x.time, y.time);
+  if (!std::isfinite(t_end)) return false;
+  auto within = [&](double t) { return std::hypot(velocityAt(x, t), velocityAt(y, t)) <= robot.v_max + 1e-9; };
+  if (!within(0.0)) return false;
+  for (const Profile1D* axis : {&x, &y}) {
+    for (std::size_t k = 0; k < axis->count; ++k) {
+      const double end = axis->segments[k].t_start + axis->segments[k].duration;
+      if (end <= t_end && !within(end * (1 - 1e-15))) return false;  // the left limit at the end
+    }
+  }
+  return true;
+}
 
 struct AlphaSearch {
   bool reachable = true;
@@ -54,21 +77,15 @@ AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target
     result.times = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     return result;
   }
-  // The α range in which each axis's limit covers its components of the start and the target
-  // velocity: then no axis starts over its split speed limit, whose brake would leave the circle
-  // |v| ≤ v_max while the other axis speeds up. Where no α covers both (start and target point
-  // different ways, both fast), only the target's components are covered and an axis may brake.
+  // The α range in which each axis can still reach its component of the target velocity.
   auto alphaRange = [&](double vx, double vy) {
     return std::pair{std::asin(std::min(1.0, vy / robot.v_max)), std::acos(std::min(1.0, vx / robot.v_max))};
   };
-  auto [lo, hi] = alphaRange(std::max(std::abs(v_target_F.x()), std::abs(v0_F.x())),
-                             std::max(std::abs(v_target_F.y()), std::abs(v0_F.y())));
-  if (lo > hi) {
-    std::tie(lo, hi) = alphaRange(std::abs(v_target_F.x()), std::abs(v_target_F.y()));
-  }
+  auto [lo, hi] = alphaRange(std::abs(v_target_F.x()), std::abs(v_target_F.y()));
   if (lo > hi) {  // |v_target| = v_max up to rounding: one α only
     lo = hi = 0.5 * (lo + hi);
   }
+  const double range_lo = lo, range_hi = hi;
 
   // Tx(α) never decreases with α (x's limits shrink), Ty(α) never increases: find the root of
   // f(α) = Tx − Ty by regula falsi (Illinois variant), with a bisection step whenever a value is
@@ -110,6 +127,53 @@ AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target
   }
   result.alpha = best_alpha;
   result.times = best;
+
+  // An axis that starts faster than its split speed limit brakes at its split a_max while the other
+  // axis may speed up, which can leave the circle |v| ≤ v_max although the start is inside it. If
+  // the split found does, take instead the first split that stays inside on the way from it to the
+  // α range where no axis starts over its limit (that range covers the start's and the target's
+  // components and always stays inside; the slower axis only gets slower further on). Where that
+  // range is empty (start and target velocity point different ways, both fast), take the fastest
+  // inside split among kScanSplits evenly spaced α and the edges of the inside stretches between
+  // them (found by bisection).
+  if (v0_F.norm() <= robot.v_max && !keepsSpeedLimit(best_alpha, p0, v0, pt, vt, robot)) {
+    bool found_inside = false;
+    auto consider = [&](double alpha) {
+      const AxisTimes t = axisTimes(alpha, p0, v0, pt, vt, robot);
+      if (!found_inside || t.slower() < result.times.slower()) {
+        result.alpha = alpha;
+        result.times = t;
+        found_inside = true;
+      }
+    };
+    // The first α from `outside` towards `inside` (which stays inside) that stays inside.
+    auto edge = [&](double outside, double inside) {
+      for (int step = 0; step < kMaxBisectionSteps && std::abs(inside - outside) > kAlphaTolerance_rad; ++step) {
+        const double mid = 0.5 * (inside + outside);
+        (keepsSpeedLimit(mid, p0, v0, pt, vt, robot) ? inside : outside) = mid;
+      }
+      return inside;
+    };
+    auto [safe_lo, safe_hi] = alphaRange(std::max(std::abs(v_target_F.x()), std::abs(v0_F.x())),
+                                         std::max(std::abs(v_target_F.y()), std::abs(v0_F.y())));
+    safe_lo = std::max(safe_lo, range_lo);
+    safe_hi = std::min(safe_hi, range_hi);
+    if (safe_lo <= safe_hi) {
+      consider(edge(best_alpha, best_alpha < safe_lo ? safe_lo : safe_hi));
+    } else {
+      double prev_alpha = range_lo;
+      bool prev_inside = keepsSpeedLimit(range_lo, p0, v0, pt, vt, robot);
+      if (prev_inside) consider(range_lo);
+      for (int i = 1; i <= kScanSplits; ++i) {
+        const double alpha = range_lo + (range_hi - range_lo) * i / kScanSplits;
+        const bool inside = keepsSpeedLimit(alpha, p0, v0, pt, vt, robot);
+        if (inside) consider(alpha);
+        if (inside != prev_inside) consider(inside ? edge(prev_alpha, alpha) : edge(alpha, prev_alpha));
+        prev_alpha = alpha;
+        prev_inside = inside;
+      }
+    }
+  }
   return result;
 }
 

@@ -7,6 +7,13 @@
 // same way, ssl-facts.md §3). α is restricted to the range where each axis can still reach its
 // component of the target velocity (cos α ≥ |vt_x|/v_max, sin α ≥ |vt_y|/v_max).
 //
+// An axis that starts faster than its split speed limit brakes at its split a_max while the other
+// axis may speed up, which can leave the circle |v| ≤ v_max even from a start inside it. For such a
+// start, a split that leaves the circle is replaced by the fastest one found that stays inside: the
+// first on the way to the α range where no axis starts over its limit, or, where that range is
+// empty, the best of a scan of α and the edges of its inside stretches. A start outside the circle
+// cannot stay inside; each axis then first brakes to its split limit (planMotion1D).
+//
 // Where no α makes the axes meet exactly — α pinned at an end of its range by a target velocity
 // component, an axis that needs no motion at all, or a jump in one axis's time as α varies — the
 // bisection ends at the α where the slower axis is fastest and `time` is the slower axis's time.

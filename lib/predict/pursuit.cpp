@@ -145,8 +145,9 @@ PursuitResult searchScan(const Gap& gap, double threshold, double dt) {
 }
 
 // Case: fast. The same acceptance rule as the scan, found exactly instead of on the Δt grid: the
-// first t with T(t) − t ≤ threshold. Step forward while the gap is open, with steps of half the
-// time the gap needs to close at its estimated closing rate, at least Δt and at most kFastMaxStep_s, then refine the bracket by regula falsi (Illinois) to
+// first t with T(t) − t ≤ threshold. Step forward while the gap is open, with steps of the time
+// the gap needs to close at its estimated closing rate (conservative: 2·ball speed/v_max added), at least Δt and at most
+// kFastMaxStep_s, then refine the bracket by regula falsi (Illinois) to
 // kFastTimeTolerance_s and report the bracket's accepted end.
 PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
   const BallPath& path = *gap.path;
