@@ -40,7 +40,8 @@ constexpr const char* kFooter = R"(JSON fields (--json, and one object a line wi
   method             scan or fast
   ball_stopped       the ball stops before it can be caught (point = stop point)
   out_of_field       the ball leaves the field first (point = last point inside)
-  iterations         evaluations of the robot's time T(t)
+  iterations         full evaluations of the robot's time T(t) (fast: not counting the
+                     cheap lower bound it brackets with)
   trajectory         with --trajectory: [[t, x, y, vx, vy], ...] every 10 ms to the arrival
   line, error        with --input --keep-going: a line that could not be read
 Input lines (--input): {"ball_pos": [x, y], "ball_vel": [vx, vy], "robot_pos": [x, y], "robot_vel": [vx, vy]}

@@ -98,6 +98,27 @@ AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target
   double f_lo = t_lo.x - t_lo.y;
   double f_hi = t_hi.x - t_hi.y;
   if (f_lo < 0 && f_hi > 0) {
+    // First guess: the direction of the move, exact for moves from and to rest with the axes'
+    // distances in the ratio tan α; it splits the bracket before regula falsi starts.
+    const Vec2 d = pt - p0;
+    const double guess = std::atan2(std::abs(d.y()), std::abs(d.x()));
+    if (guess > lo && guess < hi) {
+      const AxisTimes t = axisTimes(guess, p0, v0, pt, vt, robot);
+      if (t.slower() < best.slower()) {
+        best = t;
+        best_alpha = guess;
+      }
+      const double f = t.x - t.y;
+      if (f > 0) {
+        hi = guess;
+        f_hi = f;
+      } else {
+        lo = guess;
+        f_lo = f;
+      }
+    }
+  }
+  if (f_lo < 0 && f_hi > 0 && std::abs(best.x - best.y) > kSyncTolerance_s) {
     int side = 0;
     double width = hi - lo;
     for (int step = 0; step < kMaxBisectionSteps && hi - lo > kAlphaTolerance_rad; ++step) {
@@ -271,6 +292,14 @@ double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, con
   if (!found.reachable) return std::numeric_limits<double>::infinity();
   if (std::abs(found.times.x - found.times.y) <= kSyncTolerance_s) return found.times.slower();
   return buildProfile(found, p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
+}
+
+double robotArrivalTimeLowerBound(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
+                                  const Vec2& v_target_F, const RobotParams& robot) {
+  // Each axis alone with the full limits: a split profile stays within them, so it is no faster.
+  const MotionLimits1D full{robot.v_max, robot.a_max};
+  return std::max(motionTime1D(p_robot_F.x(), v_robot_F.x(), p_target_F.x(), v_target_F.x(), full),
+                  motionTime1D(p_robot_F.y(), v_robot_F.y(), p_target_F.y(), v_target_F.y(), full));
 }
 
 Vec2 positionAt(const Profile2D& profile, double t) { return {positionAt(profile.x, t), positionAt(profile.y, t)}; }

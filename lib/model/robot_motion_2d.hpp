@@ -53,6 +53,11 @@ Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_
 double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
                                const Vec2& v_target_F, const RobotParams& robot);
 
+/// A cheap lower bound on predictRobotArrivalTime [s]: the slower axis alone with the full limits
+/// (two 1D times, no search). @pre as predictRobotArrivalTime, and |v_robot| ≤ v_max.
+double robotArrivalTimeLowerBound(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
+                                  const Vec2& v_target_F, const RobotParams& robot);
+
 Vec2 positionAt(const Profile2D& profile, double t);
 Vec2 velocityAt(const Profile2D& profile, double t);
 Vec2 accelerationAt(const Profile2D& profile, double t);

@@ -90,6 +90,17 @@ struct Gap {
            detour;
   }
   double operator()(double t) const { return robotTime(t) - t; }
+
+  // A lower bound on T(t) − t, cheap (no search over the split), where the robot starts within
+  // v_max; else the exact value.
+  double lowerBound(double t) const {
+    if (sc->robot_vel.norm() > params->robot.v_max) return (*this)(t);
+    const Vec2 target_vel = pursuit ? path->velocityAt(t) : Vec2::Zero();
+    if (pursuit && target_vel.norm() > params->robot.v_max - kSpeedMargin_mps) return kInf;
+    return robotArrivalTimeLowerBound(sc->robot_pos, sc->robot_vel, path->positionAt(t), target_vel,
+                                      params->robot) +
+           detour - t;
+  }
 };
 
 PursuitResult resultAt(const Gap& gap, double t, SearchMethod method) {
@@ -152,8 +163,14 @@ PursuitResult searchScan(const Gap& gap, double threshold, double dt) {
 PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
   const BallPath& path = *gap.path;
   auto open = [&](double t) { return gap(t) - threshold; };  // > 0 while not yet accepted
+  // While the cheap lower bound already keeps the gap open, it stands in for the gap: the steps
+  // it gives are no longer than the true gap would give.
+  auto openBound = [&](double t) {
+    const double bound = gap.lowerBound(t) - threshold;
+    return bound > 0 ? bound : open(t);
+  };
   double t_lo = std::min(t_begin, path.t_end);
-  double g_lo = open(t_lo);
+  double g_lo = openBound(t_lo);
   if (g_lo <= 0) return resultAt(gap, t_lo, SearchMethod::kFast);
   double closing_rate = 0;  // how fast the gap closed over the last step [s/s]
   for (;;) {
@@ -164,7 +181,7 @@ PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, doubl
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
     const double step = std::isfinite(g_lo) ? std::clamp(g_lo / rate, h_min, kFastMaxStep_s) : kFastMaxStep_s;
     const double t_hi = std::min(t_lo + step, path.t_end);
-    const double g_hi = open(t_hi);
+    const double g_hi = openBound(t_hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (t_hi - t_lo) : 0.0;
     if (g_hi <= 0) {
       // Bracket [t_lo, t_hi] with g_lo > 0 ≥ g_hi: refine.

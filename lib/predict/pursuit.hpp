@@ -55,7 +55,8 @@ struct PursuitResult {
   SearchMethod method = SearchMethod::kFast;
   bool ball_stopped = false;           ///< the ball stops before it can be caught
   bool out_of_field = false;           ///< the ball leaves the field before it can be caught
-  int iterations = 0;                  ///< evaluations of T(t)
+  int iterations = 0;                  ///< full evaluations of T(t) (the fast method brackets with a
+                                       ///< cheap lower bound of T between them, not counted)
 };
 
 /// Eq. (4): ω1·e^(−r/ω2)·(1 − cos θ) [s], r = |robot − ball|, θ the angle between the ball's
