@@ -6,4 +6,5 @@ set_target_properties(model_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 
 add_executable(predict_bench predict_bench.cpp)
 target_link_libraries(predict_bench PRIVATE ssl::ssl ssl_warnings)
+target_include_directories(predict_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set_target_properties(predict_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

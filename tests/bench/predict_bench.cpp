@@ -15,26 +15,11 @@
 #include <vector>
 
 #include "predict/pursuit.hpp"
+#include "support/random_scenarios.hpp"
 
 namespace {
 
 using namespace ssl;
-
-std::vector<PursuitScenario> randomScenarios(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(-5.5, 5.5), y(-4.0, 4.0), angle(-3.14159, 3.14159);
-  std::uniform_real_distribution<double> ball_speed(0.0, 5.0), robot_speed(0.0, 2.0);
-  std::vector<PursuitScenario> out(n);
-  for (PursuitScenario& sc : out) {
-    sc.ball_pos = {x(rng), y(rng)};
-    const double a = angle(rng), s = ball_speed(rng);
-    sc.ball_vel = {s * std::cos(a), s * std::sin(a)};
-    sc.robot_pos = {x(rng), y(rng)};
-    const double b = angle(rng), r = robot_speed(rng);
-    sc.robot_vel = {r * std::cos(b), r * std::sin(b)};
-  }
-  return out;
-}
 
 struct Stats {
   double mean, stddev, worst;
@@ -53,7 +38,7 @@ int main(int argc, char** argv) {
   const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 100000;
   const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
   const Params params = Params::defaults();
-  const std::vector<PursuitScenario> scenarios = randomScenarios(n, 42);
+  const std::vector<PursuitScenario> scenarios = test::randomScenarios(n, 42);
   const int all = omp_get_max_threads();
   std::printf("predict benchmark: %zu random scenarios, pursuit mode, dt = %.3f s, t_thres = %.3f s, %d repetitions\n",
               n, params.pursuit.dt, params.pursuit.t_thres, reps);

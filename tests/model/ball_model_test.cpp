@@ -13,27 +13,17 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/property.hpp"
+
 #include "core/params.hpp"
 #include "core/vec2.hpp"
 
 namespace ssl {
 namespace {
 
-// Approx with an absolute tolerance only (Catch's default relative epsilon switched off).
-Approx approx(double expected, double margin) { return Approx(expected).epsilon(0.0).margin(margin); }
-
-// An unsigned integer from the environment, or `fallback` when the variable is unset or empty.
-std::uint64_t envOr(const char* name, std::uint64_t fallback) {
-  const char* text = std::getenv(name);
-  if (text == nullptr || *text == '\0') return fallback;
-  char* end = nullptr;
-  const unsigned long long value = std::strtoull(text, &end, 10);
-  if (end == nullptr || *end != '\0') FAIL(name << " must be an unsigned integer, got '" << text << "'");
-  return static_cast<std::uint64_t>(value);
-}
-
-std::uint64_t propertyCount(std::uint64_t fallback) { return envOr("SSL_PROPERTY_COUNT", fallback); }
-std::uint64_t propertySeed() { return envOr("SSL_PROPERTY_SEED", 20240613); }
+using test::approx;
+using test::propertyCount;
+using test::propertySeed;
 
 BallParams defaultBall() { return Params::defaults().ball; }
 

@@ -6,6 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/property.hpp"
+#include "support/random_scenarios.hpp"
+
 #include "core/error.hpp"
 #include "model/ball_model.hpp"
 #include "model/robot_motion_2d.hpp"
@@ -13,29 +16,9 @@
 namespace ssl {
 namespace {
 
-int propertyCount(int fallback) {
-  const char* env = std::getenv("SSL_PROPERTY_COUNT");
-  return env != nullptr ? std::atoi(env) : fallback;
-}
-unsigned propertySeed() {
-  const char* env = std::getenv("SSL_PROPERTY_SEED");
-  return env != nullptr ? static_cast<unsigned>(std::strtoul(env, nullptr, 10)) : 20251u;
-}
-
-// A random scenario inside Division A: ball anywhere on the field moving at up to 5 m/s, robot
-// anywhere moving at up to 2 m/s.
-PursuitScenario randomScenario(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> x(-5.5, 5.5), y(-4.0, 4.0), angle(-3.14159, 3.14159);
-  std::uniform_real_distribution<double> ball_speed(0.0, 5.0), robot_speed(0.0, 2.0);
-  PursuitScenario sc;
-  sc.ball_pos = {x(rng), y(rng)};
-  const double a = angle(rng), s = ball_speed(rng);
-  sc.ball_vel = {s * std::cos(a), s * std::sin(a)};
-  sc.robot_pos = {x(rng), y(rng)};
-  const double b = angle(rng), r = robot_speed(rng);
-  sc.robot_vel = {r * std::cos(b), r * std::sin(b)};
-  return sc;
-}
+int propertyCount(int fallback) { return static_cast<int>(test::propertyCount(static_cast<std::uint64_t>(fallback))); }
+unsigned propertySeed() { return static_cast<unsigned>(test::propertySeed(20251)); }
+using test::randomScenario;
 
 }  // namespace
 
