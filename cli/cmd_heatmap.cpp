@@ -1,14 +1,230 @@
-// ssltool heatmap: pursuit-time maps over a grid on the OpenMP or CUDA backend (the paper's Fig. 6).
-//
-// Its issue, #4, has not landed yet: the subcommand parses the shared options, so a bad
-// --params file is refused like everywhere else, then says it has not landed and exits 1.
+// ssltool heatmap: pursuit-time maps over a grid (the paper's Fig. 6), on the serial or OpenMP backend.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "compute/backends.hpp"
+#include "compute/heatmap.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "io/figure.hpp"
 
 namespace ssl::cli {
+namespace {
+
+using nlohmann::json;
+
+struct Options {
+  std::string grid;        // XMIN:XMAX:YMIN:YMAX; empty: the paper's view
+  double res = 0.02;
+  bool full_field = false;
+  std::string ball_pos = "0,0";
+  std::vector<std::string> ball_vel;  // empty: the paper's 0.5 and 1.5 m/s along +y
+  std::string robot_vel = "0,0";
+  std::string mode = "pursuit";
+  std::string backend = "auto";
+  int threads = 0;
+  std::string out = "out/heatmap";
+  bool json = false;
+};
+
+constexpr const char* kFooter = R"(Files per map, under --out: NAME.png, NAME.svg (the map), NAME.csv (x,y,time; time empty
+where no time), NAME.json (sidecar). NAME = MODE_vxVX_vyVY, e.g. pursuit_vx0.00_vy1.50.
+JSON sidecar fields (and --json on stdout: {"maps": [ ... ]}):
+  grid              {x_min, x_max, y_min, y_max, res, nx, ny} [m]
+  ball_pos          [x, y] [m];  ball_vel [vx, vy] [m/s];  robot_vel [vx, vy] [m/s]
+  mode              pursuit | intercept | best
+  backend, threads  where the grid was evaluated
+  compute_seconds   the grid evaluation alone [s]
+  time_min, time_max, cells, cells_with_time
+  files             {png, svg, csv, json}
+  params            the parameters used, in the --params schema
+Cells outside the field and its boundary, or overlapping the ball at the start, get no time.)";
+
+void setup(CLI::App& app, Options& o) {
+  app.add_option("--grid", o.grid, "XMIN:XMAX:YMIN:YMAX of the cell centres [m] (default -2:2:-1.5:3)");
+  app.add_option("--res", o.res, "Cell size [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--full-field", o.full_field, "The whole field with its boundary (instead of --grid)");
+  app.add_option("--ball-pos", o.ball_pos, "Ball start position X,Y [m]")->capture_default_str();
+  app.add_option("--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]; repeat for one map each (default 0,0.5 and 0,1.5)");
+  app.add_option("--robot-vel", o.robot_vel, "Robot start velocity VX,VY in every cell [m/s]")->capture_default_str();
+  app.add_option("--mode", o.mode, "pursuit | intercept | best")
+      ->check(CLI::IsMember({"pursuit", "intercept", "best"}))
+      ->capture_default_str();
+  app.add_option("--backend", o.backend, "auto | serial | omp | cuda (auto: cuda when a device answers, else omp)")
+      ->check(CLI::IsMember({"auto", "serial", "omp", "cuda"}))
+      ->capture_default_str();
+  app.add_option("--threads", o.threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  app.add_option("--out", o.out, "Directory for the figures and data")->capture_default_str();
+  app.add_flag("--json", o.json, "Print the sidecars as JSON on stdout instead of text");
+  app.footer(kFooter);
+}
+
+PredictMode parseMode(const std::string& s) {
+  return s == "intercept" ? PredictMode::kIntercept : s == "best" ? PredictMode::kBest : PredictMode::kPursuit;
+}
+
+Backend chooseBackend(const std::string& name) {
+  if (name == "serial") return Backend::kSerial;
+  if (name == "omp") return Backend::kOmp;
+  const BackendInfo info = backendInfo();
+  if (name == "cuda") {
+    if (!info.cuda_compiled) throw std::runtime_error("--backend cuda: this build has no CUDA backend (no nvcc at build time)");
+    if (info.cuda_devices == 0) throw std::runtime_error("--backend cuda: no CUDA device answers (" + info.cuda_status + ")");
+    throw std::runtime_error("--backend cuda: the CUDA pursuit kernel has not landed yet (issue #4)");
+  }
+  // auto: the CUDA backend only when a device answers and its kernel exists (it has not landed).
+  return Backend::kOmp;
+}
+
+GridSpec parseGrid(const Options& o, const Params& params) {
+  if (o.full_field) {
+    const FieldGeometry& f = params.field;
+    const double hx = 0.5 * f.length + f.boundary_width_goal, hy = 0.5 * f.width + f.boundary_width_touch;
+    return makeGrid(-hx, hx, -hy, hy, o.res, "--full-field");
+  }
+  if (o.grid.empty()) return makeGrid(-2.0, 2.0, -1.5, 3.0, o.res, "--res");
+  double v[4];
+  std::size_t start = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t end = k < 3 ? o.grid.find(':', start) : o.grid.size();
+    if (end == std::string::npos) throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
+    try {
+      std::size_t used = 0;
+      const std::string part = o.grid.substr(start, end - start);
+      v[k] = std::stod(part, &used);
+      if (used != part.size() || !std::isfinite(v[k])) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
+    }
+    start = end + 1;
+  }
+  if (start <= o.grid.size() && o.grid.find(':', start) != std::string::npos) {
+    throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
+  }
+  return makeGrid(v[0], v[1], v[2], v[3], o.res, "--grid");
+}
+
+std::string csvText(const GridSpec& grid, const std::vector<double>& time) {
+  std::string text = "x,y,time\n";
+  for (std::size_t j = 0; j < grid.ny; ++j) {
+    for (std::size_t i = 0; i < grid.nx; ++i) {
+      const Vec2 p = grid.cellCenter(i, j);
+      const double t = time[j * grid.nx + i];
+      text += std::isnan(t) ? fmt::format("{:.4f},{:.4f},\n", p.x(), p.y()) : fmt::format("{:.4f},{:.4f},{:.6f}\n", p.x(), p.y(), t);
+    }
+  }
+  return text;
+}
+
+// A progress line on stderr, only when stderr is a terminal and the map takes more than a second.
+ProgressFn progressLine(std::string_view label) {
+  if (::isatty(STDERR_FILENO) == 0) return {};
+  const auto start = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+  return [start, last, label = std::string(label)](double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start < std::chrono::seconds(1) || now - *last < std::chrono::milliseconds(200)) return;
+    *last = now;
+    std::fprintf(stderr, "\r%s: %3.0f%%", label.c_str(), 100.0 * fraction);
+    std::fflush(stderr);
+  };
+}
+
+void run(const Options& o, const Context& ctx) {
+  HeatmapRequest request;
+  request.grid = parseGrid(o, ctx.params);
+  request.ball_pos = parseVec2("--ball-pos", o.ball_pos);
+  request.robot_vel = parseVec2("--robot-vel", o.robot_vel);
+  request.mode = parseMode(o.mode);
+  if (!isInsideBoundary(ctx.params.field, request.ball_pos)) {
+    throw InputError(fmt::format("--ball-pos: {},{} is outside the field and its boundary", request.ball_pos.x(),
+                                 request.ball_pos.y()));
+  }
+  std::vector<Vec2> velocities;
+  for (const std::string& v : o.ball_vel) velocities.push_back(parseVec2("--ball-vel", v));
+  if (velocities.empty()) velocities = {{0.0, 0.5}, {0.0, 1.5}};
+  const Backend backend = chooseBackend(o.backend);
+  std::filesystem::create_directories(o.out);
+
+  json maps = json::array();
+  for (const Vec2& vel : velocities) {
+    request.ball_vel = vel;
+    const std::string name = fmt::format("{}_vx{:.2f}_vy{:.2f}", o.mode, vel.x(), vel.y());
+    const ProgressFn progress = progressLine(fmt::format("ssltool heatmap: {}", name));
+    const HeatmapResult result = computeHeatmap(ctx.params, request, backend, o.threads, progress);
+    if (progress) std::fprintf(stderr, "\r%*s\r", 60, "");
+
+    const std::string base = (std::filesystem::path(o.out) / name).string();
+    HeatmapFigure fig;
+    fig.title = fmt::format("{} time, ball ({:.2f}, {:.2f}) m at ({:.2f}, {:.2f}) m/s, robot at ({:.2f}, {:.2f}) m/s",
+                            o.mode, request.ball_pos.x(), request.ball_pos.y(), vel.x(), vel.y(),
+                            request.robot_vel.x(), request.robot_vel.y());
+    fig.nx = request.grid.nx;
+    fig.ny = request.grid.ny;
+    fig.x_min = request.grid.x_min;
+    fig.y_min = request.grid.y_min;
+    fig.res = request.grid.res;
+    fig.values = result.time;
+    fig.has_arrow = true;
+    fig.arrow_from = request.ball_pos;
+    fig.arrow_vec = vel;
+    fig.has_field = o.full_field;
+    fig.field_length = ctx.params.field.length;
+    fig.field_width = ctx.params.field.width;
+    writeHeatmapFigure(fig, base + ".png");
+    writeHeatmapFigure(fig, base + ".svg");
+    writeFileAtomic(base + ".csv", csvText(request.grid, result.time));
+
+    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+    std::size_t with_time = 0;
+    for (double t : result.time) {
+      if (std::isnan(t)) continue;
+      t_min = std::min(t_min, t);
+      t_max = std::max(t_max, t);
+      ++with_time;
+    }
+    json sidecar = {
+        {"grid",
+         {{"x_min", request.grid.x_min}, {"x_max", request.grid.x_max()}, {"y_min", request.grid.y_min},
+          {"y_max", request.grid.y_max()}, {"res", request.grid.res}, {"nx", request.grid.nx}, {"ny", request.grid.ny}}},
+        {"ball_pos", {request.ball_pos.x(), request.ball_pos.y()}},
+        {"ball_vel", {vel.x(), vel.y()}},
+        {"robot_vel", {request.robot_vel.x(), request.robot_vel.y()}},
+        {"mode", o.mode},
+        {"backend", toString(result.backend)},
+        {"threads", result.threads},
+        {"compute_seconds", result.compute_seconds},
+        {"cells", request.grid.cells()},
+        {"cells_with_time", with_time},
+        {"time_min", with_time > 0 ? json(t_min) : json(nullptr)},
+        {"time_max", with_time > 0 ? json(t_max) : json(nullptr)},
+        {"files", {{"png", base + ".png"}, {"svg", base + ".svg"}, {"csv", base + ".csv"}, {"json", base + ".json"}}},
+        {"params", toJson(ctx.params)}};
+    writeFileAtomic(base + ".json", sidecar.dump(2) + "\n");
+    if (!o.json) {
+      fmt::print("{}: {} x {} cells, {:.3f} s on {} ({} thread{}), time {:.3f} to {:.3f} s -> {}.{{png,svg,csv,json}}\n",
+                 name, request.grid.nx, request.grid.ny, result.compute_seconds, toString(result.backend),
+                 result.threads, result.threads == 1 ? "" : "s", t_min, t_max, base);
+    }
+    maps.push_back(std::move(sidecar));
+  }
+  if (o.json) fmt::print("{}\n", json{{"maps", maps}}.dump());
+}
+
+}  // namespace
 
 Runner attachHeatmap(CLI::App& app) {
-  app.footer("This subcommand has not landed yet: issue #4.");
-  return notLanded("heatmap", "#4");
+  auto options = std::make_shared<Options>();
+  setup(app, *options);
+  return [options](const Context& ctx) { run(*options, ctx); };
 }
 
 }  // namespace ssl::cli

@@ -25,7 +25,10 @@ add_library(ssl SHARED
   model/robot_motion_2d.cpp
   predict/pursuit.cpp
   io/scenario_json.cpp
+  io/figure.cpp
   compute/backends.cpp
+  compute/grid.cpp
+  compute/heatmap.cpp
   ${SSL_EMBEDDED_HPP})
 add_library(ssl::ssl ALIAS ssl)
 target_compile_features(ssl PUBLIC cxx_std_20)
@@ -35,7 +38,7 @@ target_include_directories(ssl PUBLIC
   ${PROJECT_SOURCE_DIR}/firmware/include)
 target_link_libraries(ssl
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
-  PRIVATE ssl_warnings)
+  PRIVATE ssl_warnings PkgConfig::CAIRO)
 target_compile_definitions(ssl PRIVATE SSL_VERSION="${PROJECT_VERSION}")
 if(SSL_HAVE_CUDA)
   target_sources(ssl PRIVATE compute/cuda_device.cu)

@@ -17,7 +17,10 @@ endfunction()
 ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp)
 ssl_add_test(model_test model/ball_model_test.cpp model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
 ssl_add_test(predict_test predict/pursuit_test.cpp)
-ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp support/run_ssltool.cpp)
+ssl_add_test(io_test io/figure_test.cpp)
+target_link_libraries(io_test PRIVATE PkgConfig::CAIRO)  # the test reads its PNGs back with cairo
+ssl_add_test(compute_test compute/heatmap_test.cpp)
+ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(cli_test ssltool)
 
 add_executable(firmware_test firmware/yaw_correction_test.cpp)

@@ -65,12 +65,13 @@ const std::vector<Entry>& entries() {
                   "crossing of T(t) = t between steps is never skipped at robot speeds below v_max"),
         SSL_PARAM(pursuit, w1, kNonNegative, "s",
                   "detour cost weight: the extra time to go round a ball met head on at r = 0 is 2 w1; "
-                  "default 1.5, so a robot 0.8 m in front of the ball pays 1.35 s, about a half circle of "
-                  "0.5 m radius round the ball at 1.2 m/s, and behind the ball is faster than in front "
-                  "of it as in the paper's Fig. 6"),
+                  "default 1.5 s: with w2 = 2 m a robot 1 m in front of the ball pays 1.8 s, about a "
+                  "half circle round the ball and the braking, and on the paper's Fig. 6 scenario "
+                  "(ball at 0.5 or 1.5 m/s) a robot behind the ball is faster than one in front at "
+                  "every distance up to 2 m"),
         SSL_PARAM(pursuit, w2, kPositive, "m",
-                  "detour cost length scale: the cost falls by e every w2 of distance; default 1.0, "
-                  "so a robot 3 m away pays at most 0.15 s: far away, there is room to turn"),
+                  "detour cost length scale: the cost falls by e every w2 of distance; default 2.0 m, "
+                  "so a robot 4 m away still pays 0.4 s for a ball met head on"),
         SSL_PARAM(field, length, kPositive, "m", "between the goal lines (rules: A 12, B 9) [1e]"),
         SSL_PARAM(field, width, kPositive, "m", "between the touch lines (rules: A 9, B 6) [1e]"),
         SSL_PARAM(field, goal_width, kPositive, "m", "goal inner width (A 1.8, B 1.0) [1e]"),

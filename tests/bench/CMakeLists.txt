@@ -8,3 +8,7 @@ add_executable(predict_bench predict_bench.cpp)
 target_link_libraries(predict_bench PRIVATE ssl::ssl ssl_warnings)
 target_include_directories(predict_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set_target_properties(predict_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(heatmap_bench heatmap_bench.cpp)
+target_link_libraries(heatmap_bench PRIVATE ssl::ssl ssl_warnings)
+set_target_properties(heatmap_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

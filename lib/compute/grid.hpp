@@ -1,0 +1,77 @@
+// Evaluating one cell function over a regular grid, on a chosen compute backend.
+//
+// A grid of cell centres (x_min + i·res, y_min + j·res), i < nx, j < ny, in the field frame [m].
+// The backend only decides how cells are scheduled: serial, or OpenMP threads (rows handed out
+// dynamically). Every cell is computed by the same function with the same inputs whatever the
+// backend and thread count, so results are identical. Not here: the CUDA backend, whose kernel
+// needs the cell function compiled for the device (backends.hpp says whether one is built).
+#pragma once
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <string_view>
+#include <vector>
+
+#include "core/vec2.hpp"
+
+namespace ssl {
+
+struct GridSpec {
+  double x_min = 0;  ///< centre of the first column [m]
+  double y_min = 0;  ///< centre of the first row [m]
+  double res = 0;    ///< cell size [m], > 0
+  std::size_t nx = 0;
+  std::size_t ny = 0;
+
+  Vec2 cellCenter(std::size_t i, std::size_t j) const {
+    return {x_min + static_cast<double>(i) * res, y_min + static_cast<double>(j) * res};
+  }
+  double x_max() const { return x_min + static_cast<double>(nx - 1) * res; }
+  double y_max() const { return y_min + static_cast<double>(ny - 1) * res; }
+  std::size_t cells() const { return nx * ny; }
+};
+
+/// Cells centred on x_min, x_min + res, …, up to x_max (both ends included when (x_max − x_min) is
+/// a whole number of res, to 1e-9 of a cell); likewise in y.
+/// @throws InputError naming `label` when a bound is not finite, res ≤ 0, a max below its min, or the
+///         grid would exceed 100 million cells.
+GridSpec makeGrid(double x_min, double x_max, double y_min, double y_max, double res, std::string_view label);
+
+enum class Backend { kSerial, kOmp, kCuda };
+std::string_view toString(Backend backend);
+
+/// Called now and then with the fraction of rows done, from one thread; may be empty.
+using ProgressFn = std::function<void(double fraction_done)>;
+
+/// values[j·nx + i] = cell(cellCenter(i, j)) for every cell, on `backend` (kSerial or kOmp) with
+/// `threads` OpenMP threads (0: all). `cell` must be safe to call from several threads at once.
+template <class CellFn>
+std::vector<double> evaluateGrid(const GridSpec& grid, Backend backend, int threads, const CellFn& cell,
+                                 const ProgressFn& progress = {}) {
+  std::vector<double> values(grid.cells());
+  const long rows = static_cast<long>(grid.ny);
+  std::atomic<long> rows_done{0};
+  auto row = [&](long j) {
+    const auto jj = static_cast<std::size_t>(j);
+    for (std::size_t i = 0; i < grid.nx; ++i) values[jj * grid.nx + i] = cell(grid.cellCenter(i, jj));
+    const long done = rows_done.fetch_add(1, std::memory_order_relaxed) + 1;
+    if (progress && (backend == Backend::kSerial || omp_get_thread_num() == 0)) {
+      progress(static_cast<double>(done) / static_cast<double>(rows));
+    }
+  };
+  if (backend == Backend::kSerial) {
+    for (long j = 0; j < rows; ++j) row(j);
+  } else {
+    const int team = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(team) schedule(dynamic, 1)
+    for (long j = 0; j < rows; ++j) row(j);
+  }
+  return values;
+}
+
+}  // namespace ssl

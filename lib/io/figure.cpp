@@ -1,0 +1,736 @@
+#include "io/figure.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <new>
+#include <numbers>
+#include <stdexcept>
+#include <string_view>
+
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <fmt/format.h>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace ssl {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Output: a cairo surface rendered in memory, then written atomically.
+
+enum class Format { kPng, kSvg };
+
+Format formatOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") {
+    return Format::kPng;
+  }
+  if (ext == ".svg") {
+    return Format::kSvg;
+  }
+  throw InputError(fmt::format("{}: unknown figure format \"{}\": expected a .png or .svg file", path, ext));
+}
+
+cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
+  try {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  } catch (const std::bad_alloc&) {
+    return CAIRO_STATUS_NO_MEMORY;
+  }
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+
+std::runtime_error cairoError(const std::string& path, cairo_status_t status) {
+  return std::runtime_error(fmt::format("{}: cannot render the figure: {}", path, cairo_status_to_string(status)));
+}
+
+/// A figure being drawn: the surface of its format, a context on it, and the bytes (SVG).
+class Canvas {
+ public:
+  Canvas(Format format, std::string path) : format_(format), path_(std::move(path)) {
+    if (format_ == Format::kSvg) {
+      surface_.reset(cairo_svg_surface_create_for_stream(&appendToString, &data_, kFigureWidth, kFigureHeight));
+#if CAIRO_VERSION >= CAIRO_VERSION_ENCODE(1, 16, 0)
+      cairo_svg_surface_set_document_unit(surface_.get(), CAIRO_SVG_UNIT_PT);
+#endif
+    } else {
+      surface_.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kFigureWidth, kFigureHeight));
+    }
+    check(cairo_surface_status(surface_.get()));
+    context_.reset(cairo_create(surface_.get()));
+    check(cairo_status(context_.get()));
+  }
+
+  cairo_t* cr() const { return context_.get(); }
+  Format format() const { return format_; }
+
+  /// Finishes the drawing and writes the file atomically.
+  void write() {
+    check(cairo_status(context_.get()));
+    context_.reset();
+    if (format_ == Format::kPng) {
+      cairo_surface_flush(surface_.get());
+      check(cairo_surface_write_to_png_stream(surface_.get(), &appendToString, &data_));
+    } else {
+      cairo_surface_finish(surface_.get());
+      check(cairo_surface_status(surface_.get()));
+    }
+    surface_.reset();
+    writeFileAtomic(path_, data_);
+  }
+
+ private:
+  void check(cairo_status_t status) const {
+    if (status != CAIRO_STATUS_SUCCESS) {
+      throw cairoError(path_, status);
+    }
+  }
+
+  Format format_;
+  std::string path_;
+  std::string data_;  // before the surface: the SVG surface writes into it until destroyed
+  SurfacePtr surface_;
+  ContextPtr context_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Drawing helpers.
+
+struct Rgb {
+  double r, g, b;
+};
+
+constexpr Rgb hexRgb(unsigned hex) {
+  return {static_cast<double>((hex >> 16) & 0xffU) / 255.0, static_cast<double>((hex >> 8) & 0xffU) / 255.0,
+          static_cast<double>(hex & 0xffU) / 255.0};
+}
+
+void setColor(cairo_t* cr, const Rgb& c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+
+/// The sequential red map at t ∈ [0, 1]: #fff5f0 → #fc9272 → #ef3b2c → #67000d, linear in RGB.
+constexpr std::array<Rgb, 4> kRedStops = {hexRgb(0xfff5f0), hexRgb(0xfc9272), hexRgb(0xef3b2c), hexRgb(0x67000d)};
+
+Rgb redMap(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  const double u = t * static_cast<double>(kRedStops.size() - 1);
+  const std::size_t k = std::min(static_cast<std::size_t>(u), kRedStops.size() - 2);
+  const double f = u - static_cast<double>(k);
+  const Rgb& a = kRedStops[k];
+  const Rgb& b = kRedStops[k + 1];
+  return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
+}
+
+const Rgb kBlack = hexRgb(0x000000);
+const Rgb kAxisGrey = hexRgb(0x333333);
+const Rgb kGridGrey = hexRgb(0xe0e0e0);
+constexpr double kTitleSize = 18.0;
+constexpr double kLabelSize = 14.0;
+constexpr double kTickSize = 12.0;
+constexpr double kTickLength = 5.0;
+
+enum class VAlign { kTop, kMiddle, kBaseline, kBottom };
+
+/// Draws `text` anchored at (x, y): h_align 0 = left, 0.5 = centre, 1 = right of the anchor;
+/// `angle` rotates it about the anchor (radians, cairo's clockwise sense: −π/2 reads upwards).
+void drawText(cairo_t* cr, const std::string& text, double x, double y, double size, double h_align, VAlign v_align,
+              bool bold = false, double angle = 0.0) {
+  if (text.empty()) {
+    return;
+  }
+  cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, angle);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, text.c_str(), &te);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  double dy = 0.0;
+  switch (v_align) {
+    case VAlign::kTop: dy = fe.ascent; break;
+    case VAlign::kMiddle: dy = 0.5 * (fe.ascent - fe.descent); break;
+    case VAlign::kBaseline: dy = 0.0; break;
+    case VAlign::kBottom: dy = -fe.descent; break;
+  }
+  cairo_move_to(cr, -h_align * te.x_advance, dy);
+  cairo_show_text(cr, text.c_str());
+  cairo_restore(cr);
+}
+
+double textWidth(cairo_t* cr, const std::string& text, double size) {
+  cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, text.c_str(), &te);
+  cairo_restore(cr);
+  return te.x_advance;
+}
+
+void paintBackground(cairo_t* cr) {
+  cairo_save(cr);
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_paint(cr);
+  cairo_restore(cr);
+}
+
+/// The title, centred on the figure, its baseline at `baseline` (figure units from the top).
+void drawTitle(cairo_t* cr, const std::string& title, double baseline = 36.0) {
+  setColor(cr, kBlack);
+  drawText(cr, title, 0.5 * kFigureWidth, baseline, kTitleSize, 0.5, VAlign::kBaseline, true);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ticks: "nice" values in 1-2-5 steps.
+
+/// The smallest step of 1, 2 or 5 × 10^k that splits `range` into at most about `target` parts.
+double niceStep(double range, double target) {
+  if (!(range > 0.0) || !std::isfinite(range)) {
+    return 1.0;
+  }
+  const double raw = range / std::max(target, 1.0);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * magnitude >= raw * (1.0 - 1e-9)) {
+      return m * magnitude;
+    }
+  }
+  return 10.0 * magnitude;
+}
+
+struct Ticks {
+  double step = 1.0;
+  std::vector<double> values;
+};
+
+/// The multiples of a nice step inside [lo, hi].
+Ticks niceTicks(double lo, double hi, double target) {
+  Ticks ticks;
+  ticks.step = niceStep(hi - lo, target);
+  const double eps = 1e-9 * ticks.step;
+  const double first = std::ceil((lo - eps) / ticks.step);
+  for (double k = first; k * ticks.step <= hi + eps && ticks.values.size() < 100; k += 1.0) {
+    const double v = k * ticks.step;
+    ticks.values.push_back(std::abs(v) < eps ? 0.0 : v);
+  }
+  return ticks;
+}
+
+std::string formatTick(double value, double step) {
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  return fmt::format("{:.{}f}", value, std::clamp(decimals, 0, 12));
+}
+
+/// A linear map from data to figure coordinates along one axis.
+struct AxisMap {
+  double lo, hi;          // data range
+  double pixel_lo, pixel_hi;  // figure coordinates of lo and hi
+  double operator()(double v) const { return pixel_lo + (v - lo) / (hi - lo) * (pixel_hi - pixel_lo); }
+};
+
+/// Frame, ticks, tick labels and axis labels of a plot area [x0, x1] × [y0, y1] (figure coordinates).
+void drawAxes(cairo_t* cr, double x0, double y0, double x1, double y1, const AxisMap& mx, const Ticks& tx,
+              const AxisMap& my, const Ticks& ty, const std::string& x_label, const std::string& y_label,
+              bool grid) {
+  cairo_save(cr);
+  cairo_set_line_width(cr, 1.0);
+  if (grid) {
+    setColor(cr, kGridGrey);
+    for (const double v : tx.values) {
+      cairo_move_to(cr, mx(v), y0);
+      cairo_line_to(cr, mx(v), y1);
+    }
+    for (const double v : ty.values) {
+      cairo_move_to(cr, x0, my(v));
+      cairo_line_to(cr, x1, my(v));
+    }
+    cairo_stroke(cr);
+  }
+  setColor(cr, kAxisGrey);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_stroke(cr);
+  double max_label_width = 0.0;
+  for (const double v : tx.values) {
+    cairo_move_to(cr, mx(v), y1);
+    cairo_line_to(cr, mx(v), y1 + kTickLength);
+    cairo_stroke(cr);
+    drawText(cr, formatTick(v, tx.step), mx(v), y1 + kTickLength + 3.0, kTickSize, 0.5, VAlign::kTop);
+  }
+  for (const double v : ty.values) {
+    cairo_move_to(cr, x0, my(v));
+    cairo_line_to(cr, x0 - kTickLength, my(v));
+    cairo_stroke(cr);
+    const std::string label = formatTick(v, ty.step);
+    max_label_width = std::max(max_label_width, textWidth(cr, label, kTickSize));
+    drawText(cr, label, x0 - kTickLength - 3.0, my(v), kTickSize, 1.0, VAlign::kMiddle);
+  }
+  setColor(cr, kBlack);
+  drawText(cr, x_label, 0.5 * (x0 + x1), y1 + kTickLength + 24.0, kLabelSize, 0.5, VAlign::kTop);
+  const double y_label_x = std::max(x0 - kTickLength - 10.0 - max_label_width, 22.0);
+  drawText(cr, y_label, y_label_x, 0.5 * (y0 + y1), kLabelSize, 0.5, VAlign::kBottom, false, -0.5 * std::numbers::pi);
+  cairo_restore(cr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Heatmap.
+
+void validate(const HeatmapFigure& f) {
+  if (f.nx == 0 || f.ny == 0) {
+    throw InputError(fmt::format("heatmap figure: expected a non-empty grid, got {}x{} cells", f.nx, f.ny));
+  }
+  if (!(f.res > 0.0) || !std::isfinite(f.res)) {
+    throw InputError(fmt::format("heatmap figure: res: expected a positive cell size, got {}", f.res));
+  }
+  if (!std::isfinite(f.x_min) || !std::isfinite(f.y_min)) {
+    throw InputError(fmt::format("heatmap figure: expected a finite grid origin, got ({}, {})", f.x_min, f.y_min));
+  }
+  if (f.values.size() != f.nx * f.ny) {
+    throw InputError(fmt::format("heatmap figure: expected nx*ny = {} values, got {}", f.nx * f.ny, f.values.size()));
+  }
+}
+
+/// The plot area of a heatmap: its data extent and where it lies in the figure (equal aspect).
+struct HeatmapLayout {
+  double x_lo, x_hi, y_lo, y_hi;  // data extent [m]
+  double scale;                   // figure units per metre
+  double left, top, width, height;  // plot area in figure coordinates
+  double px(double x) const { return left + (x - x_lo) * scale; }
+  double py(double y) const { return top + (y_hi - y) * scale; }
+};
+
+constexpr double kHeatLeft = 84.0, kHeatRight = 150.0, kHeatTop = 56.0, kHeatBottom = 64.0;
+
+HeatmapLayout heatmapLayout(const HeatmapFigure& f) {
+  HeatmapLayout l{};
+  l.x_lo = f.x_min - 0.5 * f.res;
+  l.x_hi = f.x_min + (static_cast<double>(f.nx) - 0.5) * f.res;
+  l.y_lo = f.y_min - 0.5 * f.res;
+  l.y_hi = f.y_min + (static_cast<double>(f.ny) - 0.5) * f.res;
+  // Overlays widen the extent; a side that an overlay reaches gets a small margin, so that the
+  // field lines and the arrow head stay clear of the frame.
+  const double gx_lo = l.x_lo, gx_hi = l.x_hi, gy_lo = l.y_lo, gy_hi = l.y_hi;
+  double ox_lo = std::numeric_limits<double>::infinity(), ox_hi = -ox_lo, oy_lo = ox_lo, oy_hi = -ox_lo;
+  const auto include = [&](const Vec2& p) {
+    if (p.allFinite()) {
+      ox_lo = std::min(ox_lo, p.x());
+      ox_hi = std::max(ox_hi, p.x());
+      oy_lo = std::min(oy_lo, p.y());
+      oy_hi = std::max(oy_hi, p.y());
+    }
+  };
+  if (f.has_field && f.field_length > 0.0 && f.field_width > 0.0) {
+    include(Vec2(-0.5 * f.field_length, -0.5 * f.field_width));
+    include(Vec2(0.5 * f.field_length, 0.5 * f.field_width));
+  }
+  if (f.has_arrow) {
+    include(f.arrow_from);
+    include(f.arrow_from + 0.5 * f.arrow_vec);
+  }
+  if (ox_lo <= ox_hi) {
+    l.x_lo = std::min(l.x_lo, ox_lo);
+    l.x_hi = std::max(l.x_hi, ox_hi);
+    l.y_lo = std::min(l.y_lo, oy_lo);
+    l.y_hi = std::max(l.y_hi, oy_hi);
+    const double pad = 0.02 * std::max(l.x_hi - l.x_lo, l.y_hi - l.y_lo);
+    const double near = 0.5 * pad;
+    l.x_lo -= ox_lo < gx_lo + near ? pad : 0.0;
+    l.x_hi += ox_hi > gx_hi - near ? pad : 0.0;
+    l.y_lo -= oy_lo < gy_lo + near ? pad : 0.0;
+    l.y_hi += oy_hi > gy_hi - near ? pad : 0.0;
+  }
+  const double avail_w = kFigureWidth - kHeatLeft - kHeatRight;
+  const double avail_h = kFigureHeight - kHeatTop - kHeatBottom;
+  l.scale = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
+  l.width = (l.x_hi - l.x_lo) * l.scale;
+  l.height = (l.y_hi - l.y_lo) * l.scale;
+  l.left = kHeatLeft + 0.5 * (avail_w - l.width);
+  l.top = kHeatTop + 0.5 * (avail_h - l.height);
+  return l;
+}
+
+/// Colour range of the finite values: [min, max], or a range of 1 around them when all are equal.
+std::pair<double, double> colorRange(const std::vector<double>& values) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (const double v : values) {
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!std::isfinite(lo)) {
+    return {0.0, 1.0};
+  }
+  if (!(hi > lo)) {
+    return {lo - 0.5, lo + 0.5};
+  }
+  return {lo, hi};
+}
+
+/// The cells as an image, `k`×`k` pixels per cell, top row = largest y; NaN cells transparent.
+SurfacePtr cellImage(const HeatmapFigure& f, double c_lo, double c_hi, std::size_t k, const std::string& path) {
+  const int width = static_cast<int>(f.nx * k);
+  const int height = static_cast<int>(f.ny * k);
+  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
+  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
+    throw cairoError(path, cairo_surface_status(image.get()));
+  }
+  cairo_surface_flush(image.get());
+  unsigned char* data = cairo_image_surface_get_data(image.get());
+  const int stride = cairo_image_surface_get_stride(image.get());
+  const auto byte = [](double c) { return static_cast<std::uint32_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); };
+  std::vector<std::uint32_t> row(static_cast<std::size_t>(width));
+  for (std::size_t j = 0; j < f.ny; ++j) {
+    for (std::size_t i = 0; i < f.nx; ++i) {
+      const double v = f.values[j * f.nx + i];
+      std::uint32_t argb = 0;  // transparent: not painted
+      if (std::isfinite(v)) {
+        double t = (v - c_lo) / (c_hi - c_lo);
+        if (!f.lighter_is_smaller) {
+          t = 1.0 - t;
+        }
+        const Rgb c = redMap(t);
+        argb = 0xff000000U | (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
+      }
+      std::fill_n(row.begin() + static_cast<std::ptrdiff_t>(i * k), k, argb);
+    }
+    for (std::size_t r = 0; r < k; ++r) {
+      const std::size_t y = (f.ny - 1 - j) * k + r;
+      std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride, row.data(), row.size() * sizeof(std::uint32_t));
+    }
+  }
+  cairo_surface_mark_dirty(image.get());
+  return image;
+}
+
+void drawCells(cairo_t* cr, Format format, const HeatmapFigure& f, const HeatmapLayout& l, double c_lo, double c_hi,
+               const std::string& path) {
+  const double gx0 = l.px(f.x_min - 0.5 * f.res);
+  const double gx1 = l.px(f.x_min + (static_cast<double>(f.nx) - 0.5) * f.res);
+  const double gy0 = l.py(f.y_min + (static_cast<double>(f.ny) - 0.5) * f.res);
+  const double gy1 = l.py(f.y_min - 0.5 * f.res);
+  const double cell = f.res * l.scale;  // figure units per cell
+  // PNG: one image pixel per cell, scaled with the nearest filter, so cells have sharp edges. SVG
+  // viewers smooth embedded images (cairo writes no image-rendering hint), so there each cell is a
+  // block of 8×8 pixels (fewer if the image would pass 4096 pixels): only its rim is blurred.
+  std::size_t k = 1;
+  if (format == Format::kSvg) {
+    k = std::clamp<std::size_t>(4096 / std::max(f.nx, f.ny), 1, 8);
+  }
+  const SurfacePtr image = cellImage(f, c_lo, c_hi, k, path);
+  cairo_save(cr);
+  cairo_rectangle(cr, gx0, gy0, gx1 - gx0, gy1 - gy0);
+  cairo_clip(cr);
+  cairo_translate(cr, gx0, gy0);
+  cairo_scale(cr, cell / static_cast<double>(k), cell / static_cast<double>(k));
+  cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
+  cairo_paint(cr);
+  cairo_restore(cr);
+}
+
+void drawField(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
+  if (!f.has_field || !(f.field_length > 0.0) || !(f.field_width > 0.0)) {
+    return;
+  }
+  cairo_save(cr);
+  const double x0 = l.px(-0.5 * f.field_length), x1 = l.px(0.5 * f.field_length);
+  const double y0 = l.py(0.5 * f.field_width), y1 = l.py(-0.5 * f.field_width);
+  cairo_set_line_width(cr, 1.5);
+  cairo_set_source_rgba(cr, 0.15, 0.15, 0.15, 0.9);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+void drawArrow(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
+  if (!f.has_arrow || !f.arrow_from.allFinite()) {
+    return;
+  }
+  cairo_save(cr);
+  const double x0 = l.px(f.arrow_from.x()), y0 = l.py(f.arrow_from.y());
+  const Rgb blue = hexRgb(0x1f4e9c);
+  if (f.arrow_vec.allFinite() && f.arrow_vec.norm() > 1e-12) {
+    // 1 m/s = 0.5 m, but at least 24 figure units long. Figure y points down.
+    double dx = 0.5 * f.arrow_vec.x() * l.scale;
+    double dy = -0.5 * f.arrow_vec.y() * l.scale;
+    const double len = std::hypot(dx, dy);
+    constexpr double kMinLength = 24.0;
+    if (len < kMinLength) {
+      dx *= kMinLength / len;
+      dy *= kMinLength / len;
+    }
+    const double length = std::hypot(dx, dy);
+    const double ux = dx / length, uy = dy / length;
+    const double head = std::min(12.0, 0.5 * length);
+    const double x1 = x0 + dx, y1 = y0 + dy;
+    const double bx = x1 - head * ux, by = y1 - head * uy;  // base of the head
+    const auto path = [&]() {
+      cairo_move_to(cr, x0, y0);
+      cairo_line_to(cr, bx, by);
+    };
+    const auto headPath = [&]() {
+      cairo_move_to(cr, x1, y1);
+      cairo_line_to(cr, bx - 0.45 * head * uy, by + 0.45 * head * ux);
+      cairo_line_to(cr, bx + 0.45 * head * uy, by - 0.45 * head * ux);
+      cairo_close_path(cr);
+    };
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    // A white halo, then the arrow, so it reads on light and dark cells alike.
+    cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+    cairo_set_line_width(cr, 5.5);
+    path();
+    cairo_stroke(cr);
+    headPath();
+    cairo_stroke(cr);
+    setColor(cr, blue);
+    cairo_set_line_width(cr, 2.5);
+    path();
+    cairo_stroke(cr);
+    headPath();
+    cairo_fill(cr);
+  }
+  cairo_arc(cr, x0, y0, 5.0, 0.0, 2.0 * std::numbers::pi);
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_fill_preserve(cr);
+  setColor(cr, blue);
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+  cairo_arc(cr, x0, y0, 2.5, 0.0, 2.0 * std::numbers::pi);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+void drawColorbar(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l, double c_lo, double c_hi) {
+  constexpr double kGap = 18.0, kBarWidth = 18.0;
+  const double height = std::min(std::max(l.height, 200.0), kFigureHeight - kHeatTop - kHeatBottom);
+  const double top = std::clamp(l.top + 0.5 * (l.height - height), kHeatTop, kFigureHeight - kHeatBottom - height);
+  const double x0 = l.left + l.width + kGap;
+  const double bottom = top + height;
+  cairo_save(cr);
+  cairo_pattern_t* gradient = cairo_pattern_create_linear(0.0, bottom, 0.0, top);  // c_lo at the bottom
+  for (std::size_t k = 0; k < kRedStops.size(); ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(kRedStops.size() - 1);
+    const Rgb& c = kRedStops[k];
+    cairo_pattern_add_color_stop_rgb(gradient, f.lighter_is_smaller ? t : 1.0 - t, c.r, c.g, c.b);
+  }
+  cairo_rectangle(cr, x0, top, kBarWidth, height);
+  cairo_set_source(cr, gradient);
+  cairo_fill(cr);
+  cairo_pattern_destroy(gradient);
+  setColor(cr, kAxisGrey);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, x0, top, kBarWidth, height);
+  cairo_stroke(cr);
+  const Ticks ticks = niceTicks(c_lo, c_hi, height / 60.0);
+  const AxisMap map{c_lo, c_hi, bottom, top};
+  double max_label_width = 0.0;
+  for (const double v : ticks.values) {
+    const double y = map(v);
+    cairo_move_to(cr, x0 + kBarWidth, y);
+    cairo_line_to(cr, x0 + kBarWidth + kTickLength, y);
+    cairo_stroke(cr);
+    const std::string label = formatTick(v, ticks.step);
+    max_label_width = std::max(max_label_width, textWidth(cr, label, kTickSize));
+    drawText(cr, label, x0 + kBarWidth + kTickLength + 3.0, y, kTickSize, 0.0, VAlign::kMiddle);
+  }
+  setColor(cr, kBlack);
+  const double label_x = std::min(x0 + kBarWidth + kTickLength + 10.0 + max_label_width, kFigureWidth - 20.0);
+  drawText(cr, f.colorbar_label, label_x, 0.5 * (top + bottom), kLabelSize, 0.5, VAlign::kTop, false, -0.5 * std::numbers::pi);
+  cairo_restore(cr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Line plot.
+
+constexpr std::array<unsigned, 10> kSeriesColors = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
+                                                    0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+
+/// A nice data range around [lo, hi] (widened when empty or degenerate) and its ticks.
+std::pair<AxisMap, Ticks> niceAxis(double lo, double hi, double pixel_lo, double pixel_hi, double target) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    lo = 0.0;
+    hi = 1.0;
+  } else if (!(hi - lo > 1e-12 * std::max(1.0, std::abs(lo)))) {
+    const double half = lo != 0.0 ? 0.1 * std::abs(lo) : 0.5;
+    lo -= half;
+    hi += half;
+  }
+  const double step = niceStep(hi - lo, target);
+  const double nice_lo = std::floor(lo / step + 1e-9) * step;
+  const double nice_hi = std::ceil(hi / step - 1e-9) * step;
+  return {AxisMap{nice_lo, nice_hi, pixel_lo, pixel_hi}, niceTicks(nice_lo, nice_hi, target)};
+}
+
+void validate(const LinePlotFigure& f) {
+  for (const LineSeries& s : f.series) {
+    if (s.x.size() != s.y.size()) {
+      throw InputError(fmt::format("line plot: series \"{}\": expected as many x as y values, got {} and {}", s.name,
+                                   s.x.size(), s.y.size()));
+    }
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+Vec2 heatmapFigurePosition(const HeatmapFigure& figure, const Vec2& p_F) {
+  validate(figure);
+  const HeatmapLayout l = heatmapLayout(figure);
+  return Vec2(l.px(p_F.x()), l.py(p_F.y()));
+}
+
+void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+  const HeatmapLayout l = heatmapLayout(figure);
+  const auto [c_lo, c_hi] = colorRange(figure.values);
+
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  drawCells(cr, format, figure, l, c_lo, c_hi, path);
+  drawField(cr, figure, l);
+  const AxisMap mx{l.x_lo, l.x_hi, l.left, l.left + l.width};
+  const AxisMap my{l.y_lo, l.y_hi, l.top + l.height, l.top};
+  const Ticks tx = niceTicks(l.x_lo, l.x_hi, std::max(2.0, l.width / 80.0));
+  const Ticks ty = niceTicks(l.y_lo, l.y_hi, std::max(2.0, l.height / 60.0));
+  drawAxes(cr, l.left, l.top, l.left + l.width, l.top + l.height, mx, tx, my, ty, figure.x_label, figure.y_label,
+           false);
+  drawArrow(cr, figure, l);
+  drawColorbar(cr, figure, l, c_lo, c_hi);
+  drawTitle(cr, figure.title, std::max(36.0, l.top - 16.0));  // just above the plot when it is wide
+  canvas.write();
+}
+
+void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+
+  constexpr double kLeft = 84.0, kRight = 30.0, kTop = 56.0, kBottom = 64.0;
+  const double x0 = kLeft, x1 = kFigureWidth - kRight, y0 = kTop, y1 = kFigureHeight - kBottom;
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  for (const LineSeries& s : figure.series) {
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) {
+        x_lo = std::min(x_lo, s.x[k]);
+        x_hi = std::max(x_hi, s.x[k]);
+        y_lo = std::min(y_lo, s.y[k]);
+        y_hi = std::max(y_hi, s.y[k]);
+      }
+    }
+  }
+  const auto [mx, tx] = niceAxis(x_lo, x_hi, x0, x1, (x1 - x0) / 90.0);
+  const auto [my, ty] = niceAxis(y_lo, y_hi, y1, y0, (y1 - y0) / 60.0);
+
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  drawAxes(cr, x0, y0, x1, y1, mx, tx, my, ty, figure.x_label, figure.y_label, true);
+
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, 2.0);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t n = 0; n < figure.series.size(); ++n) {
+    const LineSeries& s = figure.series[n];
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    std::size_t run = 0;  // points in the current unbroken run
+    double last_x = 0.0, last_y = 0.0;
+    const auto endRun = [&]() {
+      if (run == 1) {  // a lone point: a dot
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, last_x, last_y, 2.5, 0.0, 2.0 * std::numbers::pi);
+        cairo_fill(cr);
+      }
+      run = 0;
+    };
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+        cairo_stroke(cr);
+        endRun();
+        continue;
+      }
+      last_x = mx(s.x[k]);
+      last_y = my(s.y[k]);
+      if (run == 0) {
+        cairo_move_to(cr, last_x, last_y);
+      } else {
+        cairo_line_to(cr, last_x, last_y);
+      }
+      ++run;
+    }
+    cairo_stroke(cr);
+    endRun();
+  }
+  cairo_restore(cr);
+
+  // Legend: top right inside the plot area, one row per named series.
+  double legend_width = 0.0;
+  std::size_t rows = 0;
+  for (const LineSeries& s : figure.series) {
+    if (!s.name.empty()) {
+      legend_width = std::max(legend_width, textWidth(cr, s.name, kTickSize));
+      ++rows;
+    }
+  }
+  if (rows > 0) {
+    constexpr double kRow = 18.0, kPad = 8.0, kSample = 24.0;
+    const double w = legend_width + kSample + 3.0 * kPad;
+    const double h = static_cast<double>(rows) * kRow + kPad;
+    const double lx = x1 - 10.0 - w, ly = y0 + 10.0;
+    cairo_save(cr);
+    cairo_rectangle(cr, lx, ly, w, h);
+    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+    cairo_fill_preserve(cr);
+    cairo_set_line_width(cr, 1.0);
+    setColor(cr, hexRgb(0x999999));
+    cairo_stroke(cr);
+    std::size_t row = 0;
+    for (std::size_t n = 0; n < figure.series.size(); ++n) {
+      if (figure.series[n].name.empty()) {
+        continue;
+      }
+      const double y = ly + 0.5 * kPad + (static_cast<double>(row) + 0.5) * kRow;
+      setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+      cairo_set_line_width(cr, 2.0);
+      cairo_move_to(cr, lx + kPad, y);
+      cairo_line_to(cr, lx + kPad + kSample, y);
+      cairo_stroke(cr);
+      setColor(cr, kBlack);
+      drawText(cr, figure.series[n].name, lx + 2.0 * kPad + kSample, y, kTickSize, 0.0, VAlign::kMiddle);
+      ++row;
+    }
+    cairo_restore(cr);
+  }
+  drawTitle(cr, figure.title);
+  canvas.write();
+}
+
+}  // namespace ssl

@@ -1,0 +1,85 @@
+// End-to-end tests of `ssltool heatmap`: files, sidecar fields, CSV, errors.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "support/run_ssltool.hpp"
+
+namespace ssl::test {
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST_CASE("heatmap writes PNG and SVG and CSV and a JSON sidecar per map", "[cli][heatmap]") {
+  const std::string dir = freshTempDir("heatmap");
+  const RunResult r = runSsltool("heatmap --grid -1:1:-1:1 --res 0.1 --ball-vel 0,1 --ball-vel 1,0 --out " + dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());
+  for (const std::string name : {"pursuit_vx0.00_vy1.00", "pursuit_vx1.00_vy0.00"}) {
+    CAPTURE(name);
+    for (const char* ext : {".png", ".svg", ".csv", ".json"}) {
+      CHECK(std::filesystem::exists(dir + "/" + name + ext));
+    }
+    const nlohmann::json side = nlohmann::json::parse(slurp(dir + "/" + name + ".json"));
+    CHECK(side["grid"]["nx"] == 21);
+    CHECK(side["grid"]["ny"] == 21);
+    CHECK(side["backend"] == "omp");
+    CHECK(side["compute_seconds"].get<double>() >= 0.0);
+    CHECK(side["threads"].get<int>() >= 1);
+    CHECK(side["mode"] == "pursuit");
+    const std::string csv = slurp(dir + "/" + name + ".csv");
+    CHECK(csv.rfind("x,y,time\n", 0) == 0);
+    std::size_t lines = 0, empty = 0;
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      ++lines;
+      empty += line.back() == ',';
+    }
+    CHECK(lines == 21 * 21);
+    CHECK(empty == 5);  // the ball's cell and its 4 neighbours 0.1 m away: within 0.09 + 0.0215 m
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("heatmap --json prints the sidecars", "[cli][heatmap]") {
+  const std::string dir = freshTempDir("heatmap_json");
+  const RunResult r = runSsltool("heatmap --json --grid 0:1:0:1 --res 0.5 --backend serial --out " + dir);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  REQUIRE(j["maps"].size() == 2);  // the paper's 0.5 and 1.5 m/s
+  CHECK(j["maps"][0]["ball_vel"][1] == 0.5);
+  CHECK(j["maps"][1]["ball_vel"][1] == 1.5);
+  CHECK(j["maps"][0]["backend"] == "serial");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("heatmap refuses bad grids and an absent CUDA device", "[cli][heatmap]") {
+  const std::string dir = freshTempDir("heatmap_bad");
+  const RunResult grid = runSsltool("heatmap --grid 1:0:0:1 --out " + dir);
+  CHECK(grid.exit_code == 2);
+  CHECK_THAT(grid.err, Catch::StartsWith("ssltool heatmap: error: --grid: "));
+  const RunResult words = runSsltool("heatmap --grid a:b:c:d --out " + dir);
+  CHECK(words.exit_code == 2);
+  CHECK(words.err == "ssltool heatmap: error: --grid: expected XMIN:XMAX:YMIN:YMAX, got 'a:b:c:d'\n");
+  const RunResult vel = runSsltool("heatmap --ball-vel 1 --out " + dir);
+  CHECK(vel.exit_code == 2);
+  CHECK(vel.err == "ssltool heatmap: error: --ball-vel: expected two numbers, got '1'\n");
+  const RunResult cuda = runSsltool("heatmap --backend cuda --grid 0:1:0:1 --res 0.5 --out " + dir);
+  CHECK(cuda.exit_code == 1);
+  CHECK_THAT(cuda.err, Catch::StartsWith("ssltool heatmap: error: --backend cuda: "));
+  CHECK(std::filesystem::is_empty(dir));  // nothing written by the refused runs
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace ssl::test
