@@ -124,18 +124,27 @@ std::string csvText(const GridSpec& grid, const std::vector<double>& time) {
   return text;
 }
 
-// A progress line on stderr, only when stderr is a terminal and the map takes more than a second.
-ProgressFn progressLine(std::string_view label) {
-  if (::isatty(STDERR_FILENO) == 0) return {};
+// A progress line on stderr, only when stderr is a terminal and the map takes more than a second;
+// `printed` says whether it drew anything, so the caller clears the line only then.
+struct ProgressLine {
+  ProgressFn update;
+  std::shared_ptr<bool> printed = std::make_shared<bool>(false);
+};
+
+ProgressLine progressLine(std::string_view label) {
+  ProgressLine line;
+  if (::isatty(STDERR_FILENO) == 0) return line;
   const auto start = std::chrono::steady_clock::now();
   auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
-  return [start, last, label = std::string(label)](double fraction) {
+  line.update = [start, last, printed = line.printed, label = std::string(label)](double fraction) {
     const auto now = std::chrono::steady_clock::now();
     if (now - start < std::chrono::seconds(1) || now - *last < std::chrono::milliseconds(200)) return;
     *last = now;
+    *printed = true;
     std::fprintf(stderr, "\r%s: %3.0f%%", label.c_str(), 100.0 * fraction);
     std::fflush(stderr);
   };
+  return line;
 }
 
 void run(const Options& o, const Context& ctx) {
@@ -158,9 +167,9 @@ void run(const Options& o, const Context& ctx) {
   for (const Vec2& vel : velocities) {
     request.ball_vel = vel;
     const std::string name = fmt::format("{}_vx{:.2f}_vy{:.2f}", o.mode, vel.x(), vel.y());
-    const ProgressFn progress = progressLine(fmt::format("ssltool heatmap: {}", name));
-    const HeatmapResult result = computeHeatmap(ctx.params, request, backend, o.threads, progress);
-    if (progress) std::fprintf(stderr, "\r%*s\r", 60, "");
+    const ProgressLine progress = progressLine(fmt::format("ssltool heatmap: {}", name));
+    const HeatmapResult result = computeHeatmap(ctx.params, request, backend, o.threads, progress.update);
+    if (*progress.printed) std::fprintf(stderr, "\r%*s\r", 72, "");
 
     const std::string base = (std::filesystem::path(o.out) / name).string();
     HeatmapFigure fig;
