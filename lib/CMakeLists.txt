@@ -25,6 +25,8 @@ add_library(ssl SHARED
   model/robot_motion_2d.cpp
   predict/pursuit.cpp
   io/scenario_json.cpp
+  dribbler/contact_model.cpp
+  dribbler/sweep.cpp
   io/figure.cpp
   compute/backends.cpp
   compute/grid.cpp

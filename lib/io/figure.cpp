@@ -311,13 +311,18 @@ void validate(const HeatmapFigure& f) {
   }
 }
 
-/// The plot area of a heatmap: its data extent and where it lies in the figure (equal aspect).
+/// The cell size along y [m]: y_res when set, else res.
+double yRes(const HeatmapFigure& f) { return f.y_res > 0.0 ? f.y_res : f.res; }
+
+/// The plot area of a heatmap: its data extent and where it lies in the figure (equal aspect
+/// unless the figure turns it off).
 struct HeatmapLayout {
   double x_lo, x_hi, y_lo, y_hi;  // data extent [m]
-  double scale;                   // figure units per metre
+  double scale;                   // figure units per metre along x
+  double scale_y;                 // along y: equal to scale unless equal_aspect is off
   double left, top, width, height;  // plot area in figure coordinates
   double px(double x) const { return left + (x - x_lo) * scale; }
-  double py(double y) const { return top + (y_hi - y) * scale; }
+  double py(double y) const { return top + (y_hi - y) * scale_y; }
 };
 
 constexpr double kHeatLeft = 84.0, kHeatRight = 150.0, kHeatTop = 56.0, kHeatBottom = 64.0;
@@ -326,8 +331,9 @@ HeatmapLayout heatmapLayout(const HeatmapFigure& f) {
   HeatmapLayout l{};
   l.x_lo = f.x_min - 0.5 * f.res;
   l.x_hi = f.x_min + (static_cast<double>(f.nx) - 0.5) * f.res;
-  l.y_lo = f.y_min - 0.5 * f.res;
-  l.y_hi = f.y_min + (static_cast<double>(f.ny) - 0.5) * f.res;
+  const double ry = yRes(f);
+  l.y_lo = f.y_min - 0.5 * ry;
+  l.y_hi = f.y_min + (static_cast<double>(f.ny) - 0.5) * ry;
   // Overlays widen the extent; a side that an overlay reaches gets a small margin, so that the
   // field lines and the arrow head stay clear of the frame.
   const double gx_lo = l.x_lo, gx_hi = l.x_hi, gy_lo = l.y_lo, gy_hi = l.y_hi;
@@ -362,9 +368,14 @@ HeatmapLayout heatmapLayout(const HeatmapFigure& f) {
   }
   const double avail_w = kFigureWidth - kHeatLeft - kHeatRight;
   const double avail_h = kFigureHeight - kHeatTop - kHeatBottom;
-  l.scale = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
+  if (f.equal_aspect) {
+    l.scale = l.scale_y = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
+  } else {
+    l.scale = avail_w / (l.x_hi - l.x_lo);
+    l.scale_y = avail_h / (l.y_hi - l.y_lo);
+  }
   l.width = (l.x_hi - l.x_lo) * l.scale;
-  l.height = (l.y_hi - l.y_lo) * l.scale;
+  l.height = (l.y_hi - l.y_lo) * l.scale_y;
   l.left = kHeatLeft + 0.5 * (avail_w - l.width);
   l.top = kHeatTop + 0.5 * (avail_h - l.height);
   return l;
@@ -429,9 +440,10 @@ void drawCells(cairo_t* cr, Format format, const HeatmapFigure& f, const Heatmap
                const std::string& path) {
   const double gx0 = l.px(f.x_min - 0.5 * f.res);
   const double gx1 = l.px(f.x_min + (static_cast<double>(f.nx) - 0.5) * f.res);
-  const double gy0 = l.py(f.y_min + (static_cast<double>(f.ny) - 0.5) * f.res);
-  const double gy1 = l.py(f.y_min - 0.5 * f.res);
-  const double cell = f.res * l.scale;  // figure units per cell
+  const double gy0 = l.py(f.y_min + (static_cast<double>(f.ny) - 0.5) * yRes(f));
+  const double gy1 = l.py(f.y_min - 0.5 * yRes(f));
+  const double cell = f.res * l.scale;        // figure units per cell along x
+  const double cell_y = yRes(f) * l.scale_y;  // and along y
   // PNG: one image pixel per cell, scaled with the nearest filter, so cells have sharp edges. SVG
   // viewers smooth embedded images (cairo writes no image-rendering hint), so there each cell is a
   // block of 8×8 pixels (fewer if the image would pass 4096 pixels): only its rim is blurred.
@@ -444,7 +456,7 @@ void drawCells(cairo_t* cr, Format format, const HeatmapFigure& f, const Heatmap
   cairo_rectangle(cr, gx0, gy0, gx1 - gx0, gy1 - gy0);
   cairo_clip(cr);
   cairo_translate(cr, gx0, gy0);
-  cairo_scale(cr, cell / static_cast<double>(k), cell / static_cast<double>(k));
+  cairo_scale(cr, cell / static_cast<double>(k), cell_y / static_cast<double>(k));
   cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
@@ -476,7 +488,7 @@ void drawArrow(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
   if (f.arrow_vec.allFinite() && f.arrow_vec.norm() > 1e-12) {
     // 1 m/s = 0.5 m, but at least 24 figure units long. Figure y points down.
     double dx = 0.5 * f.arrow_vec.x() * l.scale;
-    double dy = -0.5 * f.arrow_vec.y() * l.scale;
+    double dy = -0.5 * f.arrow_vec.y() * l.scale_y;
     const double len = std::hypot(dx, dy);
     constexpr double kMinLength = 24.0;
     if (len < kMinLength) {

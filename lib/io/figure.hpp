@@ -26,7 +26,9 @@ struct HeatmapFigure {
   std::string colorbar_label = "time [s]";
   std::size_t nx = 0, ny = 0;   // cells along x and y
   double x_min = 0, y_min = 0;  // centre of cell (0, 0) [m]
-  double res = 0;               // cell size [m]; cell (i, j) is centred on (x_min + i·res, y_min + j·res)
+  double res = 0;               // cell size [m]; cell (i, j) is centred on (x_min + i·res, y_min + j·y_res)
+  double y_res = 0;             // cell size along y when it differs (0: res), e.g. a parameter sweep
+  bool equal_aspect = true;     // off: x and y fill the plot area independently (axes in different units)
   /// nx·ny values, row-major by y: values[j·nx + i]; NaN (or ±inf) = no value, not painted.
   std::vector<double> values;
   /// Sequential red map: smallest value lightest (paper's Fig. 6), largest darkest red. False

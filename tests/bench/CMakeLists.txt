@@ -12,3 +12,7 @@ set_target_properties(predict_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJEC
 add_executable(heatmap_bench heatmap_bench.cpp)
 target_link_libraries(heatmap_bench PRIVATE ssl::ssl ssl_warnings)
 set_target_properties(heatmap_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(dribbler_bench dribbler_bench.cpp)
+target_link_libraries(dribbler_bench PRIVATE ssl::ssl ssl_warnings)
+set_target_properties(dribbler_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
