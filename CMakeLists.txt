@@ -45,8 +45,14 @@ if(NOT SSL_CUDA STREQUAL "OFF")
     endif()
     enable_language(CUDA)
     find_package(CUDAToolkit REQUIRED)
-    # CMake 3.25 has no CUDA20 dialect for nvcc; C++17 device code, C++20 passed by hand where needed.
-    set(CMAKE_CUDA_STANDARD 17)
+    # The device code shares its headers with the host code, which is C++20 (std::span...), and
+    # CUDA sources inherit CMAKE_CXX_STANDARD 20. CMake 3.25 knows no C++20 flag for nvcc (nvcc has
+    # taken -std=c++20 since CUDA 12), so tell it, once, here.
+    if(NOT CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
+      set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+      set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+    endif()
+    set(CMAKE_CUDA_STANDARD 20)
     set(CMAKE_CUDA_STANDARD_REQUIRED ON)
     set(SSL_HAVE_CUDA ON)
   elseif(SSL_CUDA STREQUAL "ON")
@@ -59,7 +65,8 @@ message(STATUS "ssltool: CUDA backend ${SSL_HAVE_CUDA}, sanitizer ${SSL_SANITIZE
 add_library(ssl_warnings INTERFACE)
 target_compile_options(ssl_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
-  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<BOOL:${SSL_WERROR}>>:-Werror>)
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<BOOL:${SSL_WERROR}>>:-Werror>
+  $<$<AND:$<COMPILE_LANGUAGE:CUDA>,$<BOOL:${SSL_WERROR}>>:--Werror=all-warnings>)
 if(NOT SSL_SANITIZE STREQUAL "OFF")
   if(NOT SSL_SANITIZE MATCHES "^(address|undefined)$")
     message(FATAL_ERROR "SSL_SANITIZE must be OFF, address or undefined, got '${SSL_SANITIZE}'")

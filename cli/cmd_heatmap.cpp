@@ -1,4 +1,4 @@
-// ssltool heatmap: pursuit-time maps over a grid (the paper's Fig. 6), on the serial or OpenMP backend.
+// ssltool heatmap: pursuit-time maps over a grid (the paper's Fig. 6), on the serial, OpenMP or CUDA backend.
 #include <unistd.h>
 
 #include <chrono>
@@ -41,12 +41,15 @@ JSON sidecar fields (and --json on stdout: {"maps": [ ... ]}):
   grid              {x_min, x_max, y_min, y_max, res, nx, ny} [m]
   ball_pos          [x, y] [m];  ball_vel [vx, vy] [m/s];  robot_vel [vx, vy] [m/s]
   mode              pursuit | intercept | best
-  backend, threads  where the grid was evaluated
+  backend, threads  where the grid was evaluated (cuda: one device thread per cell)
   compute_seconds   the grid evaluation alone [s]
   time_min, time_max, cells, cells_with_time
   files             {png, svg, csv, json}
   params            the parameters used, in the --params schema
-Cells outside the field and its boundary, or overlapping the ball at the start, get no time.)";
+Cells outside the field and its boundary, or overlapping the ball at the start, get no time.
+Backends: serial, omp (OpenMP threads) and, in builds with CUDA, cuda (one GPU thread per cell,
+running the same cell function compiled for the device). --backend auto takes cuda when a CUDA
+device answers (ssltool --version lists them), else omp.)";
 
 void setup(CLI::App& app, Options& o) {
   app.add_option("--grid", o.grid, "XMIN:XMAX:YMIN:YMAX of the cell centres [m] (default -2:2:-1.5:3)");
@@ -78,10 +81,10 @@ Backend chooseBackend(const std::string& name) {
   if (name == "cuda") {
     if (!info.cuda_compiled) throw std::runtime_error("--backend cuda: this build has no CUDA backend (no nvcc at build time)");
     if (info.cuda_devices == 0) throw std::runtime_error("--backend cuda: no CUDA device answers (" + info.cuda_status + ")");
-    throw std::runtime_error("--backend cuda: the CUDA pursuit kernel has not landed yet (issue #4)");
+    return Backend::kCuda;
   }
-  // auto: the CUDA backend only when a device answers and its kernel exists (it has not landed).
-  return Backend::kOmp;
+  // auto: the CUDA backend when a device answers, else OpenMP on all cores.
+  return info.cuda_devices > 0 ? Backend::kCuda : Backend::kOmp;
 }
 
 GridSpec parseGrid(const Options& o, const Params& params) {

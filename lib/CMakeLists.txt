@@ -31,6 +31,8 @@ add_library(ssl SHARED
   compute/backends.cpp
   compute/grid.cpp
   compute/heatmap.cpp
+  imu/yaw_calibration.cpp
+  io/imu_csv.cpp
   ${SSL_EMBEDDED_HPP})
 add_library(ssl::ssl ALIAS ssl)
 target_compile_features(ssl PUBLIC cxx_std_20)
@@ -43,7 +45,13 @@ target_link_libraries(ssl
   PRIVATE ssl_warnings PkgConfig::CAIRO)
 target_compile_definitions(ssl PRIVATE SSL_VERSION="${PROJECT_VERSION}")
 if(SSL_HAVE_CUDA)
-  target_sources(ssl PRIVATE compute/cuda_device.cu)
+  # The heatmap kernel runs the SSL_HD headers of core/, model/, predict/ and compute/ on the
+  # device (C++20, set at the top level): nvcc must let device code call the constexpr std::
+  # functions they use (std::max, std::clamp, std::numeric_limits...), and must not contract a*b+c
+  # into FMAs, so that device arithmetic rounds like the host's (g++ on x86-64 contracts nothing)
+  # and the CUDA map matches the CPU one.
+  target_sources(ssl PRIVATE compute/cuda_device.cu compute/cuda_heatmap.cu)
+  target_compile_options(ssl PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr --fmad=false>)
   target_compile_definitions(ssl PRIVATE SSL_HAVE_CUDA=1)
   target_link_libraries(ssl PRIVATE CUDA::cudart)
   set_target_properties(ssl PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)

@@ -1,10 +1,12 @@
 // Evaluating one cell function over a regular grid, on a chosen compute backend.
 //
 // A grid of cell centres (x_min + i·res, y_min + j·res), i < nx, j < ny, in the field frame [m].
-// The backend only decides how cells are scheduled: serial, or OpenMP threads (rows handed out
-// dynamically). Every cell is computed by the same function with the same inputs whatever the
-// backend and thread count, so results are identical. Not here: the CUDA backend, whose kernel
-// needs the cell function compiled for the device (backends.hpp says whether one is built).
+// The backend only decides how cells are scheduled: serial, OpenMP threads (rows handed out
+// dynamically), or one CUDA device thread per cell. Every cell is computed by the same function
+// with the same inputs whatever the backend and thread count: serial and OpenMP give identical
+// results; CUDA runs the same SSL_HD source compiled by nvcc (compute/cuda_heatmap.cu), whose
+// device math may differ from the host's in the last bits. evaluateGrid below is the CPU half;
+// the heatmap's CUDA half is compute/cuda_backend.hpp (backends.hpp says whether one is built).
 #pragma once
 
 #include <omp.h>
@@ -17,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/host_device.hpp"
 #include "core/vec2.hpp"
 
 namespace ssl {
@@ -28,12 +31,12 @@ struct GridSpec {
   std::size_t nx = 0;
   std::size_t ny = 0;
 
-  Vec2 cellCenter(std::size_t i, std::size_t j) const {
+  SSL_HD Vec2 cellCenter(std::size_t i, std::size_t j) const {
     return {x_min + static_cast<double>(i) * res, y_min + static_cast<double>(j) * res};
   }
-  double x_max() const { return x_min + static_cast<double>(nx - 1) * res; }
-  double y_max() const { return y_min + static_cast<double>(ny - 1) * res; }
-  std::size_t cells() const { return nx * ny; }
+  SSL_HD double x_max() const { return x_min + static_cast<double>(nx - 1) * res; }
+  SSL_HD double y_max() const { return y_min + static_cast<double>(ny - 1) * res; }
+  SSL_HD std::size_t cells() const { return nx * ny; }
 };
 
 /// Cells centred on x_min, x_min + res, …, up to x_max (both ends included when (x_max − x_min) is

@@ -4,11 +4,17 @@
 // start velocity, the time of predict (lib/predict/pursuit.hpp, fast search) in the chosen mode.
 // Cells outside the field and its boundary, and cells where the robot would overlap the ball at
 // the start (closer than robot radius + ball radius), get no time (NaN). Units: m, s, field frame.
+//
+// heatmapCell is the one cell function of every backend: SSL_HD, so the serial and OpenMP
+// backends call it on the host and the CUDA backend (compute/cuda_heatmap.cu) runs it, compiled by
+// nvcc, in one device thread per cell.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "compute/grid.hpp"
+#include "core/host_device.hpp"
 #include "core/params.hpp"
 #include "predict/pursuit.hpp"
 
@@ -24,16 +30,34 @@ struct HeatmapRequest {
 
 struct HeatmapResult {
   std::vector<double> time;     ///< [s] per cell, values[j·nx + i]; NaN where no time
-  double compute_seconds = 0;   ///< the grid evaluation alone [s]
+  double compute_seconds = 0;   ///< the grid evaluation alone [s] (CUDA: with the copies to and from
+                                ///< the device, without starting the CUDA runtime)
   Backend backend = Backend::kOmp;
-  int threads = 1;              ///< threads used (1 for serial)
+  int threads = 1;              ///< threads used: 1 for serial, the OpenMP team for omp, one device
+                                ///< thread per cell for cuda
 };
 
 /// The predicted time with the robot starting at `robot_pos`; NaN for the cells without a time.
+SSL_HD inline double heatmapCell(const PredictParams& params, const HeatmapRequest& request, const Vec2& robot_pos) {
+  if (!isInsideBoundary(params.field, robot_pos) ||
+      (robot_pos - request.ball_pos).norm() < params.field.robot_radius + params.field.ball_radius) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  PursuitScenario sc;
+  sc.ball_pos = request.ball_pos;
+  sc.ball_vel = request.ball_vel;
+  sc.robot_pos = robot_pos;
+  sc.robot_vel = request.robot_vel;
+  return predict(params, sc, request.mode, SearchMethod::kFast).time;
+}
+
+/// heatmapCell on the PredictParams part of `params` (host only).
 double heatmapCell(const Params& params, const HeatmapRequest& request, const Vec2& robot_pos);
 
-/// Evaluates every cell on `backend` (kSerial or kOmp; `threads` 0 = all).
-/// @throws std::runtime_error for kCuda (its kernel has not landed).
+/// Evaluates every cell on `backend` (`threads` 0 = all; ignored by kCuda, which runs one device
+/// thread per cell).
+/// @throws std::runtime_error for kCuda when this build has no CUDA backend, or with the CUDA
+///         runtime's error when the device fails (no device, out of memory, a failed kernel).
 HeatmapResult computeHeatmap(const Params& params, const HeatmapRequest& request, Backend backend, int threads,
                              const ProgressFn& progress = {});
 

@@ -32,10 +32,21 @@ namespace detail {
 
 }  // namespace ssl
 
-/// Always-armed assertion for programmer errors (Drake's DRAKE_DEMAND): prints and aborts.
+/// Always-armed assertion for programmer errors (Drake's DRAKE_DEMAND): prints and aborts. In CUDA
+/// device code (SSL_HD functions run by a kernel) a failed demand traps instead: the kernel stops
+/// and the host sees a launch failure (compute/cuda_heatmap.cu turns it into an exception).
+#if defined(__CUDA_ARCH__)
+#define SSL_DEMAND(condition) \
+  do {                        \
+    if (!(condition)) {       \
+      __trap();               \
+    }                         \
+  } while (false)
+#else
 #define SSL_DEMAND(condition)                                        \
   do {                                                               \
     if (!(condition)) {                                              \
       ::ssl::detail::demandFailed(#condition, __FILE__, __LINE__);   \
     }                                                                \
   } while (false)
+#endif

@@ -5,15 +5,6 @@
 
 namespace ssl {
 
-bool isInsideField(const FieldGeometry& field, const Vec2& p_F) {
-  return std::abs(p_F.x()) <= 0.5 * field.length && std::abs(p_F.y()) <= 0.5 * field.width;
-}
-
-bool isInsideBoundary(const FieldGeometry& field, const Vec2& p_F) {
-  return std::abs(p_F.x()) <= 0.5 * field.length + field.boundary_width_goal &&
-         std::abs(p_F.y()) <= 0.5 * field.width + field.boundary_width_touch;
-}
-
 bool isInsideDefenseArea(const FieldGeometry& field, const Vec2& p_F) {
   return std::abs(p_F.x()) >= 0.5 * field.length - field.defense_depth &&
          std::abs(p_F.x()) <= 0.5 * field.length && std::abs(p_F.y()) <= 0.5 * field.defense_width;

@@ -6,6 +6,9 @@
 // JSON file of the same keys. Not modelled: goal walls' thickness, line width, corner arcs.
 #pragma once
 
+#include <cmath>
+
+#include "core/host_device.hpp"
 #include "core/vec2.hpp"
 
 namespace ssl {
@@ -25,10 +28,15 @@ struct FieldGeometry {
 };
 
 /// True when `p_F` lies on or within the field lines (the playing area, goals excluded).
-bool isInsideField(const FieldGeometry& field, const Vec2& p_F);
+SSL_HD inline bool isInsideField(const FieldGeometry& field, const Vec2& p_F) {
+  return std::abs(p_F.x()) <= 0.5 * field.length && std::abs(p_F.y()) <= 0.5 * field.width;
+}
 
 /// True when `p_F` lies within the playing area plus its boundary (the run-off up to the field walls).
-bool isInsideBoundary(const FieldGeometry& field, const Vec2& p_F);
+SSL_HD inline bool isInsideBoundary(const FieldGeometry& field, const Vec2& p_F) {
+  return std::abs(p_F.x()) <= 0.5 * field.length + field.boundary_width_goal &&
+         std::abs(p_F.y()) <= 0.5 * field.width + field.boundary_width_touch;
+}
 
 /// True when `p_F` lies in either defense area (on its border counts as inside).
 bool isInsideDefenseArea(const FieldGeometry& field, const Vec2& p_F);

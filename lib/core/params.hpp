@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -61,6 +62,22 @@ struct Params {
   /// The compiled-in defaults with Division A's field.
   static Params defaults();
 };
+
+/// The parameters of the prediction (ball model, robot limits, pursuit, field): the part of Params
+/// that the SSL_HD predict path takes, trivially copyable so that a CUDA kernel can take it by value
+/// (Params itself holds a std::vector).
+struct PredictParams {
+  BallParams ball;
+  RobotParams robot;
+  PursuitParams pursuit;
+  FieldGeometry field;
+};
+static_assert(std::is_trivially_copyable_v<PredictParams>);
+
+/// The prediction's part of `params`.
+inline PredictParams predictParams(const Params& params) {
+  return PredictParams{params.ball, params.robot, params.pursuit, params.field};
+}
 
 /// Where a set of parameters comes from: a division (or a field file) and an optional overlay.
 struct ParamsSource {

@@ -6,9 +6,11 @@
 // m/s²; positions in the field frame F. Not modelled: chips, spin, collisions, the field's border.
 //
 // Scalar functions work along the path (distance s ≥ 0 from the start, speed ≥ 0); the Vec2
-// functions place that on the line p0 + s·v0/|v0|.
+// functions place that on the line p0 + s·v0/|v0|. The scalar functions are SSL_HD (host and CUDA
+// device), defined once in model/ball_model_impl.hpp; the Vec2 ones are host-only (ball_model.cpp).
 #pragma once
 
+#include "core/host_device.hpp"
 #include "core/params.hpp"
 #include "core/vec2.hpp"
 
@@ -25,16 +27,16 @@ struct BallPhases {
 };
 
 /// The phases of a ball starting at `speed0` [m/s]. @pre speed0 ≥ 0 and finite; params validated.
-BallPhases ballPhases(const BallParams& params, double speed0);
+SSL_HD inline BallPhases ballPhases(const BallParams& params, double speed0);
 
 /// Distance travelled along the path after `t` seconds (constant after the stop; 0 for t ≤ 0).
-double ballDistanceAt(const BallPhases& phases, const BallParams& params, double t);
+SSL_HD inline double ballDistanceAt(const BallPhases& phases, const BallParams& params, double t);
 
 /// Speed after `t` seconds (0 after the stop; speed0 for t ≤ 0).
-double ballSpeedAt(const BallPhases& phases, const BallParams& params, double t);
+SSL_HD inline double ballSpeedAt(const BallPhases& phases, const BallParams& params, double t);
 
 /// Time the ball needs to travel `distance` ≥ 0 along its path; +infinity when it stops before.
-double ballTimeToTravel(const BallPhases& phases, const BallParams& params, double distance);
+SSL_HD inline double ballTimeToTravel(const BallPhases& phases, const BallParams& params, double distance);
 
 /// The paper's predictBallPosition(P0, v0, t): the ball's position at time `t` [m, field frame].
 Vec2 predictBallPosition(const BallParams& params, const Vec2& p0_F, const Vec2& v0_F, double t);
@@ -46,3 +48,5 @@ Vec2 predictBallVelocity(const BallParams& params, const Vec2& v0_F, double t);
 Vec2 ballStopPoint(const BallParams& params, const Vec2& p0_F, const Vec2& v0_F);
 
 }  // namespace ssl
+
+#include "model/ball_model_impl.hpp"

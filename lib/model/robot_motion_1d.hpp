@@ -7,10 +7,14 @@
 // other side) and reversal (the start velocity points away from the target). A start faster than
 // v_max first brakes at a_max down to v_max (the only way back within the limits; TIGERs' adaptVel
 // clamps instead). Units: m, s, m/s, m/s². Not modelled: jerk limits, separate braking limit.
+// The planning functions and positionAt/velocityAt are SSL_HD (host and CUDA device), defined once
+// in model/robot_motion_1d_impl.hpp; accelerationAt is host-only (robot_motion_1d.cpp).
 #pragma once
 
 #include <array>
 #include <cstddef>
+
+#include "core/host_device.hpp"
 
 namespace ssl {
 
@@ -49,23 +53,27 @@ struct Profile1D {
 
 /// The time-optimal profile from (p0, v0) to (p_target, v_target).
 /// @pre all inputs finite, limits ≥ 0. |v_target| > v_max gives kUnreachable (time ∞).
-Profile1D planMotion1D(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits);
+SSL_HD inline Profile1D planMotion1D(double p0, double v0, double p_target, double v_target,
+                                     const MotionLimits1D& limits);
 
 /// planMotion1D(...).time without building the segments (for searches that call it often).
-double motionTime1D(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits);
+SSL_HD inline double motionTime1D(double p0, double v0, double p_target, double v_target,
+                                  const MotionLimits1D& limits);
 
 /// A profile from (p0, v0) to (p_target, v_target) that arrives at exactly `duration` ≥ the
 /// time-optimal time, for synchronising axes: change at a_max to a cruise velocity v_c, cruise,
 /// change at a_max to v_target, with v_c found by bisection (the distance covered grows with v_c).
 /// Returns kUnreachable (time ∞) when no such profile covers the distance in that time, or when
 /// |v0| or |v_target| exceeds v_max. @pre inputs finite, limits ≥ 0, duration ≥ 0.
-Profile1D planMotion1DTimed(double p0, double v0, double p_target, double v_target, const MotionLimits1D& limits,
-                            double duration);
+SSL_HD inline Profile1D planMotion1DTimed(double p0, double v0, double p_target, double v_target,
+                                          const MotionLimits1D& limits, double duration);
 
 /// State of the profile at time `t` [s]: before 0 the start state; after `time` the target
 /// position moving on with the target velocity (a zero v_target holds the target).
-double positionAt(const Profile1D& profile, double t);
-double velocityAt(const Profile1D& profile, double t);
+SSL_HD inline double positionAt(const Profile1D& profile, double t);
+SSL_HD inline double velocityAt(const Profile1D& profile, double t);
 double accelerationAt(const Profile1D& profile, double t);
 
 }  // namespace ssl
+
+#include "model/robot_motion_1d_impl.hpp"

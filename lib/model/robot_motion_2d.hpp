@@ -24,8 +24,11 @@
 // within 26 s more, `synchronized` is false and the early axis, having arrived, moves on with its
 // target velocity component (holding its target when that component is zero).
 // Units: m, s, m/s, m/s², in the field frame F. Not modelled: obstacles, rotation, jerk.
+// planMotion2D and the arrival times are SSL_HD (host and CUDA device), defined once in
+// model/robot_motion_2d_impl.hpp; sampling a Profile2D (positionAt...) is host-only.
 #pragma once
 
+#include "core/host_device.hpp"
 #include "core/params.hpp"
 #include "core/vec2.hpp"
 #include "model/robot_motion_1d.hpp"
@@ -46,20 +49,22 @@ inline constexpr double kSyncTolerance_s = 1e-5;
 
 /// The synchronised profile from (p0, v0) to (p_target, v_target) under `robot`'s limits.
 /// @pre all inputs finite; robot params validated. |v_target| > v_max gives reachable = false.
-Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F, const Vec2& v_target_F,
-                       const RobotParams& robot);
+SSL_HD inline Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F,
+                                     const Vec2& v_target_F, const RobotParams& robot);
 
 /// The paper's predictRobotArrivalTime(P_r, v_r, P_k, v_k) [s]: planMotion2D(...).time.
-double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
-                               const Vec2& v_target_F, const RobotParams& robot);
+SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
+                                             const Vec2& v_target_F, const RobotParams& robot);
 
 /// A cheap lower bound on predictRobotArrivalTime [s]: the slower axis alone with the full limits
 /// (two 1D times, no search). @pre as predictRobotArrivalTime, and |v_robot| ≤ v_max.
-double robotArrivalTimeLowerBound(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
-                                  const Vec2& v_target_F, const RobotParams& robot);
+SSL_HD inline double robotArrivalTimeLowerBound(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
+                                                const Vec2& v_target_F, const RobotParams& robot);
 
 Vec2 positionAt(const Profile2D& profile, double t);
 Vec2 velocityAt(const Profile2D& profile, double t);
 Vec2 accelerationAt(const Profile2D& profile, double t);
 
 }  // namespace ssl
+
+#include "model/robot_motion_2d_impl.hpp"

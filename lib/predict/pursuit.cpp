@@ -1,270 +1,27 @@
 #include "predict/pursuit.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <fmt/format.h>
 #include <omp.h>
 
 #include "core/error.hpp"
-#include "model/ball_model.hpp"
 #include "model/robot_motion_2d.hpp"
 
+// The prediction itself is in predict/pursuit_impl.hpp (SSL_HD, shared with the CUDA backend); here
+// are the host-only parts: the Params wrappers, input checks, batches, names and trajectories.
 namespace ssl {
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-// The fast method's bracketing steps: never longer than this [s], so that a crossing of T(t) = t
-// that lasts a short while (a ball passing close in front of the robot) is not stepped over.
-constexpr double kFastMaxStep_s = 0.2;
-// The ball's speed must be strictly within the robot's v_max for a matched arrival [m/s].
-constexpr double kSpeedMargin_mps = 1e-9;
-
-// The ball's straight path, cut where it stops or leaves the playing area.
-struct BallPath {
-  BallParams params;
-  BallPhases phases;
-  Vec2 p0 = Vec2::Zero();
-  Vec2 dir = Vec2::Zero();
-  double t_end = 0;  ///< end of the search: the stop, or the exit from the field [s]
-  bool leaves_field = false;
-
-  Vec2 positionAt(double t) const { return p0 + dir * ballDistanceAt(phases, params, t); }
-  Vec2 velocityAt(double t) const { return dir * ballSpeedAt(phases, params, t); }
-};
-
-// Distance along the ray p + s·dir to the edge of the playing area (∞ when dir is zero).
-double distanceToFieldEdge(const FieldGeometry& field, const Vec2& p, const Vec2& dir) {
-  double s = kInf;
-  const double half[2] = {0.5 * field.length, 0.5 * field.width};
-  for (int axis = 0; axis < 2; ++axis) {
-    if (dir[axis] > 0) s = std::min(s, (half[axis] - p[axis]) / dir[axis]);
-    if (dir[axis] < 0) s = std::min(s, (-half[axis] - p[axis]) / dir[axis]);
-  }
-  return std::max(0.0, s);
-}
-
-BallPath makeBallPath(const Params& params, const PursuitScenario& sc) {
-  BallPath path;
-  path.params = params.ball;
-  path.phases = ballPhases(params.ball, sc.ball_vel.norm());
-  path.p0 = sc.ball_pos;
-  path.dir = unitOrZero(sc.ball_vel);
-  path.t_end = path.phases.stop_time;
-  if (!isInsideField(params.field, sc.ball_pos)) {
-    path.leaves_field = true;  // already outside the field lines (on the boundary)
-    path.t_end = 0;
-    return path;
-  }
-  const double s_out = distanceToFieldEdge(params.field, sc.ball_pos, path.dir);
-  if (s_out < path.phases.stop_distance) {
-    path.leaves_field = true;
-    path.t_end = ballTimeToTravel(path.phases, params.ball, s_out);
-  }
-  return path;
-}
-
-// The first time the ball is slow enough for a robot to arrive matching its speed [s].
-double timeBallSlowerThan(const BallPath& path, double speed) {
-  const BallPhases& ph = path.phases;
-  if (ph.speed0 <= speed) return 0.0;
-  if (ph.switch_speed <= speed) return (ph.speed0 - speed) / -path.params.acc_slide;
-  return ph.switch_time + (ph.switch_speed - speed) / -path.params.acc_roll;
-}
-
-// T(t) − t for one of the two methods, counting evaluations.
-struct Gap {
-  const Params* params;
-  const PursuitScenario* sc;
-  const BallPath* path;
-  bool pursuit;
-  double detour;
-  int* evaluations;
-
-  double robotTime(double t) const {
-    ++*evaluations;
-    const Vec2 target_vel = pursuit ? path->velocityAt(t) : Vec2::Zero();
-    if (pursuit && target_vel.norm() > params->robot.v_max - kSpeedMargin_mps) return kInf;
-    return predictRobotArrivalTime(sc->robot_pos, sc->robot_vel, path->positionAt(t), target_vel, params->robot) +
-           detour;
-  }
-  double operator()(double t) const { return robotTime(t) - t; }
-
-  // A lower bound on T(t) − t, cheap (no search over the split), where the robot starts within
-  // v_max; else the exact value.
-  double lowerBound(double t) const {
-    if (sc->robot_vel.norm() > params->robot.v_max) return (*this)(t);
-    const Vec2 target_vel = pursuit ? path->velocityAt(t) : Vec2::Zero();
-    if (pursuit && target_vel.norm() > params->robot.v_max - kSpeedMargin_mps) return kInf;
-    return robotArrivalTimeLowerBound(sc->robot_pos, sc->robot_vel, path->positionAt(t), target_vel,
-                                      params->robot) +
-           detour - t;
-  }
-};
-
-PursuitResult resultAt(const Gap& gap, double t, SearchMethod method) {
-  PursuitResult r;
-  r.method = method;
-  r.mode = gap.pursuit ? PredictMode::kPursuit : PredictMode::kIntercept;
-  r.point = gap.path->positionAt(t);
-  r.ball_velocity = gap.path->velocityAt(t);
-  const bool matchable = r.ball_velocity.norm() <= gap.params->robot.v_max - kSpeedMargin_mps;
-  r.robot_velocity = gap.pursuit && matchable ? r.ball_velocity : Vec2::Zero();
-  r.detour_cost = gap.detour;
-  r.robot_motion_time = predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point, r.robot_velocity,
-                                                gap.params->robot);
-  // The robot has the ball when both are there: T_k (the paper's T_best) when the robot is the
-  // later one, the ball's time t when the robot waits for it.
-  r.time = std::max(r.robot_motion_time + gap.detour, t);
-  return r;
-}
-
-// Special cases: the ball stops, or leaves the field, first. The point is the stop point (reached
-// at rest) or the last point inside (reached as the method would: with the ball's velocity for
-// pursuit when the robot can match it, else at rest).
-PursuitResult resultUncaught(const Gap& gap, double t_last, SearchMethod method) {
-  PursuitResult r = resultAt(gap, t_last, method);
-  if (!std::isfinite(r.time)) {
-    r.robot_velocity = Vec2::Zero();
-    r.robot_motion_time = predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point, Vec2::Zero(),
-                                                  gap.params->robot);
-    r.time = std::max(r.robot_motion_time + gap.detour, t_last);
-  }
-  r.out_of_field = gap.path->leaves_field;
-  r.ball_stopped = !gap.path->leaves_field;
-  return r;
-}
-
-// Case: scan, the paper's Algorithm 1. t_k = kΔt; accept the first k with T_k − t_k ≤ threshold.
-// For pursuit the threshold is t_thres: the paper's |T_k − t_k| ≤ t_thres gives the same k, since
-// T − t starts ≥ 0, unless one step jumps over the whole band, where the paper's loop would run
-// past the crossing to the stop. For interception it is 0 (at rest no later than the ball).
-PursuitResult searchScan(const Gap& gap, double threshold, double dt) {
-  const BallPath& path = *gap.path;
-  for (long k = 0;; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    if (t > path.t_end) {
-      // P_k has left the field (or the ball has stopped): the last point inside is where the path
-      // crosses the field line, between P_(k-1) and P_k; or the stop point.
-      return resultUncaught(gap, path.t_end, SearchMethod::kScan);
-    }
-    if (gap(t) <= threshold) {
-      return resultAt(gap, t, SearchMethod::kScan);
-    }
-  }
-}
-
-// Case: fast. The same acceptance rule as the scan, found exactly instead of on the Δt grid: the
-// first t with T(t) − t ≤ threshold. Step forward while the gap is open, with steps of the time
-// the gap needs to close at its estimated closing rate (conservative: 2·ball speed/v_max added), at least Δt and at most
-// kFastMaxStep_s, then refine the bracket by regula falsi (Illinois) to
-// kFastTimeTolerance_s and report the bracket's accepted end.
-PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
-  const BallPath& path = *gap.path;
-  auto open = [&](double t) { return gap(t) - threshold; };  // > 0 while not yet accepted
-  // While the cheap lower bound already keeps the gap open, it stands in for the gap: the steps
-  // it gives are no longer than the true gap would give.
-  auto openBound = [&](double t) {
-    const double bound = gap.lowerBound(t) - threshold;
-    return bound > 0 ? bound : open(t);
-  };
-  double t_lo = std::min(t_begin, path.t_end);
-  double g_lo = openBound(t_lo);
-  if (g_lo <= 0) return resultAt(gap, t_lo, SearchMethod::kFast);
-  double closing_rate = 0;  // how fast the gap closed over the last step [s/s]
-  for (;;) {
-    if (t_lo >= path.t_end) return resultUncaught(gap, path.t_end, SearchMethod::kFast);
-    // The gap closes at rate 1 (time passing) plus the robot's time changing as the ball moves:
-    // bounded here by 2·(ball speed)/v_max, or what the last step measured, whichever is larger.
-    const double ball_speed = ballSpeedAt(path.phases, path.params, t_lo);
-    const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
-    const double step = std::isfinite(g_lo) ? std::clamp(g_lo / rate, h_min, kFastMaxStep_s) : kFastMaxStep_s;
-    const double t_hi = std::min(t_lo + step, path.t_end);
-    const double g_hi = openBound(t_hi);
-    closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (t_hi - t_lo) : 0.0;
-    if (g_hi <= 0) {
-      // Bracket [t_lo, t_hi] with g_lo > 0 ≥ g_hi: refine.
-      double a = t_lo, fa = g_lo, b = t_hi, fb = g_hi;
-      int side = 0;
-      while (b - a > kFastTimeTolerance_s) {
-        double c = std::isfinite(fa) ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
-        // Keep c inside and away from the ends by a fraction of the bracket.
-        const double guard = 0.05 * (b - a);
-        c = std::clamp(c, a + guard, b - guard);
-        const double fc = open(c);
-        if (fc <= 0) {
-          b = c;
-          fb = fc;
-          if (side == -1 && std::isfinite(fa)) fa *= 0.5;
-          side = -1;
-        } else {
-          a = c;
-          fa = fc;
-          if (side == 1) fb *= 0.5;
-          side = 1;
-        }
-      }
-      return resultAt(gap, b, SearchMethod::kFast);
-    }
-    t_lo = t_hi;
-    g_lo = g_hi;
-  }
-}
-
-PursuitResult search(const Params& params, const PursuitScenario& sc, SearchMethod method, bool pursuit) {
-  const BallPath path = makeBallPath(params, sc);
-  int evaluations = 0;
-  const double detour = pursuit ? detourCost(params.pursuit, sc.robot_pos, sc.ball_pos, sc.ball_vel) : 0.0;
-  const Gap gap{&params, &sc, &path, pursuit, detour, &evaluations};
-  // Pursuit accepts |T − t| ≤ t_thres (Algorithm 1); interception, the robot at rest no later than
-  // the ball (T ≤ t).
-  const double threshold = pursuit ? params.pursuit.t_thres : 0.0;
-  PursuitResult r;
-  if (method == SearchMethod::kScan) {
-    r = searchScan(gap, threshold, params.pursuit.dt);
-  } else {
-    const double t_begin = pursuit ? timeBallSlowerThan(path, params.robot.v_max - 2 * kSpeedMargin_mps) : 0.0;
-    r = searchFast(gap, threshold, t_begin, params.pursuit.dt);
-  }
-  r.iterations = evaluations;
-  return r;
-}
-
-}  // namespace
-
-double detourCost(const PursuitParams& params, const Vec2& robot_pos, const Vec2& ball_pos, const Vec2& ball_vel) {
-  const Vec2 robot_to_ball = ball_pos - robot_pos;
-  const double r = robot_to_ball.norm();
-  const double speed = ball_vel.norm();
-  if (r < 1e-12 || speed < 1e-12) return 0.0;
-  const double cos_theta = std::clamp(ball_vel.dot(robot_to_ball) / (speed * r), -1.0, 1.0);
-  return params.w1 * std::exp(-r / params.w2) * (1.0 - cos_theta);
-}
 
 PursuitResult predictPursuit(const Params& params, const PursuitScenario& scenario, SearchMethod method) {
-  return search(params, scenario, method, /*pursuit=*/true);
+  return predictPursuit(predictParams(params), scenario, method);
 }
 
 PursuitResult predictInterception(const Params& params, const PursuitScenario& scenario, SearchMethod method) {
-  return search(params, scenario, method, /*pursuit=*/false);
+  return predictInterception(predictParams(params), scenario, method);
 }
 
 PursuitResult predict(const Params& params, const PursuitScenario& scenario, PredictMode mode, SearchMethod method) {
-  switch (mode) {
-    case PredictMode::kPursuit: return predictPursuit(params, scenario, method);
-    case PredictMode::kIntercept: return predictInterception(params, scenario, method);
-    case PredictMode::kBest: {
-      PursuitResult pursuit = predictPursuit(params, scenario, method);
-      PursuitResult intercept = predictInterception(params, scenario, method);
-      const int total = pursuit.iterations + intercept.iterations;
-      PursuitResult& best = intercept.time < pursuit.time ? intercept : pursuit;
-      best.iterations = total;
-      return best;
-    }
-  }
-  SSL_DEMAND(false);
-  return {};
+  return predict(predictParams(params), scenario, mode, method);
 }
 
 void validateScenario(const PursuitScenario& sc, const FieldGeometry& field, std::string_view label,
@@ -293,11 +50,13 @@ void validateScenario(const PursuitScenario& sc, const FieldGeometry& field, std
 std::vector<PursuitResult> predictBatch(const Params& params, std::span<const PursuitScenario> scenarios,
                                         PredictMode mode, SearchMethod method, int threads) {
   std::vector<PursuitResult> results(scenarios.size());
+  const PredictParams predict_params = predictParams(params);
   const long n = static_cast<long>(scenarios.size());
   const int team = threads > 0 ? threads : omp_get_max_threads();
 #pragma omp parallel for num_threads(team) schedule(dynamic, 64)
   for (long i = 0; i < n; ++i) {
-    results[static_cast<std::size_t>(i)] = predict(params, scenarios[static_cast<std::size_t>(i)], mode, method);
+    results[static_cast<std::size_t>(i)] =
+        predict(predict_params, scenarios[static_cast<std::size_t>(i)], mode, method);
   }
   return results;
 }

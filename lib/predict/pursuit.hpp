@@ -14,12 +14,17 @@
 // ball leaves the playing area (its field lines) first → the last point inside, flagged
 // `out_of_field`. A ball faster than the robot's v_max cannot be matched in speed: pursuit waits
 // until it has slowed to v_max.
+//
+// One source for host and device: the prediction on PredictParams is SSL_HD (defined once in
+// predict/pursuit_impl.hpp), so the CUDA heatmap kernel runs the very code the CPU backends run;
+// the overloads on Params are host-only wrappers that take its PredictParams part.
 #pragma once
 
 #include <span>
 #include <string_view>
 #include <vector>
 
+#include "core/host_device.hpp"
 #include "core/params.hpp"
 #include "core/vec2.hpp"
 
@@ -62,15 +67,22 @@ struct PursuitResult {
 /// Eq. (4): ω1·e^(−r/ω2)·(1 − cos θ) [s], r = |robot − ball|, θ the angle between the ball's
 /// velocity and the vector from the robot to the ball (0 behind the ball, π in front of it).
 /// 0 when the ball does not move or the robot is on the ball (θ undefined).
-double detourCost(const PursuitParams& params, const Vec2& robot_pos, const Vec2& ball_pos, const Vec2& ball_vel);
+SSL_HD inline double detourCost(const PursuitParams& params, const Vec2& robot_pos, const Vec2& ball_pos,
+                                const Vec2& ball_vel);
 
 /// Pursuit (Algorithm 1). @pre the scenario is finite (see validateScenario).
+SSL_HD inline PursuitResult predictPursuit(const PredictParams& params, const PursuitScenario& scenario,
+                                           SearchMethod method);
 PursuitResult predictPursuit(const Params& params, const PursuitScenario& scenario, SearchMethod method);
 
 /// Interception: the robot waits at rest on the path. @pre as predictPursuit.
+SSL_HD inline PursuitResult predictInterception(const PredictParams& params, const PursuitScenario& scenario,
+                                                SearchMethod method);
 PursuitResult predictInterception(const Params& params, const PursuitScenario& scenario, SearchMethod method);
 
 /// `mode` kBest runs both and returns the one with the smaller time (its `mode` says which).
+SSL_HD inline PursuitResult predict(const PredictParams& params, const PursuitScenario& scenario, PredictMode mode,
+                                    SearchMethod method);
 PursuitResult predict(const Params& params, const PursuitScenario& scenario, PredictMode mode, SearchMethod method);
 
 /// How validateScenario names the four quantities: JSON keys (ball_pos) or CLI options (--ball-pos).
@@ -105,3 +117,5 @@ std::vector<TrajectorySample> robotTrajectory(const Params& params, const Pursui
                                               const PursuitResult& result, double dt = 0.01);
 
 }  // namespace ssl
+
+#include "predict/pursuit_impl.hpp"

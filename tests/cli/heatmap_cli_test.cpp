@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "compute/backends.hpp"
 #include "support/run_ssltool.hpp"
 
 namespace ssl::test {
@@ -32,7 +33,7 @@ TEST_CASE("heatmap writes PNG and SVG and CSV and a JSON sidecar per map", "[cli
     const nlohmann::json side = nlohmann::json::parse(slurp(dir + "/" + name + ".json"));
     CHECK(side["grid"]["nx"] == 21);
     CHECK(side["grid"]["ny"] == 21);
-    CHECK(side["backend"] == "omp");
+    CHECK(side["backend"] == (backendInfo().cuda_devices > 0 ? "cuda" : "omp"));  // --backend auto
     CHECK(side["compute_seconds"].get<double>() >= 0.0);
     CHECK(side["threads"].get<int>() >= 1);
     CHECK(side["mode"] == "pursuit");
@@ -75,10 +76,30 @@ TEST_CASE("heatmap refuses bad grids and an absent CUDA device", "[cli][heatmap]
   const RunResult vel = runSsltool("heatmap --ball-vel 1 --out " + dir);
   CHECK(vel.exit_code == 2);
   CHECK(vel.err == "ssltool heatmap: error: --ball-vel: expected two numbers, got '1'\n");
-  const RunResult cuda = runSsltool("heatmap --backend cuda --grid 0:1:0:1 --res 0.5 --out " + dir);
-  CHECK(cuda.exit_code == 1);
-  CHECK_THAT(cuda.err, Catch::StartsWith("ssltool heatmap: error: --backend cuda: "));
+  if (backendInfo().cuda_devices == 0) {
+    const RunResult cuda = runSsltool("heatmap --backend cuda --grid 0:1:0:1 --res 0.5 --out " + dir);
+    CHECK(cuda.exit_code == 1);
+    CHECK_THAT(cuda.err, Catch::StartsWith("ssltool heatmap: error: --backend cuda: "));
+  }
   CHECK(std::filesystem::is_empty(dir));  // nothing written by the refused runs
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("heatmap --backend cuda runs where a device answers", "[cli][heatmap][cuda]") {
+  const BackendInfo info = backendInfo();
+  if (info.cuda_devices == 0) {
+    WARN("skipped: " << (info.cuda_compiled ? "no CUDA device answers (" + info.cuda_status + ")"
+                                            : std::string("this build has no CUDA backend")));
+    return;
+  }
+  const std::string dir = freshTempDir("heatmap_cuda");
+  const RunResult r = runSsltool("heatmap --json --grid 0:1:0:1 --res 0.5 --backend cuda --out " + dir);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  REQUIRE(j["maps"].size() == 2);
+  CHECK(j["maps"][0]["backend"] == "cuda");
+  CHECK(j["maps"][0]["threads"] == 9);  // one device thread per cell
+  CHECK(j["maps"][0]["cells_with_time"] == 8);  // all but the ball's cell
   std::filesystem::remove_all(dir);
 }
 

@@ -1,9 +1,11 @@
 #include "compute/heatmap.hpp"
 
 #include <cmath>
+#include <string>
 
 #include <catch2/catch.hpp>
 
+#include "compute/backends.hpp"
 #include "core/error.hpp"
 
 namespace ssl {
@@ -13,6 +15,14 @@ namespace {
 HeatmapRequest paperScenario(double speed, double res = 0.1) {
   HeatmapRequest r;
   r.grid = makeGrid(-2.0, 2.0, -2.0, 2.0, res, "test");
+  r.ball_vel = {0, speed};
+  return r;
+}
+
+// The CLI's default maps (ssltool heatmap with no options): the paper's Fig. 6 view at 2 cm.
+HeatmapRequest defaultMap(double speed) {
+  HeatmapRequest r;
+  r.grid = makeGrid(-2.0, 2.0, -1.5, 3.0, 0.02, "test");
   r.ball_vel = {0, speed};
   return r;
 }
@@ -53,6 +63,36 @@ TEST_CASE("the heatmap is the predict time per cell", "[compute][heatmap]") {
   CHECK(std::isnan(cellAt(r, result.time, 0.0, 0.0)));
 }
 
+TEST_CASE("the shared cell function is predict's time through the Params wrapper", "[compute][heatmap]") {
+  // heatmapCell (SSL_HD, on PredictParams) is what every backend runs, the CUDA kernel included.
+  const Params params = Params::defaults();
+  const PredictParams predict_params = predictParams(params);
+  for (PredictMode mode : {PredictMode::kPursuit, PredictMode::kIntercept, PredictMode::kBest}) {
+    HeatmapRequest r = paperScenario(1.5, 0.5);
+    r.mode = mode;
+    r.ball_pos = {0.2, -0.1};
+    r.ball_vel = {0.4, 1.2};
+    r.robot_vel = {-0.5, 0.3};
+    for (std::size_t j = 0; j < r.grid.ny; ++j) {
+      for (std::size_t i = 0; i < r.grid.nx; ++i) {
+        PursuitScenario sc;
+        sc.ball_pos = r.ball_pos;
+        sc.ball_vel = r.ball_vel;
+        sc.robot_pos = r.grid.cellCenter(i, j);
+        sc.robot_vel = r.robot_vel;
+        const double cell = heatmapCell(predict_params, r, sc.robot_pos);
+        CAPTURE(toString(mode), i, j);
+        CHECK(cell == heatmapCell(params, r, sc.robot_pos));
+        if ((sc.robot_pos - sc.ball_pos).norm() < params.field.robot_radius + params.field.ball_radius) {
+          CHECK(std::isnan(cell));
+        } else {
+          CHECK(cell == predict(params, sc, mode, SearchMethod::kFast).time);
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("cells outside the field get no time", "[compute][heatmap]") {
   const Params params = Params::defaults();
   HeatmapRequest r;
@@ -85,8 +125,34 @@ TEST_CASE("serial and OpenMP give the same times", "[compute][heatmap][backend]"
   }
 }
 
-TEST_CASE("the CUDA backend refuses to run without its kernel", "[compute][heatmap][backend]") {
-  CHECK_THROWS_AS(computeHeatmap(Params::defaults(), paperScenario(1.5, 0.5), Backend::kCuda, 0), std::runtime_error);
+TEST_CASE("CUDA and serial give the same times on the default maps", "[compute][heatmap][backend][cuda]") {
+  const Params params = Params::defaults();
+  const BackendInfo info = backendInfo();
+  if (info.cuda_devices == 0) {
+    WARN("skipped: " << (info.cuda_compiled ? "no CUDA device answers (" + info.cuda_status + ")"
+                                            : std::string("this build has no CUDA backend")));
+    if (info.cuda_compiled) {
+      // Built with CUDA but no device here: the backend must fail loudly, not return a map.
+      CHECK_THROWS_AS(computeHeatmap(params, defaultMap(1.5), Backend::kCuda, 0), std::runtime_error);
+    }
+    return;
+  }
+  for (double speed : {0.5, 1.5}) {
+    const HeatmapRequest r = defaultMap(speed);
+    const HeatmapResult serial = computeHeatmap(params, r, Backend::kSerial, 1);
+    const HeatmapResult cuda = computeHeatmap(params, r, Backend::kCuda, 0);
+    CHECK(cuda.backend == Backend::kCuda);
+    REQUIRE(cuda.time.size() == serial.time.size());
+    std::size_t compared = 0;
+    for (std::size_t k = 0; k < serial.time.size(); ++k) {
+      CAPTURE(speed, k, serial.time[k], cuda.time[k]);
+      REQUIRE(std::isnan(serial.time[k]) == std::isnan(cuda.time[k]));
+      if (std::isnan(serial.time[k])) continue;
+      REQUIRE(std::abs(serial.time[k] - cuda.time[k]) <= 1e-6);
+      ++compared;
+    }
+    CHECK(compared > serial.time.size() / 2);
+  }
 }
 
 TEST_CASE("Fig. 6: behind the ball is faster than in front at equal distance", "[compute][heatmap][paper]") {
