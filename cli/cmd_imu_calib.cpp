@@ -1,14 +1,177 @@
-// ssltool imu-calib: IMU-to-vision yaw calibration from robot logs.
-//
-// Its issue, #6, has not landed yet: the subcommand parses the shared options, so a bad
-// --params file is refused like everywhere else, then says it has not landed and exits 1.
+// ssltool imu-calib: IMU-to-vision yaw calibration from logs (the paper's eq. (3)) and target-yaw
+// conversion. The trackline experiment (Fig. 5) and --plot are still to come (issue #6).
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "core/angles.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "imu/yaw_calibration.hpp"
+#include "io/imu_csv.hpp"
 
 namespace ssl::cli {
+namespace {
+
+using nlohmann::json;
+
+struct Options {
+  std::string input;
+  std::string imu, vision;
+  double vision_latency = 0.0;
+  bool estimate_latency = false;
+  double max_latency = 0.2;
+  bool json = false;
+  std::string write_params;
+  double convert_target = 0.0;
+  CLI::Option* convert_option = nullptr;
+  int robot = -1;
+  std::string calib;
+};
+
+constexpr const char* kFooter = R"(Δθ = θ_IMU − θ_SSL at each vision update (the paper's eq. (3)), per robot: a robust line
+Δθ(t) = offset + drift·(t − t_first) with vision misdetections and 180° flips rejected.
+Inputs: --input CSV with the header t,robot_id,imu_yaw,vision_yaw (s, rad; vision_yaw empty where
+vision did not see the robot), or --imu CSV (t,robot_id,imu_yaw) with --vision CSV
+(t,robot_id,vision_yaw), matched at the vision times minus --vision-latency or the latency found by
+--estimate-latency (the lag that best correlates the two yaw rates).
+JSON (--json): {"robots": [ {robot_id, status (ok | too_few_samples), offset_rad (at the first
+time), offset_end_rad (at the last), offset_deg, drift_rad_per_s, rms_rad, samples, outliers,
+t_first_s, t_last_s, latency_s (when estimated)} ]}.
+--write-params FILE writes {"imu_calibration": {"robots": [ {robot_id, offset_rad, drift_rad_per_s,
+t_s} ]}} with each robot's latest Δθ, for flash. --convert-target THETA --robot ID --calib FILE
+prints θ_t_IMU = wrap(θ_t_SSL + Δθ) with that robot's latest Δθ (JSON: {"theta_imu": ...}).)";
+
+void setup(CLI::App& app, Options& o) {
+  app.add_option("--input", o.input, "Combined CSV log, a file or - for stdin");
+  app.add_option("--imu", o.imu, "IMU stream CSV (with --vision)");
+  app.add_option("--vision", o.vision, "Vision stream CSV (with --imu)");
+  app.add_option("--vision-latency", o.vision_latency, "Vision latency [s] for --imu/--vision")->capture_default_str();
+  app.add_flag("--estimate-latency", o.estimate_latency, "Find the vision latency from the yaw rates");
+  app.add_option("--max-latency", o.max_latency, "Largest latency tried [s]")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--json", o.json, "Print JSON");
+  app.add_option("--write-params", o.write_params, "Write the per-robot calibration for flash (JSON)");
+  o.convert_option = app.add_option("--convert-target", o.convert_target, "Target yaw in the vision frame [rad]");
+  app.add_option("--robot", o.robot, "Robot id for --convert-target");
+  app.add_option("--calib", o.calib, "Calibration JSON (from --write-params or --json) for --convert-target");
+  app.footer(kFooter);
+}
+
+json calibrationJson(const YawCalibration& c) {
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json j{{"robot_id", c.robot_id},
+         {"status", c.status == YawCalibrationStatus::ok ? "ok" : "too_few_samples"},
+         {"offset_rad", num(c.offset_rad)},
+         {"offset_end_rad", num(c.offset_end_rad)},
+         {"offset_deg", num(c.offset_deg)},
+         {"drift_rad_per_s", num(c.drift_rad_per_s)},
+         {"rms_rad", num(c.rms_rad)},
+         {"samples", c.samples},
+         {"outliers", c.outliers},
+         {"t_first_s", num(c.t_first_s)},
+         {"t_last_s", num(c.t_last_s)}};
+  if (c.has_latency) j["latency_s"] = c.latency_s;
+  return j;
+}
+
+// θ_t^IMU = wrap(θ_t^SSL + Δθ) with the robot's latest Δθ from a calibration file.
+void runConvert(const Options& o) {
+  if (o.calib.empty()) throw InputError("--convert-target: needs --calib FILE");
+  if (o.robot < 0) throw InputError("--convert-target: needs --robot ID");
+  if (!std::isfinite(o.convert_target)) throw InputError("--convert-target: expected a finite angle");
+  json doc;
+  try {
+    doc = json::parse(readInput("--calib", o.calib));
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("--calib {}: not valid JSON: {}", o.calib, e.what()));
+  }
+  const json* robots = nullptr;
+  if (doc.contains("imu_calibration") && doc["imu_calibration"].contains("robots")) robots = &doc["imu_calibration"]["robots"];
+  if (doc.contains("robots")) robots = &doc["robots"];
+  if (robots == nullptr || !robots->is_array()) throw InputError(fmt::format("--calib {}: no \"robots\" list", o.calib));
+  for (const json& r : *robots) {
+    if (!r.contains("robot_id") || r["robot_id"] != o.robot) continue;
+    const char* key = r.contains("offset_end_rad") ? "offset_end_rad" : "offset_rad";
+    if (!r.contains(key) || !r[key].is_number()) {
+      throw InputError(fmt::format("--calib {}: robot {}: {}: expected a number", o.calib, o.robot, key));
+    }
+    const double theta_imu = wrapAngle(o.convert_target + r[key].get<double>());
+    fmt::print("{}\n", json{{"theta_imu", theta_imu}}.dump());
+    return;
+  }
+  throw InputError(fmt::format("--calib {}: no calibration for robot {}", o.calib, o.robot));
+}
+
+void run(const Options& o, const Context& ctx) {
+  if (o.convert_option->count() > 0) {
+    runConvert(o);
+    return;
+  }
+  const bool streams = !o.imu.empty() || !o.vision.empty();
+  if (streams == !o.input.empty()) {
+    throw InputError("expected either --input FILE or both --imu FILE and --vision FILE");
+  }
+  YawCalibrationOptions options;
+  std::vector<YawCalibration> calibrations;
+  if (!streams) {
+    const std::vector<YawSample> samples = parseYawCsv(readInput("--input", o.input), "--input " + o.input);
+    calibrations = calibrateYaw(samples, options);
+  } else {
+    if (o.imu.empty() || o.vision.empty()) throw InputError("--imu and --vision go together");
+    if (!std::isfinite(o.vision_latency) || o.vision_latency < 0) {
+      throw InputError(fmt::format("--vision-latency: expected a number >= 0, got {}", o.vision_latency));
+    }
+    const std::vector<ImuSample> imu = parseImuCsv(readInput("--imu", o.imu), "--imu " + o.imu);
+    const std::vector<VisionSample> vision = parseVisionCsv(readInput("--vision", o.vision), "--vision " + o.vision);
+    if (o.estimate_latency) {
+      calibrations = calibrateYawStreams(imu, vision, options, o.max_latency, 0.001);
+    } else {
+      calibrations = calibrateYaw(matchStreams(imu, vision, o.vision_latency), options);
+    }
+  }
+  for (const YawCalibration& c : calibrations) {
+    if (c.status != YawCalibrationStatus::ok) {
+      fmt::print(stderr, "ssltool {}: warning: robot {}: too few usable vision samples ({} seen, {} rejected)\n",
+                 ctx.name, c.robot_id, c.samples, c.outliers);
+    }
+  }
+  if (!o.write_params.empty()) {
+    json robots = json::array();
+    for (const YawCalibration& c : calibrations) {
+      if (c.status != YawCalibrationStatus::ok) continue;
+      robots.push_back({{"robot_id", c.robot_id}, {"offset_rad", c.offset_end_rad},
+                        {"drift_rad_per_s", c.drift_rad_per_s}, {"t_s", c.t_last_s}});
+    }
+    writeFileAtomic(o.write_params, json{{"imu_calibration", {{"robots", robots}}}}.dump(2) + "\n");
+  }
+  if (o.json) {
+    json robots = json::array();
+    for (const YawCalibration& c : calibrations) robots.push_back(calibrationJson(c));
+    fmt::print("{}\n", json{{"robots", robots}}.dump());
+    return;
+  }
+  for (const YawCalibration& c : calibrations) {
+    if (c.status != YawCalibrationStatus::ok) {
+      fmt::print("robot {}: no calibration (too few usable vision samples)\n", c.robot_id);
+      continue;
+    }
+    fmt::print("robot {}: offset {:.3f} deg ({:.5f} rad), {:.3f} deg at the end, drift {:.3g} rad/s, rms {:.3f} deg, "
+               "{} samples, {} outliers{}\n",
+               c.robot_id, c.offset_deg, c.offset_rad, c.offset_end_rad * 180.0 / kPi, c.drift_rad_per_s,
+               c.rms_rad * 180.0 / kPi, c.samples, c.outliers,
+               c.has_latency ? fmt::format(", latency {:.1f} ms", c.latency_s * 1e3) : "");
+  }
+}
+
+}  // namespace
 
 Runner attachImuCalib(CLI::App& app) {
-  app.footer("This subcommand has not landed yet: issue #6.");
-  return notLanded("imu-calib", "#6");
+  auto options = std::make_shared<Options>();
+  setup(app, *options);
+  return [options](const Context& ctx) { run(*options, ctx); };
 }
 
 }  // namespace ssl::cli

@@ -1,0 +1,76 @@
+// End-to-end tests of `ssltool imu-calib`: calibration from a generated log, --write-params,
+// --convert-target, bad input.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "support/imu_log.hpp"
+#include "support/run_ssltool.hpp"
+
+namespace ssl::test {
+
+TEST_CASE("imu-calib calibrates each robot of a generated log", "[cli][imu]") {
+  const std::string dir = freshTempDir("imu_cli");
+  std::mt19937_64 rng(3);
+  // Robot 1 near +π so that wrapping matters; robot 4 ordinary.
+  const std::vector<RobotTruth> robots = {randomRobot(1, kPi - 0.01, 0.002, rng), randomRobot(4, 0.7, -0.001, rng)};
+  ImuLogConfig config;
+  config.duration_s = 20.0;
+  config.gap_start_s = 5.0;
+  const ImuLog log = generateImuLog(config, robots, 11);
+  {
+    std::ofstream csv(dir + "/log.csv");
+    csv << "t,robot_id,imu_yaw,vision_yaw\n";
+    for (const YawSample& s : log.matched) {
+      csv << fmt::format("{:.6f},{},{:.9f},{}\n", s.t_s, s.robot_id, s.imu_yaw_rad,
+                         s.vision_seen ? fmt::format("{:.9f}", s.vision_yaw_rad) : "");
+    }
+  }
+  const RunResult r = runSsltool("imu-calib --json --input " + dir + "/log.csv --write-params " + dir + "/calib.json");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  REQUIRE(j["robots"].size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const nlohmann::json& c = j["robots"][k];
+    CAPTURE(k);
+    CHECK(c["robot_id"] == robots[k].robot_id);
+    CHECK(c["status"] == "ok");
+    // Δθ at the first seen sample, against the truth there (the matched samples' time base).
+    const double truth = wrapAngle(robots[k].delta(c["t_first_s"].get<double>()));
+    CHECK(std::abs(wrapAngle(c["offset_rad"].get<double>() - truth)) < 0.2 * kDeg);
+    CHECK(c["drift_rad_per_s"].get<double>() == Approx(robots[k].drift_rad_per_s).epsilon(0.05));
+    CHECK(c["outliers"].get<int>() > 0);
+  }
+  // The target conversion with robot 4's latest offset: θ_IMU = wrap(θ_SSL + Δθ_end).
+  const RunResult conv = runSsltool("imu-calib --convert-target 3.0 --robot 1 --calib " + dir + "/calib.json");
+  REQUIRE(conv.exit_code == 0);
+  const double expected = wrapAngle(3.0 + j["robots"][0]["offset_end_rad"].get<double>());
+  CHECK(nlohmann::json::parse(conv.out)["theta_imu"].get<double>() == Approx(expected).margin(1e-12));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("imu-calib refuses bad input with one line and no file", "[cli][imu]") {
+  const std::string dir = freshTempDir("imu_bad");
+  {
+    std::ofstream csv(dir + "/bad.csv");
+    csv << "t,robot_id,imu_yaw,vision_yaw\n0.0,1,0.5,0.4\n0.1,1,abc,0.4\n";
+  }
+  const RunResult bad = runSsltool("imu-calib --input " + dir + "/bad.csv --write-params " + dir + "/out.json");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err == "ssltool imu-calib: error: --input " + dir + "/bad.csv: line 3: imu_yaw: expected a number, got 'abc'\n");
+  CHECK_FALSE(std::filesystem::exists(dir + "/out.json"));
+  const RunResult none = runSsltool("imu-calib");
+  CHECK(none.exit_code == 2);
+  CHECK_THAT(none.err, Catch::Contains("expected either --input FILE or both --imu FILE and --vision FILE"));
+  const RunResult conv = runSsltool("imu-calib --convert-target 1 --robot 9 --calib " + dir + "/absent.json");
+  CHECK(conv.exit_code == 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace ssl::test
