@@ -1,6 +1,7 @@
 // ssltool imu-calib: IMU-to-vision yaw calibration from logs (the paper's eq. (3)) and target-yaw
-// conversion. The trackline experiment (Fig. 5) and --plot are still to come (issue #6).
+// conversion. The trackline experiment (Fig. 5) is still to come (issue #6).
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "imu/yaw_calibration.hpp"
+#include "io/figure.hpp"
 #include "io/imu_csv.hpp"
 
 namespace ssl::cli {
@@ -26,6 +28,7 @@ struct Options {
   double max_latency = 0.2;
   bool json = false;
   std::string write_params;
+  std::string plot;
   double convert_target = 0.0;
   CLI::Option* convert_option = nullptr;
   int robot = -1;
@@ -54,6 +57,7 @@ void setup(CLI::App& app, Options& o) {
   app.add_option("--max-latency", o.max_latency, "Largest latency tried [s]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_flag("--json", o.json, "Print JSON");
   app.add_option("--write-params", o.write_params, "Write the per-robot calibration for flash (JSON)");
+  app.add_option("--plot", o.plot, "Figure FILE.png or FILE.svg: Δθ over time per robot, the fit, the rejected samples");
   o.convert_option = app.add_option("--convert-target", o.convert_target, "Target yaw in the vision frame [rad]");
   app.add_option("--robot", o.robot, "Robot id for --convert-target");
   app.add_option("--calib", o.calib, "Calibration JSON (from --write-params or --json) for --convert-target");
@@ -75,6 +79,32 @@ json calibrationJson(const YawCalibration& c) {
          {"t_last_s", num(c.t_last_s)}};
   if (c.has_latency) j["latency_s"] = c.latency_s;
   return j;
+}
+
+// Δθ over time per robot [deg]: the accepted samples as dots, the fitted line, the rejected ones.
+void writePlot(const std::string& path, const std::vector<YawCalibration>& calibrations) {
+  LinePlotFigure fig;
+  fig.title = "IMU yaw offset: delta = theta_IMU - theta_SSL";
+  fig.x_label = "t [s]";
+  fig.y_label = "delta [deg]";
+  constexpr double kGap = std::numeric_limits<double>::quiet_NaN();  // isolates points into dots
+  for (const YawCalibration& c : calibrations) {
+    if (c.status != YawCalibrationStatus::ok) continue;
+    LineSeries kept{fmt::format("robot {} samples", c.robot_id), {}, {}};
+    LineSeries rejected{fmt::format("robot {} rejected", c.robot_id), {}, {}};
+    for (const YawFitPoint& p : c.points) {
+      LineSeries& s = p.inlier ? kept : rejected;
+      s.x.insert(s.x.end(), {p.t_s, kGap});
+      s.y.insert(s.y.end(), {p.delta_rad * 180.0 / kPi, kGap});
+    }
+    const double a_deg = c.offset_rad * 180.0 / kPi;
+    const double b_deg = a_deg + c.drift_rad_per_s * (c.t_last_s - c.t_first_s) * 180.0 / kPi;
+    LineSeries fit{fmt::format("robot {} fit", c.robot_id), {c.t_first_s, c.t_last_s}, {a_deg, b_deg}};
+    fig.series.push_back(std::move(kept));
+    fig.series.push_back(std::move(fit));
+    if (!rejected.x.empty()) fig.series.push_back(std::move(rejected));
+  }
+  writeLinePlotFigure(fig, path);
 }
 
 // θ_t^IMU = wrap(θ_t^SSL + Δθ) with the robot's latest Δθ from a calibration file.
@@ -115,6 +145,7 @@ void run(const Options& o, const Context& ctx) {
     throw InputError("expected either --input FILE or both --imu FILE and --vision FILE");
   }
   YawCalibrationOptions options;
+  options.keep_points = !o.plot.empty();
   std::vector<YawCalibration> calibrations;
   if (!streams) {
     const std::vector<YawSample> samples = parseYawCsv(readInput("--input", o.input), "--input " + o.input);
@@ -147,6 +178,7 @@ void run(const Options& o, const Context& ctx) {
     }
     writeFileAtomic(o.write_params, json{{"imu_calibration", {{"robots", robots}}}}.dump(2) + "\n");
   }
+  if (!o.plot.empty()) writePlot(o.plot, calibrations);
   if (o.json) {
     json robots = json::array();
     for (const YawCalibration& c : calibrations) robots.push_back(calibrationJson(c));

@@ -129,7 +129,7 @@ Line leastSquares(std::span<const double> x, std::span<const double> y, const st
 
 YawCalibration calibrateOne(int robot_id, std::vector<YawSample> seen, const YawCalibrationOptions& options) {
   YawCalibration cal{robot_id, YawCalibrationStatus::too_few_samples, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN,
-                     seen.size(), 0, false, 0.0};
+                     seen.size(), 0, false, 0.0, {}};
   if (seen.empty()) return cal;
   std::stable_sort(seen.begin(), seen.end(), [](const YawSample& l, const YawSample& r) { return l.t_s < r.t_s; });
   const std::size_t n = seen.size();
@@ -181,6 +181,13 @@ YawCalibration calibrateOne(int robot_id, std::vector<YawSample> seen, const Yaw
   cal.offset_deg = cal.offset_rad * 180.0 / kPi;
   cal.drift_rad_per_s = line.b;
   cal.rms_rad = std::sqrt(sum_sq / static_cast<double>(inliers));
+  if (options.keep_points) {
+    cal.points.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double fit = line.a + line.b * x[i];
+      cal.points.push_back({t[i], fit + angleDifference(d[i], fit), inlier[i] != 0});
+    }
+  }
   return cal;
 }
 

@@ -54,6 +54,8 @@ struct YawCalibrationOptions {
   bool fit_drift = true;
   /// Most reweighting rounds of the trimmed least squares; ≥ 1.
   int max_iterations = 30;
+  /// Keep every sample's Δθ and verdict in YawCalibration::points (for plots).
+  bool keep_points = false;
 
   /// @throws InputError naming the field, its value and the broken rule.
   void validate() const;
@@ -62,6 +64,13 @@ struct YawCalibrationOptions {
 enum class YawCalibrationStatus {
   ok,               ///< every field is set
   too_few_samples,  ///< fewer than min_inliers inliers: the angle and drift fields are NaN
+};
+
+/// One seen sample of a robot as the fit saw it.
+struct YawFitPoint {
+  double t_s;        ///< time stamp (s)
+  double delta_rad;  ///< Δθ unwrapped to within π of the fit at t_s (rad)
+  bool inlier;       ///< false: rejected (misdetection, 180° flip)
 };
 
 /// Calibration of one robot. The fit is Δθ(t) = a + b·(t − t_first_s), Δθ = θ^IMU − θ^SSL.
@@ -79,6 +88,7 @@ struct YawCalibration {
   std::size_t outliers;     ///< seen samples rejected (misdetections, 180° flips)
   bool has_latency;         ///< whether latency_s was estimated (calibrateYawStreams sets it)
   double latency_s;         ///< vision latency used to match the streams (s); 0 without one
+  std::vector<YawFitPoint> points;  ///< with options.keep_points and status ok: every seen sample
 };
 
 /// One calibration per robot id present in `samples` (seen or not), sorted by id. Only samples

@@ -32,8 +32,10 @@ TEST_CASE("imu-calib calibrates each robot of a generated log", "[cli][imu]") {
                          s.vision_seen ? fmt::format("{:.9f}", s.vision_yaw_rad) : "");
     }
   }
-  const RunResult r = runSsltool("imu-calib --json --input " + dir + "/log.csv --write-params " + dir + "/calib.json");
+  const RunResult r = runSsltool("imu-calib --json --input " + dir + "/log.csv --write-params " + dir +
+                                 "/calib.json --plot " + dir + "/delta.png");
   REQUIRE(r.exit_code == 0);
+  CHECK(std::filesystem::file_size(dir + "/delta.png") > 1000);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   REQUIRE(j["robots"].size() == 2);
   for (std::size_t k = 0; k < 2; ++k) {
