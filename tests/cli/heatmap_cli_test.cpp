@@ -1,4 +1,5 @@
 // End-to-end tests of `ssltool heatmap`: files, sidecar fields, CSV, errors.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -100,6 +101,31 @@ TEST_CASE("heatmap --backend cuda runs where a device answers", "[cli][heatmap][
   CHECK(j["maps"][0]["backend"] == "cuda");
   CHECK(j["maps"][0]["threads"] == 9);  // one device thread per cell
   CHECK(j["maps"][0]["cells_with_time"] == 8);  // all but the ball's cell
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace ssl::test
+
+namespace ssl::test {
+
+TEST_CASE("heatmap shows a progress line on a terminal only", "[cli][heatmap]") {
+  const std::string dir = freshTempDir("heatmap_progress");
+  // A map that takes more than a second on two cores: the whole field at 1.5 cm.
+  const std::string args = "heatmap --backend omp --full-field --res 0.015 --ball-vel 1,1 --out " + dir;
+  // `script` gives the command a terminal; its output is what the terminal showed.
+  const std::string log = dir + "/tty.log";
+  const std::string command = std::string("script -qec \"'") + SSLTOOL_BINARY + "' " + args + "\" " + log +
+                              " >/dev/null 2>&1 </dev/null";
+  REQUIRE(std::system(command.c_str()) == 0);
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  CHECK_THAT(s.str(), Catch::Contains("ssltool heatmap: pursuit_vx1.00_vy1.00: "));
+  CHECK_THAT(s.str(), Catch::Contains("%"));
+  // Not a terminal: silent on stderr.
+  const RunResult piped = runSsltool(args);
+  CHECK(piped.exit_code == 0);
+  CHECK(piped.err.empty());
   std::filesystem::remove_all(dir);
 }
 
