@@ -32,6 +32,7 @@ add_library(ssl SHARED
   compute/grid.cpp
   compute/heatmap.cpp
   imu/yaw_calibration.cpp
+  imu/trackline_sim.cpp
   io/imu_csv.cpp
   ${SSL_EMBEDDED_HPP})
 add_library(ssl::ssl ALIAS ssl)
@@ -42,7 +43,7 @@ target_include_directories(ssl PUBLIC
   ${PROJECT_SOURCE_DIR}/firmware/include)
 target_link_libraries(ssl
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
-  PRIVATE ssl_warnings PkgConfig::CAIRO)
+  PRIVATE ssl_warnings PkgConfig::CAIRO ssl_firmware)
 target_compile_definitions(ssl PRIVATE SSL_VERSION="${PROJECT_VERSION}")
 if(SSL_HAVE_CUDA)
   # The heatmap kernel runs the SSL_HD headers of core/, model/, predict/ and compute/ on the

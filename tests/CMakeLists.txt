@@ -22,10 +22,11 @@ target_link_libraries(io_test PRIVATE PkgConfig::CAIRO)  # the test reads its PN
 ssl_add_test(compute_test compute/heatmap_test.cpp)
 ssl_add_test(dribbler_test dribbler/contact_model_test.cpp)
 ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
+ssl_add_test(trackline_test imu/trackline_sim_test.cpp)
 ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(cli_test ssltool)
 
-add_executable(firmware_test firmware/yaw_correction_test.cpp)
+add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_planner_test.cpp firmware/velocity_pid_test.cpp)
 target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)
 catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:")
 

@@ -15,7 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-enum class Rule { kPositive, kNegative, kNonNegative, kUnitInterval, kPositiveList };
+enum class Rule { kPositive, kNegative, kNonNegative, kUnitInterval, kFinite, kPositiveList };
 
 struct Entry {
   std::string_view section;
@@ -32,6 +32,7 @@ std::string_view ruleText(Rule rule) {
     case Rule::kNegative: return "a negative number";
     case Rule::kNonNegative: return "a number >= 0";
     case Rule::kUnitInterval: return "a number in [0, 1]";
+    case Rule::kFinite: return "a finite number";
     case Rule::kPositiveList: return "a non-empty list of positive numbers";
   }
   return "";
@@ -91,6 +92,36 @@ const std::vector<Entry>& entries() {
         SSL_PARAM(dribbler, v0, kNonNegative, "m/s", "ball speed at first contact v0 (Table 1: 2)"),
         SSL_PARAM(dribbler, f, kNonNegative, "N", "force pushing the ball into the bar f (Table 1: 0.13524)"),
         SSL_PARAM(dribbler, dt, kPositive, "s", "integration step (the paper's 0.0001)"),
+        SSL_PARAM(trackline, speed, kPositive, "m/s", "speed along the line; default 1.5, a typical SSL drive"),
+        SSL_PARAM(trackline, lateral_gain, kPositive, "1/s",
+                  "software pulls toward the line with v_y = -lateral_gain y (|v_y| <= speed); default 3"),
+        SSL_PARAM(trackline, start_x, kFinite, "m", "start position x; default 0"),
+        SSL_PARAM(trackline, start_y, kFinite, "m", "start distance from the line y = 0; default -0.5"),
+        SSL_PARAM(trackline, start_yaw, kFinite, "rad",
+                  "start heading; the target heading is 0 (along the line); default 2.5, a large turn made "
+                  "while reaching the line"),
+        SSL_PARAM(trackline, duration, kPositive, "s", "simulated time; default 4"),
+        SSL_PARAM(trackline, vision_rate, kPositive, "Hz",
+                  "vision frames and software cycles per second; default 74, the paper's camera rate"),
+        SSL_PARAM(trackline, vision_latency, kNonNegative, "s",
+                  "from camera capture to the command reaching the robot; default 0.035"),
+        SSL_PARAM(trackline, vision_noise, kNonNegative, "rad", "standard deviation of the vision yaw; default 0.01"),
+        SSL_PARAM(trackline, imu_rate, kPositive, "Hz",
+                  "IMU samples and robot control cycles per second (also the simulation step); default 1000"),
+        SSL_PARAM(trackline, imu_noise, kNonNegative, "rad", "standard deviation of the IMU yaw; default 0.002"),
+        SSL_PARAM(trackline, imu_bias_drift, kFinite, "rad/s",
+                  "IMU yaw drift left after the calibration; default 0.002"),
+        SSL_PARAM(trackline, imu_offset, kFinite, "rad",
+                  "IMU yaw offset from the vision frame at power-on (eq. (3)'s delta theta, calibrated); "
+                  "default 1.0"),
+        SSL_PARAM(trackline, omega_max, kPositive, "rad/s", "yaw-rate limit of the angle planner; default 6"),
+        SSL_PARAM(trackline, alpha_max, kPositive, "rad/s^2", "yaw-acceleration limit of the angle planner; default 20"),
+        SSL_PARAM(trackline, actuator_tau, kPositive, "s",
+                  "first-order lag of the drive, body velocity and yaw rate; default 0.05"),
+        SSL_PARAM(trackline, velocity_kp, kNonNegative, "",
+                  "case B: robot velocity PID proportional gain on the IMU-integrated velocity; default 2"),
+        SSL_PARAM(trackline, velocity_ki, kNonNegative, "1/s", "case B: robot velocity PID integral gain; default 20"),
+        SSL_PARAM(trackline, seed, kNonNegative, "", "noise seed (integer part used); default 1"),
     };
     t.push_back(Entry{"dribbler", "M", Rule::kPositiveList,
                       ParamSpec{"dribbler.M", "kg", {}, "dribbler masses M to compare (Table 1: 0.05, 0.15, 0.25)"},
@@ -104,7 +135,7 @@ const std::vector<Entry>& entries() {
 }
 #undef SSL_PARAM
 
-constexpr std::string_view kSections[] = {"ball", "robot", "pursuit", "field", "dribbler"};
+constexpr std::string_view kSections[] = {"ball", "robot", "pursuit", "field", "dribbler", "trackline"};
 
 std::string show(const json& value) { return value.dump(); }
 
@@ -125,6 +156,7 @@ bool satisfies(Rule rule, double v) {
     case Rule::kNegative: return v < 0;
     case Rule::kNonNegative: return v >= 0;
     case Rule::kUnitInterval: return v >= 0 && v <= 1;
+    case Rule::kFinite: return true;
     case Rule::kPositiveList: return v > 0;
   }
   return false;
@@ -270,7 +302,7 @@ Params overlayParams(const Params& base, const json& overlay, std::string_view l
     bool known = false;
     for (std::string_view s : kSections) known = known || s == section;
     if (!known) {
-      fail(label, section, "unknown section (expected ball, robot, pursuit, field or dribbler)");
+      fail(label, section, "unknown section (expected ball, robot, pursuit, field, dribbler or trackline)");
     }
     applySection(params, section, object, label, /*require_all=*/false);
   }

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "dribbler/sweep.hpp"
 
 int main(int argc, char** argv) {
@@ -38,12 +39,10 @@ int main(int argc, char** argv) {
       seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       if (runs.empty()) return 1;
     }
-    const double n = static_cast<double>(seconds.size());
-    const double mean = std::accumulate(seconds.begin(), seconds.end(), 0.0) / n;
-    double var = 0;
-    for (double s : seconds) var += (s - mean) * (s - mean);
-    std::printf("%8d %10.3f %10.3f %10.3f %14.0f\n", threads, mean, std::sqrt(var / n),
-                *std::max_element(seconds.begin(), seconds.end()), static_cast<double>(cases.size()) / mean);
+    const bench::Stats st = bench::summarize(seconds, bench::Worst::kLargest);
+    const double mean = st.mean;
+    std::printf("%8d %10.3f %10.3f %10.3f %14.0f\n", threads, st.mean, st.stddev, st.worst,
+                static_cast<double>(cases.size()) / st.mean);
     if (threads == 1) one = mean;
     else std::printf("speed-up %d threads / 1: %.2fx\n", threads, one / mean);
     if (omp_get_max_threads() == 1) break;

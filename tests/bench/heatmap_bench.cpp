@@ -17,21 +17,15 @@
 
 #include "compute/backends.hpp"
 #include "compute/heatmap.hpp"
+#include "bench_stats.hpp"
 
 namespace {
 
 using namespace ssl;
 
-struct Stats {
-  double mean, stddev, worst;
-};
+using bench::Stats;
 
-Stats stats(const std::vector<double>& v) {
-  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  double var = 0;
-  for (double x : v) var += (x - mean) * (x - mean);
-  return {mean, std::sqrt(var / static_cast<double>(v.size())), *std::max_element(v.begin(), v.end())};
-}
+Stats stats(const std::vector<double>& seconds) { return bench::summarize(seconds, bench::Worst::kLargest); }
 
 Stats timeMaps(const Params& params, const std::vector<HeatmapRequest>& maps, Backend backend, int threads, int reps) {
   std::vector<double> seconds;

@@ -16,21 +16,15 @@
 
 #include "predict/pursuit.hpp"
 #include "support/random_scenarios.hpp"
+#include "bench_stats.hpp"
 
 namespace {
 
 using namespace ssl;
 
-struct Stats {
-  double mean, stddev, worst;
-};
+using bench::Stats;
 
-Stats stats(const std::vector<double>& v) {
-  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  double var = 0;
-  for (double x : v) var += (x - mean) * (x - mean);
-  return {mean, std::sqrt(var / static_cast<double>(v.size())), *std::min_element(v.begin(), v.end())};
-}
+Stats stats(const std::vector<double>& rates) { return bench::summarize(rates, bench::Worst::kSmallest); }
 
 }  // namespace
 
