@@ -1,7 +1,9 @@
 // ssltool imu-calib: IMU-to-vision yaw calibration from logs (the paper's eq. (3)) and target-yaw
-// conversion. The trackline experiment (Fig. 5) is still to come (issue #6).
+// conversion, the trackline experiment (Fig. 5), and generated logs with known truth.
 #include <cmath>
 #include <limits>
+#include <random>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +13,8 @@
 #include "core/angles.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "imu/synthetic_log.hpp"
+#include "imu/trackline_sim.hpp"
 #include "imu/yaw_calibration.hpp"
 #include "io/figure.hpp"
 #include "io/imu_csv.hpp"
@@ -33,6 +37,9 @@ struct Options {
   CLI::Option* convert_option = nullptr;
   int robot = -1;
   std::string calib;
+  bool trackline = false;
+  std::string generate_log;
+  unsigned seed = 1;
 };
 
 constexpr const char* kFooter = R"(Δθ = θ_IMU − θ_SSL at each vision update (the paper's eq. (3)), per robot: a robust line
@@ -46,7 +53,14 @@ time), offset_end_rad (at the last), offset_deg, drift_rad_per_s, rms_rad, sampl
 t_first_s, t_last_s, latency_s (when estimated)} ]}.
 --write-params FILE writes {"imu_calibration": {"robots": [ {robot_id, offset_rad, drift_rad_per_s,
 t_s} ]}} with each robot's latest Δθ, for flash. --convert-target THETA --robot ID --calib FILE
-prints θ_t_IMU = wrap(θ_t_SSL + Δθ) with that robot's latest Δθ (JSON: {"theta_imu": ...}).)";
+prints θ_t_IMU = wrap(θ_t_SSL + Δθ) with that robot's latest Δθ (JSON: {"theta_imu": ...}).
+--trackline-sim: the paper's Fig. 5 experiment, parameters in the trackline section of data/params:
+case A plans the yaw rate in software from 74 Hz vision with its latency; case B on the robot
+from the 1 kHz IMU yaw corrected by Δθ, with the firmware's own angle planner and velocity PID.
+Reports the maximum lateral offset from the line after first reaching it (JSON: {"vision":
+{"max_offset_m"}, "imu": {"max_offset_m"}}); --plot draws both paths.
+--generate-log FILE writes a synthetic combined log (3 robots, 60 s, noise, flips, misdetections,
+dropouts, a gap; offsets 0.3, pi - 0.02 and -pi + 0.05 rad) and prints its truth.)";
 
 void setup(CLI::App& app, Options& o) {
   app.add_option("--input", o.input, "Combined CSV log, a file or - for stdin");
@@ -61,6 +75,9 @@ void setup(CLI::App& app, Options& o) {
   o.convert_option = app.add_option("--convert-target", o.convert_target, "Target yaw in the vision frame [rad]");
   app.add_option("--robot", o.robot, "Robot id for --convert-target");
   app.add_option("--calib", o.calib, "Calibration JSON (from --write-params or --json) for --convert-target");
+  app.add_flag("--trackline-sim", o.trackline, "Run the trackline experiment (the paper's Fig. 5)");
+  app.add_option("--generate-log", o.generate_log, "Write a synthetic log with known truth to FILE");
+  app.add_option("--seed", o.seed, "Seed of --generate-log")->capture_default_str();
   app.footer(kFooter);
 }
 
@@ -135,9 +152,59 @@ void runConvert(const Options& o) {
   throw InputError(fmt::format("--calib {}: no calibration for robot {}", o.calib, o.robot));
 }
 
+void runTrackline(const Options& o, const Context& ctx) {
+  const TracklineComparison c = simulateTrackline(ctx.params.trackline);
+  if (!o.plot.empty()) {
+    LinePlotFigure fig;
+    fig.title = "trackline: lateral offset from the line (the paper's Fig. 5)";
+    fig.x_label = "x [m]";
+    fig.y_label = "y [mm]";
+    for (const auto& [name, run] : {std::pair{"A: vision, 74 Hz, software", &c.vision},
+                                    std::pair{"B: IMU, 1 kHz, on the robot", &c.imu}}) {
+      LineSeries s{name, run->x, {}};
+      for (double y : run->y) s.y.push_back(y * 1e3);
+      fig.series.push_back(std::move(s));
+    }
+    writeLinePlotFigure(fig, o.plot);
+  }
+  if (o.json) {
+    fmt::print("{}\n", json{{"vision", {{"max_offset_m", c.vision.max_offset_m}}},
+                            {"imu", {{"max_offset_m", c.imu.max_offset_m}}}}
+                           .dump());
+    return;
+  }
+  fmt::print("case A (vision, angle planned in software): max lateral offset {:.1f} mm\n", c.vision.max_offset_m * 1e3);
+  fmt::print("case B (IMU, angle planned on the robot):   max lateral offset {:.1f} mm\n", c.imu.max_offset_m * 1e3);
+}
+
+void runGenerateLog(const Options& o) {
+  std::mt19937_64 rng(o.seed);
+  const std::vector<RobotTruth> robots = {randomRobot(0, 0.3, 0.001, rng), randomRobot(1, kPi - 0.02, 0.002, rng),
+                                          randomRobot(2, -kPi + 0.05, -0.0015, rng)};
+  const ImuLog log = generateImuLog(ImuLogConfig{}, robots, o.seed);
+  std::string text = "t,robot_id,imu_yaw,vision_yaw\n";
+  for (const YawSample& s : log.matched) {
+    text += fmt::format("{:.6f},{},{:.9f},{}\n", s.t_s, s.robot_id, s.imu_yaw_rad,
+                        s.vision_seen ? fmt::format("{:.9f}", s.vision_yaw_rad) : "");
+  }
+  writeFileAtomic(o.generate_log, text);
+  for (const RobotTruth& r : robots) {
+    fmt::print("robot {}: true offset {:.5f} rad at t = 0, drift {} rad/s, {} corrupted vision samples\n", r.robot_id,
+               wrapAngle(r.offset_rad), r.drift_rad_per_s, log.corrupted.at(r.robot_id));
+  }
+}
+
 void run(const Options& o, const Context& ctx) {
   if (o.convert_option->count() > 0) {
     runConvert(o);
+    return;
+  }
+  if (o.trackline) {
+    runTrackline(o, ctx);
+    return;
+  }
+  if (!o.generate_log.empty()) {
+    runGenerateLog(o);
     return;
   }
   const bool streams = !o.imu.empty() || !o.vision.empty();

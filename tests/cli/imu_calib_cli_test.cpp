@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "support/imu_log.hpp"
+#include "imu/synthetic_log.hpp"
 #include "support/run_ssltool.hpp"
 
 namespace ssl::test {
@@ -72,6 +72,39 @@ TEST_CASE("imu-calib refuses bad input with one line and no file", "[cli][imu]")
   CHECK_THAT(none.err, Catch::Contains("expected either --input FILE or both --imu FILE and --vision FILE"));
   const RunResult conv = runSsltool("imu-calib --convert-target 1 --robot 9 --calib " + dir + "/absent.json");
   CHECK(conv.exit_code == 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace ssl::test
+
+namespace ssl::test {
+
+TEST_CASE("imu-calib --trackline-sim reports both cases and plots the paths", "[cli][imu]") {
+  const std::string dir = freshTempDir("imu_trackline");
+  const RunResult r = runSsltool("imu-calib --trackline-sim --json --plot " + dir + "/trackline.svg");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // The paper's observation: planning the angle on the robot from the IMU keeps closer to the line.
+  CHECK(j["imu"]["max_offset_m"].get<double>() < j["vision"]["max_offset_m"].get<double>());
+  CHECK(std::filesystem::exists(dir + "/trackline.svg"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("imu-calib --generate-log writes a log that calibrates back to its truth", "[cli][imu]") {
+  const std::string dir = freshTempDir("imu_generate");
+  const RunResult gen = runSsltool("imu-calib --generate-log " + dir + "/log.csv --seed 5");
+  REQUIRE(gen.exit_code == 0);
+  CHECK_THAT(gen.out, Catch::StartsWith("robot 0: true offset 0.30000 rad"));
+  const RunResult cal = runSsltool("imu-calib --json --input " + dir + "/log.csv");
+  REQUIRE(cal.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(cal.out);
+  REQUIRE(j["robots"].size() == 3);
+  // Offsets at the first seen sample (about 1/74 s + latency after t = 0: drift moves them < 1e-4 rad).
+  const double truth[] = {0.3, kPi - 0.02, -kPi + 0.05};
+  for (std::size_t k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(std::abs(wrapAngle(j["robots"][k]["offset_rad"].get<double>() - truth[k])) < 0.2 * kDeg);
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -9,14 +9,14 @@
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
-#include "support/imu_log.hpp"
+#include "imu/synthetic_log.hpp"
 #include "support/property.hpp"
 
 namespace ssl {
 namespace {
 
 using test::approx;
-using test::kDeg;
+
 
 constexpr double kExact_rad = 1e-12;
 constexpr double kOffsetTol_rad = 0.2 * kDeg;  // issue 6: offset within 0.2°
@@ -27,10 +27,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 YawSample sample(double t_s, int id, double imu_rad, double vision_rad) { return {t_s, id, imu_rad, vision_rad, true}; }
 
 /// Truth Δθ at a matched sample's stamp: the IMU was read at stamp − latency.
-double truthDelta(const test::RobotTruth& r, double stamp_s, double latency_s) { return r.delta(stamp_s - latency_s); }
+double truthDelta(const RobotTruth& r, double stamp_s, double latency_s) { return r.delta(stamp_s - latency_s); }
 
 /// Checks one calibration against the generator's truth.
-void checkAgainstTruth(const YawCalibration& cal, const test::RobotTruth& truth, const test::ImuLog& log,
+void checkAgainstTruth(const YawCalibration& cal, const RobotTruth& truth, const ImuLog& log,
                        double latency_s) {
   CAPTURE(cal.robot_id, truth.offset_rad, truth.drift_rad_per_s, cal.offset_rad, cal.drift_rad_per_s);
   REQUIRE(cal.status == YawCalibrationStatus::ok);
@@ -147,11 +147,11 @@ TEST_CASE("YawCalibrationOptions validate names the field", "[imu][calibration]"
 TEST_CASE("calibrateYaw on a generated log with offsets near plus and minus pi", "[imu][calibration]") {
   std::mt19937_64 rng(11);
   // Robot 0 crosses +π after 5 s, robot 1 crosses −π after 10 s; 2 and 3 stay clear of it.
-  const std::vector<test::RobotTruth> robots = {
-      test::randomRobot(0, kPi - 0.01, 0.002, rng), test::randomRobot(1, -kPi + 0.02, -0.002, rng),
-      test::randomRobot(2, 0.7, 0.002, rng), test::randomRobot(3, -2.0, -0.0015, rng)};
-  const test::ImuLogConfig config;
-  const test::ImuLog log = test::generateImuLog(config, robots, 12);
+  const std::vector<RobotTruth> robots = {
+      randomRobot(0, kPi - 0.01, 0.002, rng), randomRobot(1, -kPi + 0.02, -0.002, rng),
+      randomRobot(2, 0.7, 0.002, rng), randomRobot(3, -2.0, -0.0015, rng)};
+  const ImuLogConfig config;
+  const ImuLog log = generateImuLog(config, robots, 12);
   const std::vector<YawCalibration> cal = calibrateYaw(log.matched, YawCalibrationOptions{});
   REQUIRE(cal.size() == robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -164,14 +164,14 @@ TEST_CASE("calibrateYaw property: random offsets and drifts", "[imu][calibration
   const std::uint64_t count = test::propertyCount(4), seed = test::propertySeed();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> offset(-kPi, kPi), drift(0.001, 0.003), sign(-1.0, 1.0);
-  test::ImuLogConfig config;
+  ImuLogConfig config;
   config.duration_s = 60.0;
   for (std::uint64_t run = 0; run < count; ++run) {
-    std::vector<test::RobotTruth> robots;
+    std::vector<RobotTruth> robots;
     for (int id = 0; id < 2; ++id) {
-      robots.push_back(test::randomRobot(id, offset(rng), drift(rng) * (sign(rng) < 0 ? -1.0 : 1.0), rng));
+      robots.push_back(randomRobot(id, offset(rng), drift(rng) * (sign(rng) < 0 ? -1.0 : 1.0), rng));
     }
-    const test::ImuLog log = test::generateImuLog(config, robots, rng());
+    const ImuLog log = generateImuLog(config, robots, rng());
     const std::vector<YawCalibration> cal = calibrateYaw(log.matched, YawCalibrationOptions{});
     CAPTURE(seed, run);
     REQUIRE(cal.size() == robots.size());
@@ -201,13 +201,13 @@ TEST_CASE("matchStreams interpolates the IMU yaw across pi", "[imu][match]") {
 
 TEST_CASE("estimateVisionLatency finds the generated latency", "[imu][latency]") {
   std::mt19937_64 rng(21);
-  const std::vector<test::RobotTruth> robots = {test::randomRobot(0, 1.0, 0.002, rng),
-                                                test::randomRobot(1, -kPi + 0.01, -0.002, rng)};
-  test::ImuLogConfig config;
+  const std::vector<RobotTruth> robots = {randomRobot(0, 1.0, 0.002, rng),
+                                                randomRobot(1, -kPi + 0.01, -0.002, rng)};
+  ImuLogConfig config;
   config.duration_s = 30.0;
   config.with_streams = true;
-  const test::ImuLog log = test::generateImuLog(config, robots, 22);
-  for (const test::RobotTruth& r : robots) {
+  const ImuLog log = generateImuLog(config, robots, 22);
+  for (const RobotTruth& r : robots) {
     std::vector<double> imu_t, imu_yaw, vision_t, vision_yaw;
     for (const ImuSample& s : log.imu) {
       if (s.robot_id != r.robot_id) continue;
@@ -227,12 +227,12 @@ TEST_CASE("estimateVisionLatency finds the generated latency", "[imu][latency]")
 
 TEST_CASE("calibrateYawStreams runs latency matching and fit end to end", "[imu][latency][calibration]") {
   std::mt19937_64 rng(31);
-  const std::vector<test::RobotTruth> robots = {test::randomRobot(0, kPi - 0.005, 0.002, rng),
-                                                test::randomRobot(3, -0.4, -0.002, rng)};
-  test::ImuLogConfig config;
+  const std::vector<RobotTruth> robots = {randomRobot(0, kPi - 0.005, 0.002, rng),
+                                                randomRobot(3, -0.4, -0.002, rng)};
+  ImuLogConfig config;
   config.with_streams = true;
   config.latency_s = 0.0613;
-  const test::ImuLog log = test::generateImuLog(config, robots, 32);
+  const ImuLog log = generateImuLog(config, robots, 32);
   const std::vector<YawCalibration> cal = calibrateYawStreams(log.imu, log.vision, YawCalibrationOptions{}, 0.15, 0.002);
   REQUIRE(cal.size() == 2);
   for (std::size_t i = 0; i < robots.size(); ++i) {

@@ -1,4 +1,5 @@
-// Synthetic IMU/vision yaw logs with known truth, for the imu tests.
+// Synthetic IMU/vision yaw logs with known truth: for the imu tests, and for `ssltool imu-calib
+// --generate-log` (a log to try the calibration on).
 //
 // Per robot the true yaw θ(t) turns with a varying rate ω(t) = spin + Σ A·sin(2πf·t + φ) (two
 // terms, integrated in closed form). The IMU reads θ(t) + offset + drift·t + noise at imu_rate_hz;
@@ -18,9 +19,9 @@
 #include "core/angles.hpp"
 #include "imu/yaw_calibration.hpp"
 
-namespace ssl::test {
+namespace ssl {
 
-inline constexpr double kDeg = kPi / 180.0;
+inline constexpr double kDeg = kPi / 180.0;  ///< one degree [rad]
 
 struct RobotTruth {
   int robot_id = 0;
@@ -129,4 +130,4 @@ inline ImuLog generateImuLog(const ImuLogConfig& config, const std::vector<Robot
   return log;
 }
 
-}  // namespace ssl::test
+}  // namespace ssl
