@@ -4,6 +4,12 @@ include(Catch)
 add_library(ssl_test_main STATIC test_main.cpp)
 target_link_libraries(ssl_test_main PUBLIC Catch2::Catch2)
 
+# Under AddressSanitizer, fontconfig's process-lifetime caches are not leaks of ours.
+set(SSL_TEST_ENVIRONMENT "")
+if(SSL_SANITIZE STREQUAL "address")
+  set(SSL_TEST_ENVIRONMENT ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
+
 # One executable per library module, one ctest test per TEST_CASE (catch_discover_tests).
 function(ssl_add_test name)
   add_executable(${name} ${ARGN})
@@ -11,7 +17,7 @@ function(ssl_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>"
                                              SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 120)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 120 ${SSL_TEST_ENVIRONMENT})
 endfunction()
 
 ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp)
