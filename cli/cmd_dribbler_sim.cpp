@@ -1,6 +1,5 @@
 // ssltool dribbler-sim: the paper's 2-DOF dribbler contact model, its metrics, sweeps and figures.
 #include <cmath>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -94,21 +93,9 @@ bool given(const Options& o, std::string_view flag) {
 }
 
 std::vector<double> parseList(std::string_view option, const std::string& text) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("{}: expected a comma list of numbers, got '{}'", option, text));
-    }
-  }
-  if (out.empty()) throw InputError(fmt::format("{}: expected a comma list of numbers, got '{}'", option, text));
-  return out;
+  auto values = parseNumbers(text, ',');
+  if (!values) throw InputError(fmt::format("{}: expected a comma list of numbers, got '{}'", option, text));
+  return std::move(*values);
 }
 
 double metricOf(const DribblerMetrics& m, const std::string& name) {

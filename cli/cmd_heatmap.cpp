@@ -94,25 +94,9 @@ GridSpec parseGrid(const Options& o, const Params& params) {
     return makeGrid(-hx, hx, -hy, hy, o.res, "--full-field");
   }
   if (o.grid.empty()) return makeGrid(-2.0, 2.0, -1.5, 3.0, o.res, "--res");
-  double v[4];
-  std::size_t start = 0;
-  for (int k = 0; k < 4; ++k) {
-    const std::size_t end = k < 3 ? o.grid.find(':', start) : o.grid.size();
-    if (end == std::string::npos) throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
-    try {
-      std::size_t used = 0;
-      const std::string part = o.grid.substr(start, end - start);
-      v[k] = std::stod(part, &used);
-      if (used != part.size() || !std::isfinite(v[k])) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
-    }
-    start = end + 1;
-  }
-  if (start <= o.grid.size() && o.grid.find(':', start) != std::string::npos) {
-    throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
-  }
-  return makeGrid(v[0], v[1], v[2], v[3], o.res, "--grid");
+  const auto v = parseNumbers(o.grid, ':', 4);
+  if (!v) throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
+  return makeGrid((*v)[0], (*v)[1], (*v)[2], (*v)[3], o.res, "--grid");
 }
 
 std::string csvText(const GridSpec& grid, const std::vector<double>& time) {

@@ -1,6 +1,7 @@
 #include "cli/options.hpp"
 
 #include <cerrno>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -23,14 +24,27 @@ bool parseFinite(std::string_view text, double& value) {
 }
 }  // namespace
 
-Vec2 parseVec2(std::string_view option, const std::string& text) {
-  const std::size_t comma = text.find(',');
-  double x = 0, y = 0;
-  if (comma == std::string::npos || !parseFinite(std::string_view(text).substr(0, comma), x) ||
-      !parseFinite(std::string_view(text).substr(comma + 1), y)) {
-    throw InputError(fmt::format("{}: expected two numbers, got '{}'", option, text));
+std::optional<std::vector<double>> parseNumbers(std::string_view text, char separator, std::size_t count) {
+  std::vector<double> out;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = std::min(text.find(separator, start), text.size());
+    std::string_view part = text.substr(start, end - start);
+    while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
+    while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
+    double value = 0;
+    if (!parseFinite(part, value)) return std::nullopt;
+    out.push_back(value);
+    if (end == text.size()) break;
+    start = end + 1;
   }
-  return {x, y};
+  if (count > 0 && out.size() != count) return std::nullopt;
+  return out;
+}
+
+Vec2 parseVec2(std::string_view option, const std::string& text) {
+  const auto xy = parseNumbers(text, ',', 2);
+  if (!xy) throw InputError(fmt::format("{}: expected two numbers, got '{}'", option, text));
+  return {(*xy)[0], (*xy)[1]};
 }
 
 std::string readInput(std::string_view option, const std::string& path) {
