@@ -20,6 +20,7 @@ add_library(ssl SHARED
   core/field.cpp
   core/params.cpp
   core/atomic_file.cpp
+  core/world_state.cpp
   model/ball_model.cpp
   model/robot_motion_1d.cpp
   model/robot_motion_2d.cpp
@@ -43,7 +44,7 @@ target_include_directories(ssl PUBLIC
   ${PROJECT_SOURCE_DIR}/firmware/include)
 target_link_libraries(ssl
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
-  PRIVATE ssl_warnings PkgConfig::CAIRO ssl_firmware)
+  PRIVATE ssl_warnings PkgConfig::CAIRO ZLIB::ZLIB ssl_firmware)
 target_compile_definitions(ssl PRIVATE SSL_VERSION="${PROJECT_VERSION}")
 if(SSL_HAVE_CUDA)
   # The heatmap kernel runs the SSL_HD headers of core/, model/, predict/ and compute/ on the

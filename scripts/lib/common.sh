@@ -6,7 +6,8 @@ SSL_PACKAGES=(
   cmake ninja-build g++ make pkg-config
   libcli11-dev libeigen3-dev libfmt-dev nlohmann-json3-dev
   libprotobuf-dev protobuf-compiler
-  catch2 libbenchmark-dev libcairo2-dev
+  catch2 libbenchmark-dev libcairo2-dev zlib1g-dev
+  clang libclang-rt-14-dev
 )
 
 ssl_log() { printf '[%s] %s\n' "$(basename "$0")" "$*" >&2; }
