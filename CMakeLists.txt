@@ -8,6 +8,7 @@ set(SSL_SANITIZE OFF CACHE STRING "Sanitizer build: OFF, address, undefined")
 set_property(CACHE SSL_SANITIZE PROPERTY STRINGS OFF address undefined)
 option(SSL_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SSL_BUILD_TESTS "Build the Catch2 tests and benchmarks" ON)
+option(SSL_FUZZ "Build only the libFuzzer targets (fuzz/), with clang; scripts/fuzz sets it" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -29,6 +30,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(NOT Protobuf_PROTOC_EXECUTABLE)
   message(FATAL_ERROR "protoc not found: install Debian's protobuf-compiler")
+endif()
+
+# A fuzzing build is its own configuration: the protocol messages and the fuzz targets, nothing else.
+if(SSL_FUZZ)
+  add_subdirectory(lib/proto)
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 # CUDA backend: compiled when nvcc is found (AUTO) or required (ON).

@@ -8,7 +8,8 @@ add_executable(ssltool
   cmd_dribbler_sim.cpp
   cmd_imu_calib.cpp
   cmd_run_ai.cpp
-  cmd_flash.cpp)
+  cmd_flash.cpp
+  cmd_log.cpp)
 target_include_directories(ssltool PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ssltool PRIVATE ssl::ssl CLI11::CLI11 ssl_warnings)
 set_target_properties(ssltool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin

@@ -15,6 +15,7 @@ Runner attachDribblerSim(CLI::App& app);
 Runner attachImuCalib(CLI::App& app);
 Runner attachRunAi(CLI::App& app);
 Runner attachFlash(CLI::App& app);
+Runner attachLog(CLI::App& app);
 
 std::span<const Command> commands() {
   static constexpr std::array kCommands = {
@@ -25,6 +26,7 @@ std::span<const Command> commands() {
       Command{"imu-calib", "IMU-to-vision yaw calibration from robot logs", attachImuCalib},
       Command{"run-ai", "The strategy stack on the built-in simulator or the league's UDP", attachRunAi},
       Command{"flash", "Firmware and parameters to robots", attachFlash},
+      Command{"log", "SSL log files: info, cut, index, record (export with the tracker)", attachLog},
   };
   return kCommands;
 }

@@ -5,14 +5,19 @@ set(SSL_PARAM_FILES
   ${PROJECT_SOURCE_DIR}/data/params/defaults.json
   ${PROJECT_SOURCE_DIR}/data/params/field-a.json
   ${PROJECT_SOURCE_DIR}/data/params/field-b.json)
+# Opponent profiles of `ssltool possession --opponent NAME`, embedded under their file names.
+file(GLOB SSL_OPPONENT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/params/opponents/*.json)
 set(SSL_EMBEDDED_HPP ${CMAKE_CURRENT_BINARY_DIR}/generated/core/embedded_params.hpp)
 add_custom_command(
   OUTPUT ${SSL_EMBEDDED_HPP}
   COMMAND ${CMAKE_COMMAND} -DOUT=${SSL_EMBEDDED_HPP} -DDEFAULTS=${PROJECT_SOURCE_DIR}/data/params/defaults.json
           -DFIELD_A=${PROJECT_SOURCE_DIR}/data/params/field-a.json -DFIELD_B=${PROJECT_SOURCE_DIR}/data/params/field-b.json
+          -DOPPONENTS_DIR=${PROJECT_SOURCE_DIR}/data/params/opponents
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
-  DEPENDS ${SSL_PARAM_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
+  DEPENDS ${SSL_PARAM_FILES} ${SSL_OPPONENT_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
   COMMENT "Embedding data/params/*.json")
+
+add_subdirectory(proto)  # ssl_proto: the league's protobuf messages (lib/proto)
 
 add_library(ssl SHARED
   core/error.cpp
@@ -25,7 +30,12 @@ add_library(ssl SHARED
   model/robot_motion_1d.cpp
   model/robot_motion_2d.cpp
   predict/pursuit.cpp
+  predict/possession.cpp
   io/scenario_json.cpp
+  io/world_state_json.cpp
+  io/possession_json.cpp
+  io/possession_timeline.cpp
+  io/possession_figure.cpp
   dribbler/contact_model.cpp
   dribbler/sweep.cpp
   io/figure.cpp
@@ -34,7 +44,17 @@ add_library(ssl SHARED
   compute/heatmap.cpp
   imu/yaw_calibration.cpp
   imu/trackline_sim.cpp
+  world/robot_filter.cpp
+  world/ball_filter.cpp
+  world/tracker.cpp
+  sim/scripted_scene.cpp
+  sim/camera_model.cpp
   io/imu_csv.cpp
+  io/ssl_log.cpp
+  io/udp.cpp
+  io/league_packets.cpp
+  io/log_summary.cpp
+  io/log_record.cpp
   ${SSL_EMBEDDED_HPP})
 add_library(ssl::ssl ALIAS ssl)
 target_compile_features(ssl PUBLIC cxx_std_20)
@@ -43,7 +63,7 @@ target_include_directories(ssl PUBLIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated
   ${PROJECT_SOURCE_DIR}/firmware/include)
 target_link_libraries(ssl
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX ssl_proto
   PRIVATE ssl_warnings PkgConfig::CAIRO ZLIB::ZLIB ssl_firmware)
 target_compile_definitions(ssl PRIVATE SSL_VERSION="${PROJECT_VERSION}")
 if(SSL_HAVE_CUDA)

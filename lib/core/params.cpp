@@ -122,6 +122,74 @@ const std::vector<Entry>& entries() {
                   "case B: robot velocity PID proportional gain on the IMU-integrated velocity; default 2"),
         SSL_PARAM(trackline, velocity_ki, kNonNegative, "1/s", "case B: robot velocity PID integral gain; default 20"),
         SSL_PARAM(trackline, seed, kNonNegative, "", "noise seed (integer part used); default 1"),
+        SSL_PARAM(possession, margin, kNonNegative, "s",
+                  "contested when the two teams' best times differ by less; default 0.1, the 0.1 s "
+                  "of Sumatra's BallPossessionCalc timers [4]"),
+        SSL_PARAM(possession, hold_distance, kNonNegative, "m",
+                  "a robot holds the ball when the ball's surface is at most this far beyond its front "
+                  "(field.robot_radius from its centre); default 0.04, ER-Force hasBallDistance and "
+                  "Sumatra distNear [4]"),
+        SSL_PARAM(possession, hold_angle, kPositive, "rad",
+                  "and the ball is within this angle of the robot's heading, seen from its centre; "
+                  "default 0.4, half the width of a 70 mm dribbler bar at 90 mm"),
+        SSL_PARAM(possession, hold_relative_speed, kPositive, "m/s",
+                  "and the ball moves no faster than this relative to the robot (a kicked ball is "
+                  "free); default 1.8, Sumatra's EBallControl STRONG bound [4]"),
+        SSL_PARAM(tracker, max_frame_lag, kPositive, "s",
+                  "a frame captured this much before the newest one is stale and dropped, and a detection "
+                  "this much older than its track is ignored; default 0.05, under four 75 Hz frames"),
+        SSL_PARAM(tracker, clock_reset, kPositive, "s",
+                  "a frame captured this much before the newest one means the cameras' clock restarted "
+                  "(vision or a simulator restarted, a log of two sessions): the tracker starts over; "
+                  "default 1"),
+        SSL_PARAM(tracker, min_confidence, kUnitInterval, "",
+                  "detections with a lower camera confidence are ignored; default 0 (all taken)"),
+        SSL_PARAM(tracker, ball_pos_noise, kPositive, "m",
+                  "standard deviation of a ball detection; default 0.003, ssl-vision's few millimetres"),
+        SSL_PARAM(tracker, ball_accel_noise, kPositive, "m/s^1.5",
+                  "ball process noise: q = ball_accel_noise^2 is the spectral density of the acceleration "
+                  "the two-phase model does not explain; default 0.3: on tracker_bench's scene, which follows the model exactly, 0.1 fits "
+                  "best; 0.3 leaves room for a real ball's deviations"),
+        SSL_PARAM(tracker, ball_init_vel_noise, kPositive, "m/s",
+                  "prior velocity standard deviation of a new ball track and after a kick; default 4"),
+        SSL_PARAM(tracker, ball_gate, kPositive, "m",
+                  "a ball detection this close to a track's prediction continues it (right after an "
+                  "update); default 0.1"),
+        SSL_PARAM(tracker, ball_gate_speed, kNonNegative, "m/s",
+                  "the ball gate grows by this times the time since the track's last update, to catch "
+                  "kicks; default 8, a 6.5 m/s kick plus margin"),
+        SSL_PARAM(tracker, ball_gate_max, kPositive, "m",
+                  "largest ball gate; farther detections start a new candidate track; default 0.5"),
+        SSL_PARAM(tracker, ball_kick_nis, kPositive, "",
+                  "two detections in a row whose normalized innovation squared exceeds this are a kick "
+                  "or collision and reset the ball's velocity; default 25 (chi-square, 2 dof: 4e-6 by chance)"),
+        SSL_PARAM(tracker, ball_confirm_updates, kNonNegative, "",
+                  "a ball track needs this many updates (integer part) before it may be the ball; default 3"),
+        SSL_PARAM(tracker, ball_stale_time, kPositive, "s",
+                  "a ball track unseen this long loses the primary role to a fresher confirmed one; default 0.1"),
+        SSL_PARAM(tracker, ball_timeout, kPositive, "s", "a ball track unseen this long is dropped; default 1"),
+        SSL_PARAM(tracker, robot_pos_noise, kPositive, "m",
+                  "standard deviation of a robot position detection; default 0.003"),
+        SSL_PARAM(tracker, robot_angle_noise, kPositive, "rad",
+                  "standard deviation of a robot orientation detection; default 0.02"),
+        SSL_PARAM(tracker, robot_accel_noise, kPositive, "m/s^1.5",
+                  "robot translation process noise (constant-velocity model); default 1: on tracker_bench's scene "
+                  "(accelerations up to 3.6 m/s^2) 0.5 fits best, 1 leaves room for harder robots"),
+        SSL_PARAM(tracker, robot_angular_accel_noise, kPositive, "rad/s^1.5",
+                  "robot rotation process noise (constant angular velocity model); default 4 (tracker_bench)"),
+        SSL_PARAM(tracker, robot_init_vel_noise, kPositive, "m/s",
+                  "prior velocity standard deviation of a new robot track; default 2"),
+        SSL_PARAM(tracker, robot_init_angvel_noise, kPositive, "rad/s",
+                  "prior angular velocity standard deviation of a new robot track; default 10"),
+        SSL_PARAM(tracker, robot_gate, kPositive, "m",
+                  "a robot detection farther than this from its track's prediction is rejected as a "
+                  "misdetection (right after an update); default 0.3"),
+        SSL_PARAM(tracker, robot_gate_accel, kNonNegative, "m/s^2",
+                  "the robot gate grows by robot_gate_accel x dt^2 / 2 with the time dt unseen; default 6"),
+        SSL_PARAM(tracker, robot_confirm_updates, kNonNegative, "",
+                  "a robot is reported after this many updates (integer part) of its track; default 2"),
+        SSL_PARAM(tracker, robot_timeout, kPositive, "s",
+                  "a robot unseen this long is dropped and comes back with a fresh track; default 0.5"),
     };
     t.push_back(Entry{"dribbler", "M", Rule::kPositiveList,
                       ParamSpec{"dribbler.M", "kg", {}, "dribbler masses M to compare (Table 1: 0.05, 0.15, 0.25)"},
@@ -135,7 +203,7 @@ const std::vector<Entry>& entries() {
 }
 #undef SSL_PARAM
 
-constexpr std::string_view kSections[] = {"ball", "robot", "pursuit", "field", "dribbler", "trackline"};
+constexpr std::string_view kSections[] = {"ball", "robot", "pursuit", "field", "dribbler", "trackline", "possession", "tracker"};
 
 std::string show(const json& value) { return value.dump(); }
 
@@ -302,7 +370,7 @@ Params overlayParams(const Params& base, const json& overlay, std::string_view l
     bool known = false;
     for (std::string_view s : kSections) known = known || s == section;
     if (!known) {
-      fail(label, section, "unknown section (expected ball, robot, pursuit, field, dribbler or trackline)");
+      fail(label, section, "unknown section (expected ball, robot, pursuit, field, dribbler, trackline, possession or tracker)");
     }
     applySection(params, section, object, label, /*require_all=*/false);
   }

@@ -745,4 +745,488 @@ void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path) 
   canvas.write();
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// Field figure (robots, ball and paths on the field) and timeline strip.
+
+namespace {
+
+[[noreturn]] void failFigure(std::string_view what, std::string_view message) {
+  throw InputError(fmt::format("{}: {}", what, message));
+}
+
+void validate(const FieldFigure& f) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(f.field_length) || !positive(f.field_width)) {
+    failFigure("field figure", fmt::format("expected a positive field length and width, got {} x {}", f.field_length,
+                                           f.field_width));
+  }
+  const auto finite = [](const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
+  for (std::size_t i = 0; i < f.robots.size(); ++i) {
+    if (!finite(f.robots[i].pos) || !std::isfinite(f.robots[i].orientation)) {
+      failFigure("field figure", fmt::format("robots[{}]: expected a finite position and orientation", i));
+    }
+  }
+  for (std::size_t i = 0; i < f.paths.size(); ++i) {
+    for (const Vec2& p : f.paths[i].points) {
+      if (!finite(p)) failFigure("field figure", fmt::format("paths[{}]: expected finite points", i));
+    }
+  }
+  if (f.has_ball && !finite(f.ball)) failFigure("field figure", "ball: expected a finite position");
+}
+
+constexpr double kFieldLeft = 64.0, kFieldRight = 24.0, kFieldTop = 78.0, kFieldBottom = 56.0;
+
+/// The field figure's plot area: the field with its boundary at equal aspect.
+struct FieldLayout {
+  double x_lo, x_hi, y_lo, y_hi;    // data extent [m]
+  double scale;                     // figure units per metre
+  double left, top, width, height;  // plot area
+  double px(double x) const { return left + (x - x_lo) * scale; }
+  double py(double y) const { return top + (y_hi - y) * scale; }
+};
+
+FieldLayout fieldLayout(const FieldFigure& f) {
+  FieldLayout l{};
+  const double hx = 0.5 * f.field_length + std::max({f.boundary_goal, f.goal_depth, 0.0});
+  const double hy = 0.5 * f.field_width + std::max(f.boundary_touch, 0.0);
+  l.x_lo = -hx;
+  l.x_hi = hx;
+  l.y_lo = -hy;
+  l.y_hi = hy;
+  const double avail_w = kFigureWidth - kFieldLeft - kFieldRight;
+  const double avail_h = kFigureHeight - kFieldTop - kFieldBottom;
+  l.scale = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
+  l.width = (l.x_hi - l.x_lo) * l.scale;
+  l.height = (l.y_hi - l.y_lo) * l.scale;
+  l.left = kFieldLeft + 0.5 * (avail_w - l.width);
+  l.top = kFieldTop + 0.5 * (avail_h - l.height);
+  return l;
+}
+
+const Rgb kCarpet = hexRgb(0x3f8f46);
+const Rgb kWhite = hexRgb(0xffffff);
+
+/// `text` with a dark halo, legible on the carpet and on robots alike.
+void drawHaloText(cairo_t* cr, const std::string& text, double x, double y, double size, double h_align,
+                  VAlign v_align) {
+  if (text.empty()) return;
+  cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, text.c_str(), &te);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  double dy = 0.0;
+  switch (v_align) {
+    case VAlign::kTop: dy = fe.ascent; break;
+    case VAlign::kMiddle: dy = 0.5 * (fe.ascent - fe.descent); break;
+    case VAlign::kBaseline: dy = 0.0; break;
+    case VAlign::kBottom: dy = -fe.descent; break;
+  }
+  cairo_move_to(cr, x - h_align * te.x_advance, y + dy);
+  cairo_text_path(cr, text.c_str());
+  cairo_set_line_width(cr, 3.0);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  setColor(cr, hexRgb(0x111111), 0.85);
+  cairo_stroke_preserve(cr);
+  setColor(cr, kWhite);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+void drawFieldLines(cairo_t* cr, const FieldFigure& f, const FieldLayout& l) {
+  cairo_save(cr);
+  setColor(cr, kCarpet);
+  cairo_rectangle(cr, l.left, l.top, l.width, l.height);
+  cairo_fill(cr);
+  setColor(cr, kWhite, 0.9);
+  cairo_set_line_width(cr, 1.5);
+  const double hl = 0.5 * f.field_length, hw = 0.5 * f.field_width;
+  const auto rect = [&](double x0, double y0, double x1, double y1) {
+    cairo_rectangle(cr, l.px(std::min(x0, x1)), l.py(std::max(y0, y1)), std::abs(x1 - x0) * l.scale,
+                    std::abs(y1 - y0) * l.scale);
+  };
+  rect(-hl, -hw, hl, hw);
+  cairo_move_to(cr, l.px(0.0), l.py(hw));
+  cairo_line_to(cr, l.px(0.0), l.py(-hw));
+  cairo_move_to(cr, l.px(-hl), l.py(0.0));
+  cairo_line_to(cr, l.px(hl), l.py(0.0));
+  cairo_stroke(cr);
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, l.px(0.0), l.py(0.0), f.center_circle_radius * l.scale, 0.0, 2.0 * std::numbers::pi);
+  cairo_stroke(cr);
+  for (const double side : {-1.0, 1.0}) {
+    if (f.defense_depth > 0.0 && f.defense_width > 0.0) {
+      rect(side * hl, -0.5 * f.defense_width, side * (hl - f.defense_depth), 0.5 * f.defense_width);
+      cairo_stroke(cr);
+    }
+    if (f.goal_width > 0.0 && f.goal_depth > 0.0) {
+      const double gx = side * hl, gd = side * (hl + f.goal_depth), gw = 0.5 * f.goal_width;
+      cairo_move_to(cr, l.px(gx), l.py(gw));
+      cairo_line_to(cr, l.px(gd), l.py(gw));
+      cairo_line_to(cr, l.px(gd), l.py(-gw));
+      cairo_line_to(cr, l.px(gx), l.py(-gw));
+      cairo_set_line_width(cr, 3.0);
+      setColor(cr, hexRgb(0x1a1a1a));
+      cairo_stroke(cr);
+      cairo_set_line_width(cr, 1.5);
+      setColor(cr, kWhite, 0.9);
+    }
+  }
+  cairo_restore(cr);
+}
+
+void drawPath(cairo_t* cr, const FieldPath& p, const FieldLayout& l) {
+  if (p.points.empty()) return;
+  cairo_save(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  const auto polyline = [&]() {
+    cairo_move_to(cr, l.px(p.points[0].x()), l.py(p.points[0].y()));
+    for (std::size_t k = 1; k < p.points.size(); ++k) cairo_line_to(cr, l.px(p.points[k].x()), l.py(p.points[k].y()));
+  };
+  if (p.points.size() >= 2) {
+    // A pale halo, then the line, so it reads on the carpet.
+    setColor(cr, kWhite, 0.55);
+    cairo_set_line_width(cr, p.width + 2.5);
+    polyline();
+    cairo_stroke(cr);
+    if (p.dashed) {
+      const double dash[] = {3.0 * p.width, 2.0 * p.width};
+      cairo_set_dash(cr, dash, 2, 0.0);
+    }
+    setColor(cr, hexRgb(p.color));
+    cairo_set_line_width(cr, p.width);
+    polyline();
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+  const Vec2& last = p.points.back();
+  const double x1 = l.px(last.x()), y1 = l.py(last.y());
+  if (p.arrow && p.points.size() >= 2) {
+    const Vec2& prev = p.points[p.points.size() - 2];
+    const double dx = x1 - l.px(prev.x()), dy = y1 - l.py(prev.y());
+    const double len = std::hypot(dx, dy);
+    if (len > 1e-9) {
+      const double ux = dx / len, uy = dy / len, head = 4.0 + 2.5 * p.width;
+      const double bx = x1 - head * ux, by = y1 - head * uy;
+      cairo_move_to(cr, x1, y1);
+      cairo_line_to(cr, bx - 0.45 * head * uy, by + 0.45 * head * ux);
+      cairo_line_to(cr, bx + 0.45 * head * uy, by - 0.45 * head * ux);
+      cairo_close_path(cr);
+      setColor(cr, hexRgb(p.color));
+      cairo_fill(cr);
+    }
+  }
+  if (p.end_cross) {
+    constexpr double kArm = 6.0;
+    const auto cross = [&]() {
+      cairo_move_to(cr, x1 - kArm, y1 - kArm);
+      cairo_line_to(cr, x1 + kArm, y1 + kArm);
+      cairo_move_to(cr, x1 - kArm, y1 + kArm);
+      cairo_line_to(cr, x1 + kArm, y1 - kArm);
+    };
+    setColor(cr, hexRgb(0x111111), 0.9);
+    cairo_set_line_width(cr, 5.0);
+    cross();
+    cairo_stroke(cr);
+    setColor(cr, hexRgb(p.color));
+    cairo_set_line_width(cr, 2.5);
+    cross();
+    cairo_stroke(cr);
+  }
+  if (p.end_label_above_left) {
+    drawHaloText(cr, p.end_label, x1 - 9.0, y1 - 9.0, kTickSize, 1.0, VAlign::kBottom);
+  } else {
+    drawHaloText(cr, p.end_label, x1 + 9.0, y1 + 9.0, kTickSize, 0.0, VAlign::kTop);
+  }
+  cairo_restore(cr);
+}
+
+void drawRobot(cairo_t* cr, const FieldRobot& r, double radius_m, const FieldLayout& l) {
+  const double x = l.px(r.pos.x()), y = l.py(r.pos.y());
+  const double radius = std::max(radius_m * l.scale, 4.5);
+  const double alpha = r.faded ? 0.4 : 1.0;
+  cairo_save(cr);
+  if (r.highlight) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x, y, radius + 3.5, 0.0, 2.0 * std::numbers::pi);
+    setColor(cr, kWhite);
+    cairo_set_line_width(cr, 2.5);
+    cairo_stroke(cr);
+  }
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x, y, radius, 0.0, 2.0 * std::numbers::pi);
+  setColor(cr, hexRgb(r.fill), alpha);
+  cairo_fill_preserve(cr);
+  setColor(cr, hexRgb(0x111111), alpha);
+  cairo_set_line_width(cr, 1.2);
+  cairo_stroke(cr);
+  // The dribbler: a bar across the front, perpendicular to the heading (figure y points down).
+  const double ux = std::cos(r.orientation), uy = -std::sin(r.orientation);
+  const double cx = x + 0.75 * radius * ux, cy = y + 0.75 * radius * uy, half = 0.6 * radius;
+  cairo_move_to(cr, cx - half * uy, cy + half * ux);
+  cairo_line_to(cr, cx + half * uy, cy - half * ux);
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  drawHaloText(cr, r.label, x + radius + 1.5, y - radius - 1.0, 10.0, 0.0, VAlign::kBottom);
+}
+
+/// One row of legend entries (line or disc sample, then text), centred at `y`.
+void drawLegendRow(cairo_t* cr, const FieldFigure& f, double y) {
+  struct Entry {
+    std::string text;
+    unsigned color;
+    bool disc;
+    bool dashed;
+  };
+  std::vector<Entry> entries;
+  for (const FieldPath& p : f.paths) {
+    if (!p.name.empty()) entries.push_back({p.name, p.color, false, p.dashed});
+  }
+  for (const auto& [text, color] : f.legend_discs) entries.push_back({text, color, true, false});
+  if (entries.empty()) return;
+  constexpr double kSample = 22.0, kGap = 6.0, kSpacing = 18.0;
+  double total = 0.0;
+  for (const Entry& e : entries) total += kSample + kGap + textWidth(cr, e.text, kTickSize) + kSpacing;
+  total -= kSpacing;
+  double x = std::max(8.0, 0.5 * (kFigureWidth - total));
+  cairo_save(cr);
+  for (const Entry& e : entries) {
+    if (e.disc) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x + 0.5 * kSample, y, 5.5, 0.0, 2.0 * std::numbers::pi);
+      setColor(cr, hexRgb(e.color));
+      cairo_fill_preserve(cr);
+      setColor(cr, hexRgb(0x111111));
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+    } else {
+      if (e.dashed) {
+        const double dash[] = {5.0, 3.0};
+        cairo_set_dash(cr, dash, 2, 0.0);
+      }
+      setColor(cr, hexRgb(e.color));
+      cairo_set_line_width(cr, 2.5);
+      cairo_move_to(cr, x, y);
+      cairo_line_to(cr, x + kSample, y);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+    }
+    setColor(cr, kBlack);
+    drawText(cr, e.text, x + kSample + kGap, y, kTickSize, 0.0, VAlign::kMiddle);
+    x += kSample + kGap + textWidth(cr, e.text, kTickSize) + kSpacing;
+  }
+  cairo_restore(cr);
+}
+
+void validate(const TimelineStripFigure& f) {
+  for (std::size_t i = 0; i < f.intervals.size(); ++i) {
+    const StripInterval& s = f.intervals[i];
+    if (!std::isfinite(s.t0) || !std::isfinite(s.t1) || s.t1 < s.t0) {
+      failFigure("timeline figure", fmt::format("intervals[{}]: expected finite t0 <= t1, got {} and {}", i, s.t0, s.t1));
+    }
+  }
+  for (const LineSeries& s : f.series) {
+    if (s.x.size() != s.y.size()) {
+      failFigure("timeline figure", fmt::format("series \"{}\": expected as many x as y values, got {} and {}", s.name,
+                                                s.x.size(), s.y.size()));
+    }
+  }
+}
+
+/// The series as lines (a lone finite point as a dot), clipped to the plot area, and their legend.
+void drawSeries(cairo_t* cr, const std::vector<LineSeries>& series, const AxisMap& mx, const AxisMap& my, double x0,
+                double y0, double x1, double y1) {
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, 2.0);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t n = 0; n < series.size(); ++n) {
+    const LineSeries& s = series[n];
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    std::size_t run = 0;
+    double last_x = 0.0, last_y = 0.0;
+    const auto endRun = [&]() {
+      cairo_stroke(cr);
+      if (run == 1) {
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, last_x, last_y, 2.5, 0.0, 2.0 * std::numbers::pi);
+        cairo_fill(cr);
+      }
+      run = 0;
+    };
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+        endRun();
+        continue;
+      }
+      last_x = mx(s.x[k]);
+      last_y = my(s.y[k]);
+      if (run == 0) {
+        cairo_move_to(cr, last_x, last_y);
+      } else {
+        cairo_line_to(cr, last_x, last_y);
+      }
+      ++run;
+    }
+    endRun();
+  }
+  cairo_restore(cr);
+  double legend_width = 0.0;
+  std::size_t rows = 0;
+  for (const LineSeries& s : series) {
+    if (!s.name.empty()) {
+      legend_width = std::max(legend_width, textWidth(cr, s.name, kTickSize));
+      ++rows;
+    }
+  }
+  if (rows == 0) return;
+  constexpr double kRow = 18.0, kPad = 8.0, kSample = 24.0;
+  const double w = legend_width + kSample + 3.0 * kPad, h = static_cast<double>(rows) * kRow + kPad;
+  const double lx = x1 - 10.0 - w, ly = y0 + 10.0;
+  cairo_save(cr);
+  cairo_rectangle(cr, lx, ly, w, h);
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 1.0);
+  setColor(cr, hexRgb(0x999999));
+  cairo_stroke(cr);
+  std::size_t row = 0;
+  for (std::size_t n = 0; n < series.size(); ++n) {
+    if (series[n].name.empty()) continue;
+    const double y = ly + 0.5 * kPad + (static_cast<double>(row) + 0.5) * kRow;
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    cairo_set_line_width(cr, 2.0);
+    cairo_move_to(cr, lx + kPad, y);
+    cairo_line_to(cr, lx + kPad + kSample, y);
+    cairo_stroke(cr);
+    setColor(cr, kBlack);
+    drawText(cr, series[n].name, lx + 2.0 * kPad + kSample, y, kTickSize, 0.0, VAlign::kMiddle);
+    ++row;
+  }
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+Vec2 fieldFigurePosition(const FieldFigure& figure, const Vec2& p_F) {
+  validate(figure);
+  const FieldLayout l = fieldLayout(figure);
+  return Vec2(l.px(p_F.x()), l.py(p_F.y()));
+}
+
+void writeFieldFigure(const FieldFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+  const FieldLayout l = fieldLayout(figure);
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  drawFieldLines(cr, figure, l);
+  const AxisMap mx{l.x_lo, l.x_hi, l.left, l.left + l.width};
+  const AxisMap my{l.y_lo, l.y_hi, l.top + l.height, l.top};
+  const Ticks tx = niceTicks(l.x_lo, l.x_hi, std::max(2.0, l.width / 70.0));
+  const Ticks ty = niceTicks(l.y_lo, l.y_hi, std::max(2.0, l.height / 60.0));
+  drawAxes(cr, l.left, l.top, l.left + l.width, l.top + l.height, mx, tx, my, ty, "x [m]", "y [m]", false);
+  cairo_save(cr);
+  cairo_rectangle(cr, l.left, l.top, l.width, l.height);
+  cairo_clip(cr);
+  for (const FieldPath& p : figure.paths) drawPath(cr, p, l);
+  for (const FieldRobot& r : figure.robots) drawRobot(cr, r, figure.robot_radius, l);
+  if (figure.has_ball) {
+    const double bx = l.px(figure.ball.x()), by = l.py(figure.ball.y());
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, bx, by, std::max(figure.ball_radius * l.scale, 3.5), 0.0, 2.0 * std::numbers::pi);
+    setColor(cr, hexRgb(0xff7f0e));
+    cairo_fill_preserve(cr);
+    setColor(cr, hexRgb(0x111111));
+    cairo_set_line_width(cr, 1.2);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  drawTitle(cr, figure.title, 26.0);
+  setColor(cr, kBlack);
+  drawText(cr, figure.subtitle, 0.5 * kFigureWidth, 46.0, kTickSize, 0.5, VAlign::kBaseline);
+  drawLegendRow(cr, figure, 64.0);
+  canvas.write();
+}
+
+void writeTimelineStripFigure(const TimelineStripFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+  constexpr double kLeft = 84.0, kRight = 30.0;
+  const double x0 = kLeft, x1 = kFigureWidth - kRight;
+  double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, y_lo = t_lo, y_hi = -t_lo;
+  for (const StripInterval& s : figure.intervals) {
+    t_lo = std::min(t_lo, s.t0);
+    t_hi = std::max(t_hi, s.t1);
+  }
+  for (const LineSeries& s : figure.series) {
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) {
+        t_lo = std::min(t_lo, s.x[k]);
+        t_hi = std::max(t_hi, s.x[k]);
+        y_lo = std::min(y_lo, s.y[k]);
+        y_hi = std::max(y_hi, s.y[k]);
+      }
+    }
+  }
+  const bool plot = !figure.series.empty();
+  // The strip under the title, its legend under it, then the line plot (or the time axis).
+  const double strip_top = 56.0, strip_bottom = plot ? 100.0 : 200.0;
+  const double legend_y = strip_bottom + (plot ? 18.0 : 70.0);
+  const double plot_top = legend_y + 24.0, plot_bottom = kFigureHeight - 64.0;
+  const auto [mx, tx] = niceAxis(t_lo, t_hi, x0, x1, (x1 - x0) / 90.0);
+
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, strip_top, x1 - x0, strip_bottom - strip_top);
+  cairo_clip(cr);
+  for (const StripInterval& s : figure.intervals) {
+    // At least one figure unit wide, so that a one-frame interval still shows.
+    const double a = mx(s.t0), b = std::max(mx(s.t1), a + 1.0);
+    cairo_rectangle(cr, a, strip_top, b - a, strip_bottom - strip_top);
+    setColor(cr, hexRgb(s.color));
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+  const AxisMap strip_y{0.0, 1.0, strip_bottom, strip_top};
+  drawAxes(cr, x0, strip_top, x1, strip_bottom, mx, plot ? Ticks{} : tx, strip_y, Ticks{}, plot ? "" : figure.x_label,
+           "", false);
+  setColor(cr, kBlack);
+  drawText(cr, figure.strip_label, x0 - 8.0, 0.5 * (strip_top + strip_bottom), kTickSize, 1.0, VAlign::kMiddle);
+  // The strip's legend: one row of colour swatches, centred.
+  {
+    constexpr double kSwatch = 14.0, kGap = 6.0, kSpacing = 18.0;
+    double total = 0.0;
+    for (const auto& [text, color] : figure.legend) total += kSwatch + kGap + textWidth(cr, text, kTickSize) + kSpacing;
+    double x = std::max(8.0, 0.5 * (kFigureWidth - (total - kSpacing)));
+    for (const auto& [text, color] : figure.legend) {
+      cairo_rectangle(cr, x, legend_y - 0.5 * kSwatch, kSwatch, kSwatch);
+      setColor(cr, hexRgb(color));
+      cairo_fill_preserve(cr);
+      setColor(cr, kAxisGrey);
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+      setColor(cr, kBlack);
+      drawText(cr, text, x + kSwatch + kGap, legend_y, kTickSize, 0.0, VAlign::kMiddle);
+      x += kSwatch + kGap + textWidth(cr, text, kTickSize) + kSpacing;
+    }
+  }
+  if (plot) {
+    const auto [my, ty] = niceAxis(y_lo, y_hi, plot_bottom, plot_top, (plot_bottom - plot_top) / 60.0);
+    drawAxes(cr, x0, plot_top, x1, plot_bottom, mx, tx, my, ty, figure.x_label, figure.y_label, true);
+    drawSeries(cr, figure.series, mx, my, x0, plot_top, x1, plot_bottom);
+  }
+  drawTitle(cr, figure.title, 36.0);
+  canvas.write();
+}
+
 }  // namespace ssl

@@ -16,3 +16,16 @@ set_target_properties(heatmap_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJEC
 add_executable(dribbler_bench dribbler_bench.cpp)
 target_link_libraries(dribbler_bench PRIVATE ssl::ssl ssl_warnings)
 set_target_properties(dribbler_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(possession_bench possession_bench.cpp)
+target_link_libraries(possession_bench PRIVATE ssl::ssl ssl_warnings)
+target_include_directories(possession_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+set_target_properties(possession_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(tracker_bench tracker_bench.cpp)
+target_link_libraries(tracker_bench PRIVATE ssl::ssl ssl_warnings)
+set_target_properties(tracker_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(log_bench log_bench.cpp)
+target_link_libraries(log_bench PRIVATE ssl::ssl ssl_warnings)
+set_target_properties(log_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -80,7 +80,7 @@ TEST_CASE("bad overlays are refused naming the file, the key and the value", "[c
   CHECK(overlayError(json::parse(R"({"robot": {"vmax": 3}})")) ==
         "--params p.json: robot.vmax: unknown key (robot has: v_max, a_max)");
   CHECK(overlayError(json::parse(R"({"robots": {}})")) ==
-        "--params p.json: robots: unknown section (expected ball, robot, pursuit, field, dribbler or trackline)");
+        "--params p.json: robots: unknown section (expected ball, robot, pursuit, field, dribbler, trackline, possession or tracker)");
   CHECK(overlayError(json::parse(R"({"robot": 3})")) == "--params p.json: robot: expected an object, got 3");
   CHECK(overlayError(json::parse(R"({"robot": {"v_max": true}})")) ==
         "--params p.json: robot.v_max: expected a positive number, got true");

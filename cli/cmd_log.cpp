@@ -1,0 +1,203 @@
+// ssltool log: SSL log files — info, cut, index, record (and export, with the tracker).
+//
+// `log info` exits 2 for a file that is not a log and 1 for damage after a valid start, its report
+// (text or --json) printed first in both the complete and the damaged case.
+#include <atomic>
+#include <csignal>
+#include <memory>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+#include "io/log_record.hpp"
+#include "io/log_summary.hpp"
+#include "io/ssl_log.hpp"
+
+namespace ssl::cli {
+namespace {
+
+using nlohmann::json;
+
+struct Options {
+  std::string file;
+  bool json = false;
+  double from_s = 0;
+  double to_s = 0;
+  std::string out;
+  CLI::App* info = nullptr;
+  CLI::App* cut = nullptr;
+  CLI::App* index = nullptr;
+  CLI::App* record = nullptr;
+  std::string vision = "224.5.23.2:10006";
+  std::string referee = "224.5.23.1:10003";
+  std::string tracker = "224.5.23.2:10010";
+  std::string interface_name;
+  bool no_tracker = false;
+};
+
+// The one process-wide flag of ssltool: a signal handler can only reach a global. SIGINT/SIGTERM
+// set it; `log record` polls it.
+std::atomic<bool> g_stop_recording{false};
+extern "C" void onStopSignal(int) { g_stop_recording.store(true); }
+
+constexpr const char* kInfoFooter = R"(JSON fields (--json):
+  path, compressed, indexed   the file, whether gzip, whether it carries the trailing index
+  messages                    messages in the file (the index not counted)
+  duration_s                  last minus first receive timestamp [s]
+  first_timestamp_ns, last_timestamp_ns   receive timestamps [ns since the Unix epoch]
+  messages_by_type            {type name: count}: blank, unknown, vision_2010, referee,
+                              vision_2014, tracker, index, type_<n>
+  skipped_by_type             {type name: count} of payloads that do not decode as their type
+  cameras                     [{id, frames, frame_rate_hz}] from the detection frames' t_capture
+  robots                      {yellow: [ids], blue: [ids]} seen in detections or tracked frames
+  teams                       {yellow, blue}: team names from the referee
+  stages, commands            {name: times entered / times issued} from the referee
+  geometry                    null, or the last geometry packet in m: field_length_m, field_width_m,
+                              goal_width_m, goal_depth_m, boundary_width_m, penalty_area_depth_m,
+                              penalty_area_width_m, center_circle_radius_m, cameras_calibrated,
+                              ball_model {acc_slide, acc_roll, k_switch, damping_xy_first_hop,
+                              damping_xy_other_hops, damping_z} (null where the packet has none)
+  damage                      null, or {offset, message}: where the file breaks (exit code 1)
+Exit codes: 0 a whole log, 1 damage after a valid start, 2 not a log.)";
+
+std::string countsText(const std::map<std::string, std::uint64_t>& counts) {
+  std::string text;
+  for (const auto& [name, count] : counts) text += fmt::format("{}{} {}", text.empty() ? "" : ", ", name, count);
+  return text.empty() ? "none" : text;
+}
+
+std::string idsText(const std::set<std::uint32_t>& ids) {
+  if (ids.empty()) return "none";
+  std::string text;
+  for (std::uint32_t id : ids) text += fmt::format("{}{}", text.empty() ? "" : " ", id);
+  return text;
+}
+
+void printSummary(const LogSummary& s) {
+  fmt::print("{}: SSL log{}{}, {} messages over {:.3f} s\n", s.path, s.compressed ? " (gzip)" : "",
+             s.indexed ? " (indexed)" : "", s.messages, s.duration_s);
+  fmt::print("  by type         {}\n", countsText(s.messages_by_type));
+  if (!s.skipped_by_type.empty()) fmt::print("  skipped         {}\n", countsText(s.skipped_by_type));
+  for (const LogCamera& c : s.cameras) {
+    fmt::print("  camera {:<8} {} frame{}, {:.1f} Hz\n", c.id, c.frames, c.frames == 1 ? "" : "s", c.frame_rate_hz);
+  }
+  fmt::print("  yellow robots   {}{}\n", idsText(s.yellow_robot_ids),
+             s.yellow_team_name.empty() ? "" : fmt::format(" ({})", s.yellow_team_name));
+  fmt::print("  blue robots     {}{}\n", idsText(s.blue_robot_ids),
+             s.blue_team_name.empty() ? "" : fmt::format(" ({})", s.blue_team_name));
+  fmt::print("  stages          {}\n", countsText(s.stages));
+  fmt::print("  commands        {}\n", countsText(s.commands));
+  if (s.geometry) {
+    const LogGeometry& g = *s.geometry;
+    fmt::print("  field           {:.3f} x {:.3f} m, goal {:.3f} m, boundary {:.3f} m, {} camera calibrations\n",
+               g.field_length_m, g.field_width_m, g.goal_width_m, g.boundary_width_m, g.cameras_calibrated);
+    if (g.acc_slide) {
+      fmt::print("  ball model      two-phase: acc_slide {} m/s², acc_roll {} m/s², k_switch {}\n", *g.acc_slide,
+                 *g.acc_roll, *g.k_switch);
+    }
+  } else {
+    fmt::print("  field           no geometry packet\n");
+  }
+  if (s.damage) fmt::print("  damage          {}\n", s.damage->message);
+}
+
+void runInfo(const Options& o) {
+  const LogSummary summary = summarizeLog(o.file);
+  if (o.json) {
+    fmt::print("{}\n", toJson(summary).dump());
+  } else {
+    printSummary(summary);
+  }
+  std::fflush(stdout);
+  if (summary.damage) throw std::runtime_error(summary.damage->message);
+}
+
+void runCut(const Options& o) {
+  const std::uint64_t written = cutLog(o.file, o.out, o.from_s, o.to_s);
+  fmt::print(stderr, "{}: {} messages from {} s to {} s written\n", o.out, written, o.from_s, o.to_s);
+}
+
+void runIndex(const Options& o) {
+  const std::string out = o.out.empty() ? o.file : o.out;
+  writeIndexedLog(o.file, out);
+  fmt::print(stderr, "{}: indexed\n", out);
+}
+
+void runRecord(const Options& o) {
+  std::vector<RecordSource> sources;
+  auto add = [&](LogMessageType type, const std::string& text, const UdpEndpoint& defaults, const char* option) {
+    UdpEndpoint endpoint = parseEndpoint(text, defaults, option);
+    if (!o.interface_name.empty() && endpoint.interface_address.empty()) endpoint.interface_address = o.interface_name;
+    sources.push_back({type, endpoint});
+  };
+  add(LogMessageType::kVision2014, o.vision, kVisionEndpoint, "--vision");
+  add(LogMessageType::kReferee, o.referee, kRefereeEndpoint, "--referee");
+  if (!o.no_tracker) add(LogMessageType::kTracker, o.tracker, kTrackerEndpoint, "--tracker");
+
+  LogWriter writer(o.file);
+  g_stop_recording.store(false);
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  const bool progress = ::isatty(STDERR_FILENO) != 0;
+  fmt::print(stderr, "{}: recording", o.file);
+  for (const RecordSource& s : sources) fmt::print(stderr, " {} {}", logMessageTypeName(static_cast<std::int32_t>(s.type)), toString(s.endpoint));
+  fmt::print(stderr, " until Ctrl-C\n");
+  const RecordStats stats = recordLog(sources, writer, g_stop_recording, [&](const RecordStats& so_far) {
+    if (progress) fmt::print(stderr, "\r{} packets received, {} written", so_far.received, so_far.written);
+  });
+  writer.close();
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  if (progress) fmt::print(stderr, "\n");
+  std::string by_source;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    by_source += fmt::format("{}{} {}", i == 0 ? "" : ", ", logMessageTypeName(static_cast<std::int32_t>(sources[i].type)),
+                             stats.received_by_source[i]);
+  }
+  fmt::print("{}: {} packets received, {} written ({})\n", o.file, stats.received, stats.written, by_source);
+}
+
+}  // namespace
+
+Runner attachLog(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.require_subcommand(1, 1);
+  o->info = app.add_subcommand("info", "What a log holds: messages, cameras, robots, referee, geometry");
+  o->info->add_option("FILE", o->file, "The log (plain or gzip)")->required();
+  o->info->add_flag("--json", o->json, "Print JSON instead of text");
+  o->info->footer(kInfoFooter);
+
+  o->cut = app.add_subcommand("cut", "Copy the messages between two times into a new log");
+  o->cut->add_option("FILE", o->file, "The log to cut")->required();
+  o->cut->add_option("OUT", o->out, "The new log (gzip when it ends in .gz)")->required();
+  o->cut->add_option("--from", o->from_s, "Start, seconds after the log's first message")->required();
+  o->cut->add_option("--to", o->to_s, "End, seconds after the log's first message")->required();
+
+  o->index = app.add_subcommand("index", "Append the trailing index that lets players seek (plain output)");
+  o->index->add_option("FILE", o->file, "The log to index")->required();
+  o->index->add_option("--output", o->out, "Write the indexed log here instead of replacing FILE");
+
+  o->record = app.add_subcommand("record", "Record vision, referee and tracker multicast into a log until Ctrl-C");
+  o->record->add_option("FILE", o->file, "The log to write (gzip when it ends in .gz)")->required();
+  o->record->add_option("--vision", o->vision, "Vision group ADDR:PORT[@IFACE]")->capture_default_str();
+  o->record->add_option("--referee", o->referee, "Referee group ADDR:PORT[@IFACE]")->capture_default_str();
+  o->record->add_option("--tracker", o->tracker, "Tracker group ADDR:PORT[@IFACE]")->capture_default_str();
+  o->record->add_flag("--no-tracker", o->no_tracker, "Do not join the tracker group");
+  o->record->add_option("--interface", o->interface_name, "Network interface (name or IPv4 address) for all groups");
+
+  return [o](const Context&) {
+    if (o->record->parsed()) runRecord(*o);
+    if (o->info->parsed()) runInfo(*o);
+    if (o->cut->parsed()) runCut(*o);
+    if (o->index->parsed()) runIndex(*o);
+  };
+}
+
+}  // namespace ssl::cli

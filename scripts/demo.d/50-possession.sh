@@ -1,0 +1,23 @@
+# Sourced by scripts/demo: ball possession of the built-in example state (a Fig. 7-like frame, 11 v 11)
+# under out/possession/. Prints the report's section on stdout. Expects $tool.
+mkdir -p out/possession
+echo
+echo "## possession: which team gets the ball (the paper's Fig. 7)"
+echo
+echo "The built-in example state (\`ssltool possession --example\`): 11 v 11 in Division A, blue ours, a"
+echo "ball passed through midfield; the opponent profile \`default\` (our limits, no reaction delay)."
+echo
+echo '```'
+"$tool" possession --example --frame-plot 0 out/possession/frame.png
+"$tool" possession --example --frame-plot 0 out/possession/frame.svg >/dev/null
+"$tool" possession --example --json --all-robots >out/possession/verdict.json.tmp &&
+  mv out/possession/verdict.json.tmp out/possession/verdict.json
+echo '```'
+echo
+echo "Against a slower team that only intercepts and reacts 0.15 s late (\`--opponent slow-intercept\`):"
+echo
+echo '```'
+"$tool" possession --example --opponent slow-intercept
+echo '```'
+echo
+echo "Figure: out/possession/frame.png (and .svg); the verdict with every robot's times in out/possession/verdict.json."
