@@ -1,9 +1,12 @@
-// ssltool log: SSL log files — info, cut, index, record (and export, with the tracker).
+// ssltool log: SSL log files — info, cut, index, record, export (through the tracker) and generate
+// (the sample log).
 //
-// `log info` exits 2 for a file that is not a log and 1 for damage after a valid start, its report
-// (text or --json) printed first in both the complete and the damaged case.
+// `log info` and `log export` exit 2 for a file that is not a log and 1 for damage after a valid
+// start, their output (the report; the states before the damage) written first in the damaged case.
 #include <atomic>
 #include <csignal>
+#include <cstdio>
+#include <limits>
 #include <memory>
 
 #include <unistd.h>
@@ -14,8 +17,12 @@
 #include "cli/command.hpp"
 #include "core/error.hpp"
 #include "io/log_record.hpp"
+#include "core/atomic_file.hpp"
 #include "io/log_summary.hpp"
+#include "io/log_world.hpp"
 #include "io/ssl_log.hpp"
+#include "io/world_state_json.hpp"
+#include "sim/sample_log.hpp"
 
 namespace ssl::cli {
 namespace {
@@ -32,6 +39,15 @@ struct Options {
   CLI::App* cut = nullptr;
   CLI::App* index = nullptr;
   CLI::App* record = nullptr;
+  CLI::App* export_ = nullptr;
+  CLI::App* generate = nullptr;
+  bool jsonl = false;
+  bool raw = false;
+  std::string output = "-";
+  std::size_t every = 1;
+  double to_export_s = std::numeric_limits<double>::infinity();
+  std::uint64_t seed = 1;
+  double duration = 15;
   std::string vision = "224.5.23.2:10006";
   std::string referee = "224.5.23.1:10003";
   std::string tracker = "224.5.23.2:10010";
@@ -63,6 +79,38 @@ constexpr const char* kInfoFooter = R"(JSON fields (--json):
                               damping_xy_other_hops, damping_z} (null where the packet has none)
   damage                      null, or {offset, message}: where the file breaks (exit code 1)
 Exit codes: 0 a whole log, 1 damage after a valid start, 2 not a log.)";
+
+constexpr const char* kExportFooter = R"(Output (--jsonl): one JSON object a line, in file order.
+Tracked (default): one world state per accepted detection frame that advances the newest capture
+time (strictly increasing t), in the schema `possession --state` and `--input` read:
+  t                           time of the state [s], the cameras' t_capture clock
+  ball                        null (no ball confirmed), or {pos: [x, y] m, vel: [vx, vy] m/s}
+  robots                      [{team: "yellow"|"blue", id: 0..15, pos: [x, y] m, vel: [vx, vy] m/s,
+                              orientation: rad in (-pi, pi], angular_velocity: rad/s,
+                              goalie: bool (the referee's goalkeeper id of its team)}], yellow then
+                              blue, by id: the robots seen within the tracker's robot_timeout
+  referee                     only once the log had a referee message: {stage, command,
+                              yellow_goalkeeper, blue_goalkeeper} of the latest one (-1: unknown)
+Raw (--raw): one object per detection frame, as decoded, untracked:
+  camera_id, frame_number     the camera and its frame counter
+  t_capture, t_sent           [s], the camera computer's clock
+  t_receive                   the message's receive timestamp [s since the Unix epoch]
+  balls                       [{pos: [x, y] m, z: m (0 when not estimated), confidence: 0..1}]
+  robots                      [{team, id, pos: [x, y] m, orientation: rad or null, confidence}]
+--from/--to select by receive time (seconds after the log's first message, as `log cut`); the
+tracker still sees every frame from the start, so a state is the same with or without them.
+--every N keeps the 1st, N+1st, ... state (or raw frame) of that window.
+A progress line goes to stderr when it is a terminal; a summary line always.
+Exit codes: 0 the whole log, 1 damage after a valid start (the states before it are written),
+2 not a log or a bad option.)";
+
+constexpr const char* kGenerateFooter = R"(The log: the scripted scene of issue #8 (22 robots driving, yellow 0 leaving every
+camera's view and coming back, blue 0 switched off in [5, 6.5) s, the ball kicked at 0.5, 3.5, 6
+and 9 s and stopping) seen by 4 cameras at 75 Hz (2 mm noise, dropouts, false balls, lost and
+reordered packets), referee messages at 10 Hz (HALT, STOP, PREPARE_KICKOFF_YELLOW, NORMAL_START,
+STOP, FORCE_START, HALT; goalkeepers yellow 1, blue 2) and a geometry packet with the ball model
+every 3 s. t_capture is the scene's clock (0 at its start). The same seed and duration give the
+same bytes; data/logs/sample.log.gz is `log generate data/logs/sample.log.gz` (scripts/make-sample-log).)";
 
 std::string countsText(const std::map<std::string, std::uint64_t>& counts) {
   std::string text;
@@ -164,6 +212,103 @@ void runRecord(const Options& o) {
   fmt::print("{}: {} packets received, {} written ({})\n", o.file, stats.received, stats.written, by_source);
 }
 
+// Where export lines go: a file written atomically (appears on commit), or stdout.
+class LineSink {
+ public:
+  explicit LineSink(const std::string& output) {
+    if (output != "-") file_ = std::make_unique<AtomicFile>(output);
+  }
+  void add(const std::string& line) {
+    buffer_ += line;
+    buffer_ += '\n';
+    if (buffer_.size() >= (1U << 16)) flush();
+  }
+  void flush() {
+    if (file_) {
+      file_->write(buffer_);
+    } else if (std::fwrite(buffer_.data(), 1, buffer_.size(), stdout) != buffer_.size()) {
+      throw std::runtime_error("log export: cannot write to stdout");
+    }
+    buffer_.clear();
+  }
+  void commit() {
+    flush();
+    if (file_) {
+      file_->commit();
+    } else {
+      std::fflush(stdout);
+    }
+  }
+
+ private:
+  std::unique_ptr<AtomicFile> file_;
+  std::string buffer_;
+};
+
+json rawFrameJson(const CameraFrame& f, std::int64_t receive_ns) {
+  json balls = json::array();
+  for (const BallDetection& b : f.balls) {
+    balls.push_back({{"pos", {b.pos.x(), b.pos.y()}}, {"z", b.z}, {"confidence", b.confidence}});
+  }
+  json robots = json::array();
+  for (const RobotDetection& r : f.robots) {
+    robots.push_back({{"team", toString(r.team)},
+                      {"id", r.id},
+                      {"pos", {r.pos.x(), r.pos.y()}},
+                      {"orientation", r.orientation ? json(*r.orientation) : json(nullptr)},
+                      {"confidence", r.confidence}});
+  }
+  return {{"camera_id", f.camera_id},
+          {"frame_number", f.frame_number},
+          {"t_capture", f.t_capture},
+          {"t_sent", f.t_sent},
+          {"t_receive", static_cast<double>(receive_ns) * 1e-9},
+          {"balls", balls},
+          {"robots", robots}};
+}
+
+void runExport(const Options& o, const Params& params) {
+  LogWorldOptions options;
+  options.every = o.every;
+  options.from_s = o.from_s;
+  options.to_s = o.to_export_s;
+  validateLogWorldOptions(options);
+  LineSink sink(o.output);
+  const bool progress = ::isatty(STDERR_FILENO) != 0;
+  std::uint64_t n = 0;
+  auto tick = [&](double t) {
+    ++n;
+    if (progress && n % 512 == 0) fmt::print(stderr, "\rlog export: {} {}, t {:.1f} s", n, o.raw ? "frames" : "states", t);
+  };
+  LogWorldStats stats;
+  if (o.raw) {
+    stats = forEachRawFrame(o.file, options, [&](const CameraFrame& f, std::int64_t receive_ns) {
+      sink.add(rawFrameJson(f, receive_ns).dump());
+      tick(f.t_capture);
+    });
+  } else {
+    stats = forEachWorldState(o.file, params, options, [&](const WorldState& w) {
+      sink.add(toJson(w).dump());
+      tick(w.t);
+    });
+  }
+  sink.commit();
+  if (progress && n >= 512) fmt::print(stderr, "\n");
+  fmt::print(stderr, "{}: {} {} written from {} messages ({} vision packets, {} frames {}{}, {} undecodable)\n",
+             o.output == "-" ? "log export" : o.output, stats.states, o.raw ? "raw frames" : "states",
+             stats.messages, stats.vision_packets, stats.frames_accepted, o.raw ? "read" : "tracked",
+             o.raw ? "" : fmt::format(", {} dropped", stats.frames_dropped), stats.undecodable);
+  if (stats.damage) throw std::runtime_error(stats.damage->message);
+}
+
+void runGenerate(const Options& o, const Params& params) {
+  SampleLogOptions options;
+  options.seed = o.seed;
+  options.duration = o.duration;
+  const std::uint64_t written = writeSampleLog(o.out, params, options);
+  fmt::print(stderr, "{}: sample log of {} s (seed {}): {} messages written\n", o.out, o.duration, o.seed, written);
+}
+
 }  // namespace
 
 Runner attachLog(CLI::App& app) {
@@ -192,7 +337,26 @@ Runner attachLog(CLI::App& app) {
   o->record->add_flag("--no-tracker", o->no_tracker, "Do not join the tracker group");
   o->record->add_option("--interface", o->interface_name, "Network interface (name or IPv4 address) for all groups");
 
-  return [o](const Context&) {
+  o->export_ = app.add_subcommand("export", "Track a log's detections into world states, as JSON Lines");
+  o->export_->add_option("FILE", o->file, "The log (plain or gzip)")->required();
+  o->export_->add_flag("--jsonl", o->jsonl, "JSON Lines output (the one format, required)")->required();
+  o->export_->add_option("--output", o->output, "Where the lines go, a file (written atomically) or - for stdout")
+      ->capture_default_str();
+  o->export_->add_option("--every", o->every, "Keep one state (or raw frame) in N")->capture_default_str();
+  o->export_->add_option("--from", o->from_s, "Start, seconds after the log's first message")->capture_default_str();
+  o->export_->add_option("--to", o->to_export_s, "End, seconds after the log's first message (default: the end)");
+  o->export_->add_flag("--raw", o->raw, "Export the detection frames untracked");
+  o->export_->footer(kExportFooter);
+
+  o->generate = app.add_subcommand("generate", "Write the sample log: a scripted scene through the camera model");
+  o->generate->add_option("OUT", o->out, "The log to write (gzip when it ends in .gz)")->required();
+  o->generate->add_option("--seed", o->seed, "The camera model's seed")->capture_default_str();
+  o->generate->add_option("--duration", o->duration, "Seconds of scene, in (0, 3600]")->capture_default_str();
+  o->generate->footer(kGenerateFooter);
+
+  return [o](const Context& ctx) {
+    if (o->export_->parsed()) runExport(*o, ctx.params);
+    if (o->generate->parsed()) runGenerate(*o, ctx.params);
     if (o->record->parsed()) runRecord(*o);
     if (o->info->parsed()) runInfo(*o);
     if (o->cut->parsed()) runCut(*o);

@@ -126,11 +126,9 @@ void setup(CLI::App& app, Options& o) {
   app.footer(kFooter);
 }
 
-/// The states of one run, each with the label its messages start with and its line (batch) or 0.
+/// The states of one run, in input order, and the lines that could not be read (--keep-going).
 struct Frames {
   std::vector<WorldState> states;
-  std::vector<std::string> labels;
-  std::vector<std::size_t> lines;
   std::vector<std::pair<std::size_t, std::string>> errors;  // (line, message), --keep-going
   std::vector<int> order;  // per output line: index into states, or −1 − index into errors
   bool batch = false;
@@ -162,16 +160,25 @@ void prepare(WorldState& state, const Options& o, const GoalieIds& goalies, std:
   validatePossessionState(state, label);
 }
 
-Frames readState(const Options& o, const GoalieIds& goalies) {
+// Frames from states another reader made: the log input will pass the tracker's WorldStates here
+// (batch, labels "--log FILE: frame N: "), as --state passes its one state.
+Frames framesFromStates(std::vector<WorldState> states, const Options& o, const GoalieIds& goalies,
+                        std::string_view source, bool batch) {
   Frames f;
-  const std::string label = o.example ? "--example: " : fmt::format("--state {}: ", o.state);
-  WorldState s = parseWorldState(o.example ? std::string(kExampleState) : readInput("--state", o.state), label);
-  prepare(s, o, goalies, label);
-  f.states.push_back(std::move(s));
-  f.labels.push_back(label);
-  f.lines.push_back(0);
-  f.order.push_back(0);
+  f.batch = batch;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    prepare(states[i], o, goalies, batch ? fmt::format("{}frame {}: ", source, i + 1) : std::string(source));
+    f.order.push_back(static_cast<int>(i));
+  }
+  f.states = std::move(states);
   return f;
+}
+
+Frames readState(const Options& o, const GoalieIds& goalies) {
+  const std::string label = o.example ? "--example: " : fmt::format("--state {}: ", o.state);
+  std::vector<WorldState> states;
+  states.push_back(parseWorldState(o.example ? std::string(kExampleState) : readInput("--state", o.state), label));
+  return framesFromStates(std::move(states), o, goalies, label, /*batch=*/false);
 }
 
 // Batch: every line read and validated first, so that a bad line refuses the run before anything
@@ -189,14 +196,12 @@ Frames readLines(const Options& o, const GoalieIds& goalies) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank lines carry nothing
-    std::string label = fmt::format("--input {}: line {}: ", o.input, line_no);
+    const std::string label = fmt::format("--input {}: line {}: ", o.input, line_no);
     try {
       WorldState s = parseWorldState(line, label);
       prepare(s, o, goalies, label);
       f.order.push_back(static_cast<int>(f.states.size()));
       f.states.push_back(std::move(s));
-      f.labels.push_back(std::move(label));
-      f.lines.push_back(line_no);
     } catch (const InputError& e) {
       if (!o.keep_going) throw;
       f.order.push_back(-1 - static_cast<int>(f.errors.size()));
@@ -338,7 +343,8 @@ void run(const Options& o, const Context& ctx) {
   const GoalieIds goalies = parseGoalies(o.goalies);
   if (!o.log.empty()) {
     // The seam for the log input: the tracker turns the log into WorldStates (t, ball, robots,
-    // referee), which become Frames like the --input lines and go through runFrames.
+    // referee); framesFromStates(states, o, goalies, "--log FILE: ", true) makes them Frames, and
+    // runFrames does the rest as for --input (--timeline, --timeline-plot, --frame-plot T).
     throw NotLandedError(fmt::format(
         "--log {}: reading SSL logs waits for the tracker (world/tracker.hpp); give the states as JSON Lines with "
         "--input for now",

@@ -26,7 +26,7 @@ std::span<const Command> commands() {
       Command{"imu-calib", "IMU-to-vision yaw calibration from robot logs", attachImuCalib},
       Command{"run-ai", "The strategy stack on the built-in simulator or the league's UDP", attachRunAi},
       Command{"flash", "Firmware and parameters to robots", attachFlash},
-      Command{"log", "SSL log files: info, cut, index, record (export with the tracker)", attachLog},
+      Command{"log", "SSL log files: info, cut, index, record, export (tracked world states), generate", attachLog},
   };
   return kCommands;
 }

@@ -49,12 +49,14 @@ add_library(ssl SHARED
   world/tracker.cpp
   sim/scripted_scene.cpp
   sim/camera_model.cpp
+  sim/sample_log.cpp
   io/imu_csv.cpp
   io/ssl_log.cpp
   io/udp.cpp
   io/league_packets.cpp
   io/log_summary.cpp
   io/log_record.cpp
+  io/log_world.cpp
   ${SSL_EMBEDDED_HPP})
 add_library(ssl::ssl ALIAS ssl)
 target_compile_features(ssl PUBLIC cxx_std_20)

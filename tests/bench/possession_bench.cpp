@@ -1,10 +1,11 @@
 // Benchmark of ssltool possession: frames per second for 11 v 11 (22 robots, both predictions each,
 // one goalie per team left out), on one thread and on all, over random world states (Division A,
 // ball up to 5 m/s, robots up to 2 m/s, tests/support/random_world_states.hpp), with the default
-// opponent profile. Prints mean, spread and worst of the repetitions, the predictions (one robot,
-// one method) run per frame, and the same for --all-robots (every robot, both methods, no pruning)
-// for comparison. Frames per CPU-second (process CPU time of all threads, OpenMP's waiting
-// included; the best repetition) says what a core does when the machine is shared.
+// opponent profile. Prints mean, spread and worst of the repetitions and the predictions (one robot,
+// one method) run per frame; verdict-22 puts the goalies in the race too (all 22 robots), and
+// all-robots predicts every robot with both methods (no pruning) for comparison. Frames per
+// CPU-second (process CPU time of all threads, OpenMP's waiting included; the best repetition)
+// says what a core does when the machine is shared.
 // Usage: build/bench/possession_bench [frames=20000] [repetitions=5]
 #include <omp.h>
 
@@ -67,13 +68,24 @@ int main(int argc, char** argv) {
               n, opponent.name.c_str(), reps);
   std::printf("%-12s %8s %18s %12s %12s %16s %22s\n", "mode", "threads", "frames/s (mean)", "stddev", "worst",
               "frames/CPU-s", "predictions/frame");
-  for (bool all_robots : {false, true}) {
+  // The same frames with the goalies in the race too: all 22 robots predicted.
+  std::vector<WorldState> no_goalies = states;
+  for (WorldState& s : no_goalies) {
+    for (RobotState& r : s.robots) r.goalie = false;
+  }
+  struct Case {
+    const char* name;
+    const std::vector<WorldState>* frames;
+    bool all_robots;
+  };
+  for (const Case& c : {Case{"verdict", &states, false}, Case{"verdict-22", &no_goalies, false},
+                        Case{"all-robots", &states, true}}) {
     PossessionOptions options;
-    options.all_robots = all_robots;
+    options.all_robots = c.all_robots;
     for (int threads : {1, all}) {
-      const Run run = measure(params, opponent, states, options, threads, reps);
-      std::printf("%-12s %8d %18.0f %12.0f %12.0f %16.0f %22.2f\n", all_robots ? "all-robots" : "verdict", threads,
-                  run.rate.mean, run.rate.stddev, run.rate.worst, run.cpu_rate, run.predicted_per_frame);
+      const Run run = measure(params, opponent, *c.frames, options, threads, reps);
+      std::printf("%-12s %8d %18.0f %12.0f %12.0f %16.0f %22.2f\n", c.name, threads, run.rate.mean, run.rate.stddev,
+                  run.rate.worst, run.cpu_rate, run.predicted_per_frame);
       if (all == 1) break;
     }
   }

@@ -136,6 +136,25 @@ TEST_CASE("log info exits 1 on damage after a valid start and 2 on a file that i
   CHECK(test::runSsltool("log info " + dir + "/missing.log").exit_code == 2);
 }
 
+TEST_CASE("log info counts a payload that is not the type it claims as skipped") {
+  const std::string dir = test::freshTempDir("log_info_skipped");
+  {
+    LogWriter writer(dir + "/mixed.log");
+    writer.write({kT0_ns, static_cast<std::int32_t>(LogMessageType::kVision2014), std::string("\x0a\x03") + "abc", 0});
+    writer.write({kT0_ns + 1, static_cast<std::int32_t>(LogMessageType::kReferee), "not a referee", 0});
+    writer.write({kT0_ns + 2, 99, "a type the format does not define", 0});
+    writer.close();
+  }
+  const test::RunResult r = test::runSsltool("log info --json " + dir + "/mixed.log");
+  REQUIRE(r.exit_code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["messages"] == 3);
+  CHECK(j["skipped_by_type"]["vision_2014"] == 1);
+  CHECK(j["skipped_by_type"]["referee"] == 1);
+  CHECK(j["messages_by_type"]["type_99"] == 1);
+  CHECK(r.err.empty());  // no protobuf chatter on stderr
+}
+
 TEST_CASE("log cut keeps the messages of the range and refuses a bad one without writing") {
   const std::string dir = test::freshTempDir("log_cut");
   const std::string log = writeSampleLog(dir);
