@@ -14,6 +14,7 @@
 #include "cli/command.hpp"
 #include "cli/options.hpp"
 #include "core/error.hpp"
+#include "io/log_world.hpp"
 #include "io/possession_figure.hpp"
 #include "io/possession_json.hpp"
 #include "io/possession_timeline.hpp"
@@ -30,7 +31,7 @@ struct Options {
   bool example = false;          // --example: the built-in state
   std::string input;             // --input FILE|-
   std::string output = "-";
-  std::string log;               // --log FILE (waits for the tracker)
+  std::string log;               // --log FILE: through the tracker (io/log_world.hpp)
   bool keep_going = false;
   bool json = false;
   bool all_robots = false;
@@ -47,7 +48,8 @@ struct Options {
 constexpr const char* kFooter = R"(Inputs (one of):
   --state FILE|-     one world state (JSON); --example: the built-in one (a Fig. 7-like frame)
   --input FILE|-     JSON Lines of world states; one verdict a line to --output, same order
-  --log FILE         an SSL log, through the tracker (not landed yet)
+  --log FILE         an SSL log, through the tracker: one verdict per tracked frame (needs --team;
+                     goalies from the referee's messages, else --goalie)
 World state: {"t"?: s, "ours": "blue"|"yellow", "ball": {"pos": [x, y], "vel": [vx, vy]} (or null),
   "robots": [{"team", "id": 0..15, "pos", "vel", "orientation": rad, "angular_velocity"?, "goalie"?}],
   "referee"?: {"stage", "command", "yellow_goalkeeper", "blue_goalkeeper"}}
@@ -160,7 +162,7 @@ void prepare(WorldState& state, const Options& o, const GoalieIds& goalies, std:
   validatePossessionState(state, label);
 }
 
-// Frames from states another reader made: the log input will pass the tracker's WorldStates here
+// Frames from states another reader made: the log input passes the tracker's WorldStates here
 // (batch, labels "--log FILE: frame N: "), as --state passes its one state.
 Frames framesFromStates(std::vector<WorldState> states, const Options& o, const GoalieIds& goalies,
                         std::string_view source, bool batch) {
@@ -341,16 +343,17 @@ void run(const Options& o, const Context& ctx) {
     throw InputError("expected exactly one input: --state FILE, --example, --input FILE or --log FILE");
   }
   const GoalieIds goalies = parseGoalies(o.goalies);
-  if (!o.log.empty()) {
-    // The seam for the log input: the tracker turns the log into WorldStates (t, ball, robots,
-    // referee); framesFromStates(states, o, goalies, "--log FILE: ", true) makes them Frames, and
-    // runFrames does the rest as for --input (--timeline, --timeline-plot, --frame-plot T).
-    throw NotLandedError(fmt::format(
-        "--log {}: reading SSL logs waits for the tracker (world/tracker.hpp); give the states as JSON Lines with "
-        "--input for now",
-        o.log));
-  }
   const OpponentProfile opponent = loadOpponentProfile(o.opponent);  // refused before the input is read
+  if (!o.log.empty()) {
+    if (o.team.empty()) throw InputError("--log: say which team is ours with --team blue|yellow");
+    std::vector<WorldState> states;
+    const LogWorldStats stats = forEachWorldState(o.log, ctx.params, LogWorldOptions{},
+                                                  [&](const WorldState& state) { states.push_back(state); });
+    runFrames(o, ctx, opponent, framesFromStates(std::move(states), o, goalies, fmt::format("--log {}: ", o.log), true));
+    // Damage after a valid start: the verdicts of the states before it are out; then exit 1.
+    if (stats.damage) throw std::runtime_error(stats.damage->message);
+    return;
+  }
   runFrames(o, ctx, opponent, o.input.empty() ? readState(o, goalies) : readLines(o, goalies));
 }
 

@@ -331,33 +331,80 @@ bool holdsBall(const PossessionParams& possession, const FieldGeometry& field, c
 
 namespace {
 
-// The least time to cover `distance` [m] in a straight line, starting at speed `u` along it, within
-// |v| ≤ v_max (or the start speed's reach above it) and |a| ≤ a_max [s]. The projection of any
-// motion within those limits onto the line is no faster.
-double straightLineTime(const RobotParams& robot, double u, double distance) {
-  const double v_max = robot.v_max, a_max = robot.a_max;
-  if (u > v_max) {
-    // A start over the speed limit: each axis brakes to its share of v_max while the other may
-    // speed up to its own, so |v| stays within sqrt(u² + v_max²) (robot_motion_2d.hpp).
-    return distance / std::hypot(u, v_max);
+// The robot's start velocity against the directions from it to the points of the ball's path:
+// along them at most `along` [m/s], across them at least `across` [m/s]. The directions fill the
+// arc between those to the path's two ends (less than a half turn, or the two ends' directions
+// when the robot is on the path's line).
+struct StartVelocity {
+  double speed;   // |v| [m/s]
+  double along;   // max over the directions e of v·e
+  double across;  // min over them of |v × e|
+};
+
+StartVelocity startVelocity(const Vec2& p_robot, const Vec2& v, const Vec2& path_begin, const Vec2& path_end) {
+  const auto cross = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
+  const Vec2 e0 = unitOrZero(path_begin - p_robot), e1 = unitOrZero(path_end - p_robot);
+  StartVelocity out{v.norm(), std::max(v.dot(e0), v.dot(e1)), std::min(std::abs(cross(v, e0)), std::abs(cross(v, e1)))};
+  if (e0.isZero() || e1.isZero()) {  // the robot is at an end of the path: every direction's near
+    out.along = out.speed;
+    out.across = 0;
+    return out;
   }
-  const double ramp = (v_max * v_max - u * u) / (2 * a_max);
-  if (distance <= ramp) return (std::sqrt(u * u + 2 * a_max * distance) - u) / a_max;
-  return (v_max - u) / a_max + (distance - ramp) / v_max;
+  const double turn = cross(e0, e1);
+  if (std::abs(turn) < 1e-12) return out;  // one line: the two directions are all there are
+  // Inside the arc: the velocity (or its opposite, for across) points at some point of the path.
+  const auto inArc = [&](const Vec2& d) { return cross(e0, d) * turn >= 0 && cross(d, e1) * turn >= 0; };
+  if (inArc(v)) out.along = out.speed;
+  if (inArc(v) || inArc(-v)) out.across = 0;
+  return out;
 }
 
-// As straightLineTime, arriving at rest. The line's start speed c ≤ u that is fastest is the one
-// that just brakes to a stop over the distance, sqrt(2·a_max·distance), where u allows it: less
-// start speed takes longer, more overshoots.
-double straightLineTimeToRest(const RobotParams& robot, double u, double distance) {
+// The least time to cover `distance` [m] in a straight line, starting at speed `along` along it
+// (negative: away), within |v| ≤ v_max and |a| ≤ a_max [s]: the projection of any motion within
+// those limits onto the line is no faster. A start over v_max (speed) is bounded by its reach.
+double straightLineTime(const RobotParams& robot, const StartVelocity& start, double distance) {
   const double v_max = robot.v_max, a_max = robot.a_max;
-  if (u > v_max) return straightLineTime(robot, u, distance);
-  const double c = std::min(u, std::sqrt(2 * a_max * distance));
+  if (start.speed > v_max) {
+    // A start over the speed limit: each axis brakes to its share of v_max while the other may
+    // speed up to its own, so |v| stays within sqrt(u² + v_max²) (robot_motion_2d.hpp).
+    return distance / std::hypot(start.speed, v_max);
+  }
+  double c = start.along, t = 0;
+  if (c < 0) {  // first turn round: as if it started at rest c²/2a further back, −c/a earlier
+    t = -c / a_max;
+    distance += c * c / (2 * a_max);
+    c = 0;
+  }
+  const double ramp = (v_max * v_max - c * c) / (2 * a_max);
+  if (distance <= ramp) return t + (std::sqrt(c * c + 2 * a_max * distance) - c) / a_max;
+  return t + (v_max - c) / a_max + (distance - ramp) / v_max;
+}
+
+// As straightLineTime, arriving at rest. Of the start speeds along the line up to `along`, the
+// fastest is the one that just brakes to a stop over the distance, sqrt(2·a_max·distance), where
+// `along` allows it: less start speed takes longer, more overshoots.
+double straightLineTimeToRest(const RobotParams& robot, const StartVelocity& start, double distance) {
+  const double v_max = robot.v_max, a_max = robot.a_max;
+  if (start.speed > v_max) return straightLineTime(robot, start, distance);
+  double c = std::min(start.along, std::sqrt(2 * a_max * distance)), t = 0;
+  if (c < 0) {  // turn round first, as above
+    t = -c / a_max;
+    distance += c * c / (2 * a_max);
+    c = 0;
+  }
   // Speed up from c to a peak, brake to 0: (peak² − c²)/2a + peak²/2a = distance.
   const double peak = std::sqrt(a_max * distance + 0.5 * c * c);
-  if (peak <= v_max) return (2 * peak - c) / a_max;
+  if (peak <= v_max) return t + (2 * peak - c) / a_max;
   const double ramps = (v_max * v_max - c * c) / (2 * a_max) + v_max * v_max / (2 * a_max);
-  return (2 * v_max - c) / a_max + (distance - ramps) / v_max;
+  return t + (2 * v_max - c) / a_max + (distance - ramps) / v_max;
+}
+
+// Across the line the robot must come back to no displacement: from `across`, with |a| ≤ a_max,
+// at least 2·across/a_max, and (1 + √2)·across/a_max to be at rest there too (brake, then rest to
+// rest over across²/2a, no faster than 2·sqrt(that/a)) [s]. 0 for a start over v_max.
+double acrossTime(const RobotParams& robot, const StartVelocity& start, bool to_rest) {
+  if (start.speed > robot.v_max) return 0;
+  return (to_rest ? 1.0 + std::sqrt(2.0) : 2.0) * start.across / robot.a_max;
 }
 
 // Bisection steps of the bound's crossing: the bracket shrinks to 2^-12 of the path, and the bound
@@ -393,14 +440,19 @@ double crossingBound(const detail::pursuit::BallPath& path, const Vec2& p_robot,
 double catchTimeLowerBound(const PredictParams& params, const PursuitScenario& sc, PredictMode mode) {
   // Any prediction's point is P(t) on the path, and its time is at least both the ball's time
   // there and the robot's arrival there (detour included): the later of the two (pursuit.hpp).
+  // The robot's arrival is bounded along the line to the point and across it.
   const detail::pursuit::BallPath path = detail::pursuit::makeBallPath(params, sc);
-  const double u = sc.robot_vel.norm();
+  const StartVelocity start = startVelocity(sc.robot_pos, sc.robot_vel, path.positionAt(0), path.positionAt(path.t_end));
   const auto pursuit = [&]() {
     const double detour = detourCost(params.pursuit, sc.robot_pos, sc.ball_pos, sc.ball_vel);
-    return crossingBound(path, sc.robot_pos, [&](double d) { return straightLineTime(params.robot, u, d) + detour; });
+    const double along =
+        crossingBound(path, sc.robot_pos, [&](double d) { return straightLineTime(params.robot, start, d) + detour; });
+    return std::max(along, acrossTime(params.robot, start, false) + detour);
   };
   const auto intercept = [&]() {
-    return crossingBound(path, sc.robot_pos, [&](double d) { return straightLineTimeToRest(params.robot, u, d); });
+    const double along =
+        crossingBound(path, sc.robot_pos, [&](double d) { return straightLineTimeToRest(params.robot, start, d); });
+    return std::max(along, acrossTime(params.robot, start, true));
   };
   switch (mode) {
     case PredictMode::kPursuit: return pursuit();

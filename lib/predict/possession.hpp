@@ -21,7 +21,7 @@
 // Speed: robots are predicted in the order of a cheap lower bound of their time (catchTimeLowerBound),
 // and one whose bound cannot beat its team's best so far is not predicted; under kBest the method
 // with the smaller bound runs first and the other only where it could still win. A random 11 v 11
-// frame runs about 10 single-method predictions instead of 40 (tests/bench/possession_bench.cpp);
+// frame runs about 7.5 single-method predictions instead of 40 (tests/bench/possession_bench.cpp);
 // the verdict and both best robots are those of predicting every robot (possession_test.cpp).
 // predictPossession keeps its working set on the stack; only PossessionOptions::all_robots fills a
 // vector.
@@ -96,8 +96,11 @@ bool holdsBall(const PossessionParams& possession, const FieldGeometry& field, c
 
 /// A cheap lower bound on the time of `scenario`'s prediction in `mode` (scan or fast) [s]: the
 /// least, over the points of the ball's path, of the later of the ball's time there and the robot's
-/// least time to cover the straight line there within |v| ≤ v_max and |a| ≤ a_max (interception:
-/// arriving at rest; pursuit: plus its detour cost). kBest: the smaller of the two.
+/// least time to cover the straight line there within |v| ≤ v_max and |a| ≤ a_max, from its start
+/// velocity's largest component toward the path (interception: arriving at rest; pursuit: plus its
+/// detour cost), and no less than the time to cancel the start velocity's smallest component across
+/// the directions to the path. kBest: the smaller of the two. A bound for any robot limits (the
+/// opponent's too); tests/predict/possession_test.cpp checks it against predictions.
 double catchTimeLowerBound(const PredictParams& params, const PursuitScenario& scenario, PredictMode mode);
 
 /// One robot's way to the ball.

@@ -1,5 +1,5 @@
 # Sourced by scripts/demo: ball possession of the built-in example state (a Fig. 7-like frame, 11 v 11)
-# under out/possession/. Prints the report's section on stdout. Expects $tool.
+# and the timeline of the sample log, under out/possession/. Prints the report's section on stdout. Expects $tool.
 mkdir -p out/possession
 echo
 echo "## possession: which team gets the ball (the paper's Fig. 7)"
@@ -20,4 +20,14 @@ echo '```'
 "$tool" possession --example --opponent slow-intercept
 echo '```'
 echo
-echo "Figure: out/possession/frame.png (and .svg); the verdict with every robot's times in out/possession/verdict.json."
+echo "The sample log (data/logs/sample.log.gz, 15 s of 11 v 11), blue ours, through the tracker"
+echo "(\`possession --log\`); the verdict per tracked frame, the timeline and the frame at t = 5 s:"
+echo
+echo '```'
+"$tool" possession --team blue --log data/logs/sample.log.gz --output out/possession/sample-verdicts.jsonl \
+  --timeline out/possession/timeline.csv --timeline-plot out/possession/timeline.png --frame-plot 5 out/possession/sample-frame.png
+echo '```'
+echo
+echo "Figures: out/possession/frame.png (and .svg), out/possession/timeline.png, out/possession/sample-frame.png;"
+echo "the example's verdict with every robot's times in out/possession/verdict.json; the timeline in"
+echo "out/possession/timeline.csv."

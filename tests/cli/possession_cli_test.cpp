@@ -279,10 +279,65 @@ TEST_CASE("possession --frame-plot writes the figure and a bad extension leaves 
   fs::remove_all(dir);
 }
 
-TEST_CASE("possession --log waits for the tracker", "[cli][possession]") {
-  const RunResult r = runSsltool("possession --log game.log.gz --team blue");
-  CHECK(r.exit_code == 1);
-  CHECK_THAT(r.err, Catch::StartsWith("ssltool possession: error: --log game.log.gz: reading SSL logs waits for the tracker"));
+TEST_CASE("a generated log through log export and possession --input gives a verdict per state",
+          "[cli][possession]") {
+  const std::string dir = freshTempDir("possession_log");
+  REQUIRE(runSsltool("log generate --duration 4 " + dir + "/g.log.gz").exit_code == 0);
+  REQUIRE(runSsltool("log export --jsonl " + dir + "/g.log.gz --output " + dir + "/states.jsonl").exit_code == 0);
+  const std::size_t states = jsonLines(readFile(dir + "/states.jsonl")).size();
+  REQUIRE(states > 100);  // 4 s at 75 Hz, less what the tracker drops
+  const RunResult r = runSsltool("possession --json --team blue --input " + dir + "/states.jsonl --output " + dir +
+                                 "/v.jsonl --timeline " + dir + "/t.csv --timeline-plot " + dir + "/t.png");
+  REQUIRE(r.exit_code == 0);
+  const std::vector<json> verdicts = jsonLines(readFile(dir + "/v.jsonl"));
+  CHECK(verdicts.size() == states);
+  const json summary = json::parse(r.out);
+  CHECK(summary["samples"] == states);
+  double shares = 0;
+  for (const auto& [verdict, share] : summary["share"].items()) shares += share.get<double>();
+  CHECK(shares == Approx(1.0).margin(1e-9));
+  // The scene kicks the ball at 0.5 and 3.5 s with robots of both teams around: someone gets it.
+  CHECK(summary["share"]["none"].get<double>() < 0.5);
+  // The referee's goalkeepers (yellow 1, blue 2) are never anyone's best robot once it is known.
+  for (const json& v : verdicts) {
+    if (!v["our_best"].is_null() && v["t"].get<double>() > 0.5) CHECK(v["our_best"]["id"] != 2);
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("possession --log tracks the log and gives the verdicts of its exported states", "[cli][possession]") {
+  const std::string dir = freshTempDir("possession_log_direct");
+  REQUIRE(runSsltool("log generate --duration 3 " + dir + "/g.log.gz").exit_code == 0);
+  REQUIRE(runSsltool("log export --jsonl " + dir + "/g.log.gz --output " + dir + "/states.jsonl").exit_code == 0);
+  REQUIRE(runSsltool("possession --json --team yellow --input " + dir + "/states.jsonl --output " + dir +
+                     "/via_export.jsonl").exit_code == 0);
+  const RunResult r = runSsltool("possession --json --team yellow --log " + dir + "/g.log.gz --output " + dir +
+                                 "/via_log.jsonl --timeline " + dir + "/t.csv --frame-plot 2 " + dir + "/f.png");
+  REQUIRE(r.exit_code == 0);
+  // The same tracker states either way (log export writes doubles exactly): the same verdicts.
+  const std::string via_log = readFile(dir + "/via_log.jsonl");
+  CHECK(jsonLines(via_log).size() > 100);
+  CHECK(via_log == readFile(dir + "/via_export.jsonl"));
+  CHECK(fs::file_size(dir + "/t.csv") > 0);
+  CHECK(fs::file_size(dir + "/f.png") > 0);
+
+  const RunResult no_team = runSsltool("possession --log " + dir + "/g.log.gz");
+  CHECK(no_team.exit_code == 2);
+  CHECK_THAT(no_team.err, Catch::Contains("--team"));
+  std::ofstream(dir + "/not.log") << "no log here";
+  const RunResult not_log = runSsltool("possession --team blue --log " + dir + "/not.log");
+  CHECK(not_log.exit_code == 2);
+  CHECK_THAT(not_log.err, Catch::Contains("not an SSL log file"));
+  // A log cut short: the verdicts before the damage, then exit 1.
+  fs::copy_file(dir + "/g.log.gz", dir + "/cut.log.gz");
+  fs::resize_file(dir + "/cut.log.gz", fs::file_size(dir + "/g.log.gz") / 2);
+  const RunResult cut = runSsltool("possession --json --team yellow --log " + dir + "/cut.log.gz --output " + dir +
+                                   "/cut.jsonl");
+  CHECK(cut.exit_code == 1);
+  const std::vector<json> before = jsonLines(readFile(dir + "/cut.jsonl"));
+  CHECK(before.size() > 10);
+  CHECK(before.size() < jsonLines(via_log).size());
+  fs::remove_all(dir);
 }
 
 }  // namespace ssl::test
