@@ -189,15 +189,7 @@ Frames readLines(const Options& o, const GoalieIds& goalies) {
   Frames f;
   f.batch = true;
   const std::string text = readInput("--input", o.input);
-  std::size_t line_no = 0;
-  for (std::size_t pos = 0; pos < text.size();) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank lines carry nothing
+  forEachInputLine(text, [&](std::size_t line_no, std::string_view line) {
     const std::string label = fmt::format("--input {}: line {}: ", o.input, line_no);
     try {
       WorldState s = parseWorldState(line, label);
@@ -209,7 +201,7 @@ Frames readLines(const Options& o, const GoalieIds& goalies) {
       f.order.push_back(-1 - static_cast<int>(f.errors.size()));
       f.errors.emplace_back(line_no, e.what());
     }
-  }
+  });
   return f;
 }
 

@@ -122,16 +122,7 @@ void runBatch(const Options& o, const Context& ctx) {
   std::vector<std::size_t> scenario_line;   // line number of each scenario
   std::vector<std::pair<std::size_t, std::string>> errors;  // (line number, message), --keep-going
   std::vector<int> kind;                    // per output line: index into scenarios or -1 - error index
-  std::size_t line_no = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank lines carry nothing
+  forEachInputLine(text, [&](std::size_t line_no, std::string_view line) {
     const std::string label = fmt::format("--input {}: line {}: ", o.input, line_no);
     try {
       json object;
@@ -150,7 +141,7 @@ void runBatch(const Options& o, const Context& ctx) {
       kind.push_back(-1 - static_cast<int>(errors.size()));
       errors.emplace_back(line_no, e.what());
     }
-  }
+  });
   const std::vector<PursuitResult> results =
       predictBatch(ctx.params, scenarios, parseMode(o.mode), parseMethod(o.method), o.threads);
   std::string out;

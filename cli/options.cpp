@@ -70,4 +70,18 @@ void writeOutput(const std::string& path, std::string_view data) {
   writeFileAtomic(path, data);
 }
 
+void forEachInputLine(std::string_view text, const std::function<void(std::size_t, std::string_view)>& on_line) {
+  std::size_t line_no = 0;
+  for (std::size_t pos = 0; pos < text.size();) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank lines carry nothing
+    on_line(line_no, line);
+  }
+}
+
 }  // namespace ssl::cli
