@@ -24,6 +24,7 @@ set_target_properties(possession_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 
 add_executable(tracker_bench tracker_bench.cpp)
 target_link_libraries(tracker_bench PRIVATE ssl::ssl ssl_warnings)
+target_include_directories(tracker_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set_target_properties(tracker_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 
 add_executable(log_bench log_bench.cpp)

@@ -22,6 +22,8 @@
 #include "core/angles.hpp"
 #include "core/params.hpp"
 #include "sim/camera_model.hpp"
+#include "support/rms_error.hpp"
+
 #include "sim/scripted_scene.hpp"
 #include "world/tracker.hpp"
 
@@ -29,25 +31,15 @@ namespace {
 
 using namespace ssl;
 
-struct Error {
-  double sum_sq = 0;
-  double worst = 0;
-  long n = 0;
-  void add(double e) {
-    sum_sq += e * e;
-    worst = std::max(worst, std::abs(e));
-    ++n;
-  }
-  double rmse() const { return n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0; }
-};
+using Error = ssl::test::RmsError;
 
 void print(const char* what, const char* unit, const Error& e) {
-  std::printf("  %-44s %10.4f %10.4f %8ld  %s\n", what, e.rmse(), e.worst, e.n, unit);
+  std::printf("  %-44s %10.4f %10.4f %8ld  %s\n", what, e.rms(), e.worst, e.n, unit);
 }
 
 // A 2-D error's RMSE per coordinate (x and y pooled): RMSE/√2.
 void printPerCoordinate(const char* what, const char* unit, const Error& e) {
-  std::printf("  %-44s %10.4f %10s %8ld  %s\n", what, e.rmse() / std::sqrt(2.0), "", e.n, unit);
+  std::printf("  %-44s %10.4f %10s %8ld  %s\n", what, e.rms() / std::sqrt(2.0), "", e.n, unit);
 }
 
 const RobotState* find(const WorldState& w, TeamColor team, int id) {

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/files.hpp"
 #include "support/run_ssltool.hpp"
 
 namespace ssl::test {
@@ -23,13 +24,6 @@ std::vector<json> jsonLines(const std::string& text) {
   std::string line;
   while (std::getline(in, line)) out.push_back(json::parse(line));
   return out;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 void writeFile(const std::string& path, const std::string& text) {

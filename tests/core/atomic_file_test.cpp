@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include <catch2/catch.hpp>
+
+#include "support/files.hpp"
 #include <unistd.h>
 
 namespace ssl {
@@ -19,12 +21,6 @@ fs::path freshDir() {
   return dir;
 }
 
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 }  // namespace
 
 TEST_CASE("AtomicFile appears whole on commit", "[core][atomic_file]") {
@@ -37,7 +33,7 @@ TEST_CASE("AtomicFile appears whole on commit", "[core][atomic_file]") {
     file.write("1,2\n");
     file.commit();
   }
-  CHECK(readAll(target) == "x,y\n1,2\n");
+  CHECK(test::readFile(target) == "x,y\n1,2\n");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);  // no temporary left
   fs::remove_all(dir);
 }
@@ -59,7 +55,7 @@ TEST_CASE("a failed run leaves no file and keeps the old one", "[core][atomic_fi
     AtomicFile file(target.string());
     file.write("new but abandoned");
   }
-  CHECK(readAll(target) == "old");
+  CHECK(test::readFile(target) == "old");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
   fs::remove_all(dir);
 }

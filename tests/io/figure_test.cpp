@@ -13,6 +13,8 @@
 
 #include <cairo.h>
 #include <catch2/catch.hpp>
+
+#include "support/files.hpp"
 #include <unistd.h>
 
 #include "core/error.hpp"
@@ -21,19 +23,7 @@ namespace ssl {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ssl_figure_test_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path freshDir(const std::string& name) { return test::freshTestDir("ssl_figure_test", name); }
 
 std::size_t entries(const fs::path& dir) {
   std::size_t n = 0;
@@ -129,7 +119,7 @@ TEST_CASE("writeHeatmapFigure writes a PNG of the figure size and no temporary",
   writeHeatmapFigure(testHeatmap(), path.string());
   REQUIRE(fs::exists(path));
   CHECK(entries(dir) == 1);  // the temporary was renamed, not left beside it
-  const std::string data = readAll(path);
+  const std::string data = test::readFile(path);
   REQUIRE(data.size() > 24);
   CHECK(data.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
   CHECK(data.substr(12, 4) == "IHDR");
@@ -144,7 +134,7 @@ TEST_CASE("writeHeatmapFigure writes an SVG document", "[io][figure]") {
   writeHeatmapFigure(testHeatmap(), path.string());
   REQUIRE(fs::exists(path));
   CHECK(entries(dir) == 1);
-  const std::string data = readAll(path);
+  const std::string data = test::readFile(path);
   CHECK(data.rfind("<?xml", 0) == 0);
   CHECK(data.find("<svg") != std::string::npos);
   CHECK(data.find("800pt") != std::string::npos);  // figure size in points
@@ -283,7 +273,7 @@ TEST_CASE("writeLinePlotFigure writes a valid PNG and SVG", "[io][figure]") {
   f.series = {a, b};
   const fs::path png_path = dir / "line.png";
   writeLinePlotFigure(f, png_path.string());
-  const std::string data = readAll(png_path);
+  const std::string data = test::readFile(png_path);
   REQUIRE(data.size() > 24);
   CHECK(data.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
   CHECK(bigEndian32(data, 16) == static_cast<std::uint32_t>(kFigureWidth));
@@ -302,7 +292,7 @@ TEST_CASE("writeLinePlotFigure writes a valid PNG and SVG", "[io][figure]") {
   CHECK(coloured);
 
   writeLinePlotFigure(f, (dir / "line.svg").string());
-  const std::string svg = readAll(dir / "line.svg");
+  const std::string svg = test::readFile(dir / "line.svg");
   CHECK(svg.rfind("<?xml", 0) == 0);
   CHECK(svg.find("<svg") != std::string::npos);
   CHECK(entries(dir) == 2);

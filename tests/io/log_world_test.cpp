@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "support/rms_error.hpp"
+
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
@@ -56,17 +58,7 @@ bool seenByAny(const std::vector<CameraView>& views, const Vec2& p) {
   return false;
 }
 
-struct Rmse {
-  double sum_sq = 0;
-  double worst = 0;
-  long n = 0;
-  void add(double e) {
-    sum_sq += e * e;
-    worst = std::max(worst, std::abs(e));
-    ++n;
-  }
-  double value() const { return n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0; }
-};
+using Rmse = test::RmsError;
 
 TEST_CASE("forEachWorldState tracks the sample log close to the scene's truth at the states' times") {
   const ScriptedScene scene = sampleScene(defaults());
@@ -127,19 +119,19 @@ TEST_CASE("forEachWorldState tracks the sample log close to the scene's truth at
       }
     }
   }
-  INFO("robot pos RMSE " << robot_pos.value() << " worst " << robot_pos.worst << "; vel RMSE " << robot_vel.value()
-                         << "; theta RMSE " << robot_theta.value() << "; ball pos RMSE " << ball_pos.value()
-                         << " worst " << ball_pos.worst << "; ball vel RMSE " << ball_vel.value() << " worst "
+  INFO("robot pos RMSE " << robot_pos.rms() << " worst " << robot_pos.worst << "; vel RMSE " << robot_vel.rms()
+                         << "; theta RMSE " << robot_theta.rms() << "; ball pos RMSE " << ball_pos.rms()
+                         << " worst " << ball_pos.worst << "; ball vel RMSE " << ball_vel.rms() << " worst "
                          << ball_vel.worst << "; missing " << missing << " of " << expected << ", ghosts " << ghosts);
   CHECK(robot_pos.n > 50000);
-  CHECK(robot_pos.value() < 0.003);  // below the 2.8 mm RMS of a 2-D detection
+  CHECK(robot_pos.rms() < 0.003);  // below the 2.8 mm RMS of a 2-D detection
   CHECK(robot_pos.worst < 0.03);     // 1.2 cm measured (the dodging robots)
-  CHECK(robot_vel.value() < 0.15);
-  CHECK(robot_theta.value() < 0.03);
+  CHECK(robot_vel.rms() < 0.15);
+  CHECK(robot_theta.rms() < 0.03);
   CHECK(ball_pos.n > 3000);
-  CHECK(ball_pos.value() < 0.005);  // 1.8 mm measured
+  CHECK(ball_pos.rms() < 0.005);  // 1.8 mm measured
   CHECK(ball_pos.worst < 0.02);
-  CHECK(ball_vel.value() < 0.1);  // issue #8's target; 0.03 m/s measured
+  CHECK(ball_vel.rms() < 0.1);  // issue #8's target; 0.03 m/s measured
   CHECK(missing < expected / 100);
   CHECK(ghosts == 0);
 }

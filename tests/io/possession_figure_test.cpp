@@ -14,6 +14,8 @@
 #include <sstream>
 
 #include <catch2/catch.hpp>
+
+#include "support/files.hpp"
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -22,19 +24,7 @@ namespace ssl {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ssl_possession_figure_test_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path freshDir(const std::string& name) { return test::freshTestDir("ssl_possession_figure_test", name); }
 
 /// A PNG read back with cairo; pixels as 0xAARRGGBB.
 class Png {
@@ -164,7 +154,7 @@ TEST_CASE("the frame PNG has the teams' colours where the robots are and the bal
   // The carpet far from everything: green.
   const std::uint32_t carpet = png.pixel(fieldFigurePosition(f, {-4.0, -3.5}));
   CHECK(green(carpet) > red(carpet) + 40);
-  const std::string svg = readAll(dir / "frame.svg");
+  const std::string svg = test::readFile(dir / "frame.svg");
   CHECK(svg.find("<svg") != std::string::npos);
 }
 

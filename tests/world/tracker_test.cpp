@@ -11,6 +11,8 @@
 #include <set>
 #include <vector>
 
+#include "support/rms_error.hpp"
+
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
@@ -120,21 +122,17 @@ TEST_CASE("a kicked ball's estimated velocity follows the two-phase model until 
   Tracker tracker(defaults());
   const std::vector<Sample> samples = track(tracker, scene, record(config, scene));
 
-  double sum_sq = 0, worst = 0;
-  int n = 0;
+  test::RmsError velocity_error;
   bool decelerated_sliding = false;
   for (const Sample& s : samples) {
     if (s.t < 0.3) continue;  // the first 0.1 s after the kick: the filter restarts on it
     REQUIRE(s.est.ball);
-    const double e = (s.est.ball->vel - s.truth.ball->vel).norm();
-    sum_sq += e * e;
-    worst = std::max(worst, e);
-    ++n;
+    velocity_error.add((s.est.ball->vel - s.truth.ball->vel).norm());
     // Mid-slide (0.4 s): the truth has lost 3 m/s² × 0.2 s = 0.6 m/s; the estimate must follow.
     if (std::abs(s.t - 0.4) < 0.01) decelerated_sliding = s.est.ball->vel.norm() < kick_vel.norm() - 0.5;
   }
-  const double rmse = std::sqrt(sum_sq / n);
-  INFO("velocity RMSE " << rmse << " m/s, worst " << worst << " m/s over " << n << " samples");
+  const double rmse = velocity_error.rms(), worst = velocity_error.worst;
+  INFO("velocity RMSE " << rmse << " m/s, worst " << worst << " m/s over " << velocity_error.n << " samples");
   CHECK(rmse <= 0.05);  // the issue's target is 0.1 m/s; 2 mm noise gives about 0.03 (tracker_bench)
   CHECK(worst <= 0.15);
   CHECK(decelerated_sliding);
