@@ -63,10 +63,22 @@ SSL_HD inline double motionTime1D(double p0, double v0, double p_target, double 
 /// A profile from (p0, v0) to (p_target, v_target) that arrives at exactly `duration` ≥ the
 /// time-optimal time, for synchronising axes: change at a_max to a cruise velocity v_c, cruise,
 /// change at a_max to v_target, with v_c found by bisection (the distance covered grows with v_c).
+/// A start at rest on a target at rest holds it (no segments, time = duration), whatever the limits.
 /// Returns kUnreachable (time ∞) when no such profile covers the distance in that time, or when
-/// |v0| or |v_target| exceeds v_max. @pre inputs finite, limits ≥ 0, duration ≥ 0.
+/// |v_target| exceeds v_max; a start over v_max first brakes to it. @pre inputs finite, limits ≥ 0,
+/// duration ≥ 0.
 SSL_HD inline Profile1D planMotion1DTimed(double p0, double v0, double p_target, double v_target,
                                           const MotionLimits1D& limits, double duration);
+
+/// The earliest duration ≥ `not_before` [s] at which planMotion1DTimed fits. At a duration D the
+/// reachable positions (arriving with v_target) form the interval between the profiles that cruise
+/// slowest and fastest; its ends are concave and convex in D, so the durations that fit are
+/// [τ, g1] ∪ [g2, ∞) with τ = motionTime1D: at most one gap, where an axis moving fast close to its
+/// target must turn and come back. The answer is `not_before`, τ or g2, in closed form. ∞ where
+/// nothing fits (zero limits away from a target at rest, |v_target| > v_max).
+/// @pre inputs finite, limits ≥ 0, not_before ≥ 0.
+SSL_HD inline double firstTimedArrival1D(double p0, double v0, double p_target, double v_target,
+                                        const MotionLimits1D& limits, double not_before);
 
 /// State of the profile at time `t` [s]: before 0 the start state; after `time` the target
 /// position moving on with the target velocity (a zero v_target holds the target).

@@ -7,22 +7,26 @@
 // same way, ssl-facts.md §3). α is restricted to the range where each axis can still reach its
 // component of the target velocity (cos α ≥ |vt_x|/v_max, sin α ≥ |vt_y|/v_max).
 //
+// The time is the earliest at which both axes of one split arrive together, each within its share
+// of the limits, minimised over the splits. Usually that is where the bisection ends: the axes'
+// time-optimal times meet there, and no split's slower axis is faster. Otherwise the early axis
+// must wait: stretched to the slower time within its split limits (planMotion1DTimed: ramp to a
+// slower cruise velocity), where it can. An axis moving fast close to its target cannot always
+// take longer (its arrival times have a gap: it must turn and come back, firstTimedArrival1D), and
+// α pinned at an end of its range, an axis that needs no motion or a jump in one axis's time can
+// leave the bisection where the axes do not meet. There the common arrival time of each split is
+// known in closed form, and the best of kScanSplits + 1 evenly spaced splits, narrowed by
+// golden-section steps, is taken instead: a split slower in its slower axis may let both arrive
+// together sooner. Along a moving target this keeps the time from jumping by seconds where
+// stretching at the bisection's split alone did. Where no split fits at all, `synchronized` is false and the early axis, having
+// arrived, moves on with its target velocity component (holding its target when that component is
+// zero).
+//
 // An axis that starts faster than its split speed limit brakes at its split a_max while the other
 // axis may speed up, which can leave the circle |v| ≤ v_max even from a start inside it. For such a
-// start, a split that leaves the circle is replaced by the fastest one found that stays inside: the
-// first on the way to the α range where no axis starts over its limit, or, where that range is
-// empty, the best of a scan of α and the edges of its inside stretches. A start outside the circle
-// cannot stay inside; each axis then first brakes to its split limit (planMotion1D).
-//
-// Where no α makes the axes meet exactly — α pinned at an end of its range by a target velocity
-// component, an axis that needs no motion at all, or a jump in one axis's time as α varies — the
-// bisection ends at the α where the slower axis is fastest and `time` is the slower axis's time.
-// The early axis is then stretched to that time (planMotion1DTimed: ramp at its split a_max to a
-// slower cruise velocity), within its split limits. An axis moving fast close to its target cannot
-// always take longer (its arrival times have a gap: it must turn and come back); then `time` is
-// the first later time at which both axes fit, and both are stretched to it. Where nothing fits
-// within 26 s more, `synchronized` is false and the early axis, having arrived, moves on with its
-// target velocity component (holding its target when that component is zero).
+// start, splits that leave the circle do not count (the same search then finds the best split that
+// stays inside). A start outside the circle cannot stay inside; each axis then first brakes to its
+// split limit (planMotion1D).
 // Units: m, s, m/s, m/s², in the field frame F. Not modelled: obstacles, rotation, jerk.
 // planMotion2D and the arrival times are SSL_HD (host and CUDA device), defined once in
 // model/robot_motion_2d_impl.hpp; sampling a Profile2D (positionAt...) is host-only.

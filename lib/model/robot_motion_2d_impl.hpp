@@ -20,6 +20,9 @@ inline constexpr double kAlphaTolerance_rad = 1e-10;
 inline constexpr int kMaxBisectionSteps = 64;
 // Splits sampled to find those that keep |v| ≤ v_max when the split found does not.
 inline constexpr int kScanSplits = 32;
+// Golden-section steps that narrow the best sampled split where the axes cannot meet: the
+// bracket, two sample spacings wide, shrinks to 0.618^20 ≈ 1e-4 of that.
+inline constexpr int kGoldenSteps = 20;
 
 // The two axes' time-optimal times for a split angle α (no segments built).
 struct AxisTimes {
@@ -64,7 +67,28 @@ struct AlphaSearch {
   bool reachable = true;
   double alpha = 0;
   AxisTimes times;
+  double range_lo = 0, range_hi = 0;  ///< the α range where each axis can reach its target velocity
 };
+
+// The first time [s] at which both axes of split α can arrive together, given their time-optimal
+// `times` there (∞ when never). An axis fits from its time-optimal time on, except in at most one
+// gap where, moving fast close to its target, it must turn and come back (firstTimedArrival1D):
+// where the slower time falls in the early axis's gap, step past it, and on until both fit.
+SSL_HD inline double commonArrivalTime(double alpha, const AxisTimes& times, const Vec2& p0, const Vec2& v0,
+                                       const Vec2& pt, const Vec2& vt, const RobotParams& robot) {
+  const double c = std::max(0.0, std::cos(alpha));
+  const double s = std::max(0.0, std::sin(alpha));
+  const MotionLimits1D limits_x{robot.v_max * c, robot.a_max * c}, limits_y{robot.v_max * s, robot.a_max * s};
+  double t_fit = times.slower();
+  for (int round = 0; round < 4 && std::isfinite(t_fit); ++round) {  // one gap an axis: two rounds suffice
+    const double tx = times.x == t_fit ? t_fit : firstTimedArrival1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x, t_fit);
+    const double ty = times.y == t_fit ? t_fit : firstTimedArrival1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y, t_fit);
+    const double next = std::max(tx, ty);
+    if (!(next > t_fit)) break;
+    t_fit = next;
+  }
+  return t_fit;
+}
 
 // The split angle whose axes' times are closest to equal (or, without a crossing, the end where
 // the slower axis is fastest).
@@ -87,7 +111,8 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
   if (lo > hi) {  // |v_target| = v_max up to rounding: one α only
     lo = hi = 0.5 * (lo + hi);
   }
-  const double range_lo = lo, range_hi = hi;
+  result.range_lo = lo;
+  result.range_hi = hi;
 
   // Tx(α) never decreases with α (x's limits shrink), Ty(α) never increases: find the root of
   // f(α) = Tx − Ty by regula falsi (Illinois variant), with a bisection step whenever a value is
@@ -151,52 +176,6 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
   result.alpha = best_alpha;
   result.times = best;
 
-  // An axis that starts faster than its split speed limit brakes at its split a_max while the other
-  // axis may speed up, which can leave the circle |v| ≤ v_max although the start is inside it. If
-  // the split found does, take instead the first split that stays inside on the way from it to the
-  // α range where no axis starts over its limit (that range covers the start's and the target's
-  // components and always stays inside; the slower axis only gets slower further on). Where that
-  // range is empty (start and target velocity point different ways, both fast), take the fastest
-  // inside split among kScanSplits evenly spaced α and the edges of the inside stretches between
-  // them (found by bisection).
-  if (v0_F.norm() <= robot.v_max && !keepsSpeedLimit(best_alpha, p0, v0, pt, vt, robot)) {
-    bool found_inside = false;
-    auto consider = [&](double alpha) {
-      const AxisTimes t = axisTimes(alpha, p0, v0, pt, vt, robot);
-      if (!found_inside || t.slower() < result.times.slower()) {
-        result.alpha = alpha;
-        result.times = t;
-        found_inside = true;
-      }
-    };
-    // The first α from `outside` towards `inside` (which stays inside) that stays inside.
-    auto edge = [&](double outside, double inside) {
-      for (int step = 0; step < kMaxBisectionSteps && std::abs(inside - outside) > kAlphaTolerance_rad; ++step) {
-        const double mid = 0.5 * (inside + outside);
-        (keepsSpeedLimit(mid, p0, v0, pt, vt, robot) ? inside : outside) = mid;
-      }
-      return inside;
-    };
-    auto [safe_lo, safe_hi] = alphaRange(std::max(std::abs(v_target_F.x()), std::abs(v0_F.x())),
-                                         std::max(std::abs(v_target_F.y()), std::abs(v0_F.y())));
-    safe_lo = std::max(safe_lo, range_lo);
-    safe_hi = std::min(safe_hi, range_hi);
-    if (safe_lo <= safe_hi) {
-      consider(edge(best_alpha, best_alpha < safe_lo ? safe_lo : safe_hi));
-    } else {
-      double prev_alpha = range_lo;
-      bool prev_inside = keepsSpeedLimit(range_lo, p0, v0, pt, vt, robot);
-      if (prev_inside) consider(range_lo);
-      for (int i = 1; i <= kScanSplits; ++i) {
-        const double alpha = range_lo + (range_hi - range_lo) * i / kScanSplits;
-        const bool inside = keepsSpeedLimit(alpha, p0, v0, pt, vt, robot);
-        if (inside) consider(alpha);
-        if (inside != prev_inside) consider(inside ? edge(prev_alpha, alpha) : edge(alpha, prev_alpha));
-        prev_alpha = alpha;
-        prev_inside = inside;
-      }
-    }
-  }
   return result;
 }
 
@@ -211,63 +190,90 @@ SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F,
     return out;
   }
   const Vec2 &p0 = p0_F, &v0 = v0_F, &pt = p_target_F, &vt = v_target_F;
-  const double best_alpha = found.alpha;
-  const AxisTimes best = found.times;
-  const double c_best = std::max(0.0, std::cos(best_alpha));
-  const double s_best = std::max(0.0, std::sin(best_alpha));
-  out.x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * c_best, robot.a_max * c_best});
-  out.y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s_best, robot.a_max * s_best});
-  out.alpha = best_alpha;
-  out.time = best.slower();
-  out.synchronized = std::abs(best.x - best.y) <= kSyncTolerance_s;
-  if (!out.synchronized && std::isfinite(out.time)) {
-    // No α lets the axes meet (α is pinned at an end of its range, or an axis's time jumps).
-    // Stretch the early axis instead: within its split limits, arrive at exactly the slower time.
-    // Where the early axis cannot take that long either (its feasible arrival times have a gap:
-    // moving fast, close to its target, it must turn and come back), find the first later time at
-    // which both axes fit, and stretch both to it.
-    const double c = std::max(0.0, std::cos(best_alpha));
-    const double s = std::max(0.0, std::sin(best_alpha));
+  double alpha = found.alpha;
+  AxisTimes times = found.times;
+  // The common arrival time of split a, or ∞ where the split leaves |v| ≤ v_max from a start
+  // within it.
+  const bool check_speed = v0_F.norm() <= robot.v_max;
+  auto commonAt = [&](double a, AxisTimes& t) {
+    t = axisTimes(a, p0, v0, pt, vt, robot);
+    if (check_speed && !keepsSpeedLimit(a, p0, v0, pt, vt, robot)) return std::numeric_limits<double>::infinity();
+    return commonArrivalTime(a, t, p0, v0, pt, vt, robot);
+  };
+  double t_common = commonAt(alpha, times);
+  if (t_common > times.slower()) {
+    // The split found cannot be used as it is: the early axis cannot wait for the slower one
+    // without turning back, or the split leaves the circle. Another split, slower in its slower
+    // axis, may let both arrive together sooner: take the best of kScanSplits + 1 evenly spaced
+    // splits, then narrow the best one's neighbourhood by golden-section steps.
+    const AxisTimes found_times = times;
+    auto consider = [&](double a) {
+      AxisTimes t;
+      const double common = commonAt(a, t);
+      if (common < t_common) {
+        t_common = common;
+        alpha = a;
+        times = t;
+      }
+      return common;
+    };
+    const double lo = found.range_lo, hi = found.range_hi;
+    const double width = (hi - lo) / kScanSplits;
+    for (int i = 0; i <= kScanSplits; ++i) consider(lo + (hi - lo) * i / kScanSplits);
+    if (width > 0) {
+      // Golden-section search around the best so far: one new split a step, the other kept.
+      constexpr double kGolden = 0.6180339887498949;
+      double left = std::max(lo, alpha - width), right = std::min(hi, alpha + width);
+      double m1 = right - kGolden * (right - left), m2 = left + kGolden * (right - left);
+      double c1 = consider(m1), c2 = consider(m2);
+      for (int step = 0; step < kGoldenSteps; ++step) {
+        if (c1 <= c2) {
+          right = m2;
+          m2 = m1;
+          c2 = c1;
+          m1 = right - kGolden * (right - left);
+          c1 = consider(m1);
+        } else {
+          left = m1;
+          m1 = m2;
+          c1 = c2;
+          m2 = left + kGolden * (right - left);
+          c2 = consider(m2);
+        }
+      }
+    }
+    if (!std::isfinite(t_common)) {  // nothing fits: keep the split found
+      alpha = found.alpha;
+      times = found_times;
+    }
+  }
+  const double c = std::max(0.0, std::cos(alpha));
+  const double s = std::max(0.0, std::sin(alpha));
+  const MotionLimits1D limits_x{robot.v_max * c, robot.a_max * c}, limits_y{robot.v_max * s, robot.a_max * s};
+  out.x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x);
+  out.y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y);
+  out.alpha = alpha;
+  out.time = times.slower();
+  out.synchronized = std::abs(times.x - times.y) <= kSyncTolerance_s;
+  if (!out.synchronized && std::isfinite(t_common)) {
+    // Stretch the axes to the common time: within its split limits, each arrives at exactly then.
     const Profile1D best_x = out.x, best_y = out.y;
     auto fitAxes = [&](double duration, Profile1D& x, Profile1D& y) {
-      x = best_x.time == duration ? best_x
-                                  : planMotion1DTimed(p0_F.x(), v0_F.x(), p_target_F.x(), v_target_F.x(),
-                                                      {robot.v_max * c, robot.a_max * c}, duration);
-      y = best_y.time == duration ? best_y
-                                  : planMotion1DTimed(p0_F.y(), v0_F.y(), p_target_F.y(), v_target_F.y(),
-                                                      {robot.v_max * s, robot.a_max * s}, duration);
+      x = best_x.time == duration ? best_x : planMotion1DTimed(p0.x(), v0.x(), pt.x(), vt.x(), limits_x, duration);
+      y = best_y.time == duration ? best_y : planMotion1DTimed(p0.y(), v0.y(), pt.y(), vt.y(), limits_y, duration);
       return std::isfinite(x.time) && std::isfinite(y.time);
     };
     Profile1D x, y;
-    double t_fit = out.time;
-    if (!fitAxes(t_fit, x, y)) {
-      // Exponential search for a time that fits, then bisection for the first one.
-      double t_bad = out.time, t_good = out.time;
-      double delta = 0.05;
-      bool fits = false;
-      for (int step = 0; step < 20 && !fits; ++step, delta *= 2) {
-        t_good = out.time + delta;
-        fits = fitAxes(t_good, x, y);
-        if (!fits) t_bad = t_good;
-      }
-      if (fits) {
-        for (int step = 0; step < kMaxBisectionSteps && t_good - t_bad > kSyncTolerance_s; ++step) {
-          const double mid = 0.5 * (t_bad + t_good);
-          if (fitAxes(mid, x, y)) {
-            t_good = mid;
-          } else {
-            t_bad = mid;
-          }
-        }
-        t_fit = t_good;
-      } else {
-        t_fit = -1;
-      }
+    // On a gap's edge the closed form may miss by rounding: nudge later a little if it does.
+    bool fits = fitAxes(t_common, x, y);
+    for (int nudge = 0; nudge < 3 && !fits; ++nudge) {
+      t_common += 1e-9 * (1.0 + t_common);
+      fits = fitAxes(t_common, x, y);
     }
-    if (t_fit > 0 && fitAxes(t_fit, x, y)) {
+    if (fits) {
       out.x = x;
       out.y = y;
-      out.time = t_fit;
+      out.time = t_common;
       out.synchronized = std::abs(x.time - y.time) <= kSyncTolerance_s;
     }
   }
@@ -294,7 +300,11 @@ SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& 
   // meet, where the stretching may move the arrival time.
   const AlphaSearch found = searchAlpha(p_robot_F, v_robot_F, p_target_F, v_target_F, robot);
   if (!found.reachable) return std::numeric_limits<double>::infinity();
-  if (std::abs(found.times.x - found.times.y) <= kSyncTolerance_s) return found.times.slower();
+  if (std::abs(found.times.x - found.times.y) <= kSyncTolerance_s &&
+      (v_robot_F.norm() > robot.v_max ||
+       keepsSpeedLimit(found.alpha, p_robot_F, v_robot_F, p_target_F, v_target_F, robot))) {
+    return found.times.slower();
+  }
   return buildProfile(found, p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
 }
 

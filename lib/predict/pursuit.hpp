@@ -41,8 +41,9 @@ struct PursuitScenario {
 enum class PredictMode { kPursuit, kIntercept, kBest };
 enum class SearchMethod {
   kScan,  ///< the paper's literal loop over t_k = kΔt, accepting |T_k − t_k| ≤ t_thres
-  kFast   ///< brackets the first t where T(t) − t crosses the same threshold, refined to
-          ///< kFastTimeTolerance_s: the scan's answer without its Δt grid
+  kFast   ///< the same first accepted point of the scan's grid, found without evaluating every
+          ///< grid point (it skips those the gap cannot close by), then the crossing between it
+          ///< and the point before refined to kFastTimeTolerance_s
 };
 
 /// The fast method's final bracket width [s].

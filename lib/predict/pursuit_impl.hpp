@@ -156,11 +156,19 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
   }
 }
 
-// Case: fast. The same acceptance rule as the scan, found exactly instead of on the Δt grid: the
-// first t with T(t) − t ≤ threshold. Step forward while the gap is open, with steps of the time
-// the gap needs to close at its estimated closing rate (conservative: 2·ball speed/v_max added), at least Δt and at most
-// kFastMaxStep_s, then refine the bracket by regula falsi (Illinois) to
-// kFastTimeTolerance_s and report the bracket's accepted end.
+// Case: fast. The same acceptance rule as the scan, found without evaluating every grid point:
+// step forward while the gap is open, with steps that the gap cannot close in, then refine the
+// bracket by regula falsi (Illinois) to kFastTimeTolerance_s and report its accepted end.
+// How fast can the gap close? Time passing closes it at rate 1. The robot's time changes as the
+// ball moves its target: moving a time-optimal target by δ changes the arrival by at most about
+// 2·sqrt(δ/a_max) (a rest-to-rest move of δ; with the ball's velocity, fall back and catch up by
+// δ), and the ball moves at most s·h in a step h (s its speed at the step's start; it slows). So a
+// step h with h + 2·sqrt(s·h/a_max) < gap cannot step over a crossing: sqrt(h) = sqrt(b² + gap) − b,
+// b = sqrt(s/a_max). The step is that, or shorter where the linear rate 1 + 2·s/v_max or the last
+// step's measured rate says so, and at most kFastMaxStep_s, rounded down to a point of the scan's
+// own grid (t = kΔt; at least the next one). So the method evaluates only points the scan
+// evaluates, skipping those the gap cannot close by, and close to a crossing it walks the grid
+// point by point: a window of T(t) − t ≤ threshold shorter than Δt is found by both or by neither.
 SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
   const BallPath& path = *gap.path;
   auto open = [&](double t) { return gap(t) - threshold; };  // > 0 while not yet accepted
@@ -178,12 +186,20 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
                                            // code cannot bind to a namespace-scope constant
   for (;;) {
     if (t_lo >= path.t_end) return resultUncaught(gap, path.t_end, SearchMethod::kFast);
-    // The gap closes at rate 1 (time passing) plus the robot's time changing as the ball moves:
-    // bounded here by 2·(ball speed)/v_max, or what the last step measured, whichever is larger.
     const double ball_speed = ballSpeedAt(path.phases, path.params, t_lo);
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
-    const double step = std::isfinite(g_lo) ? std::clamp(g_lo / rate, h_min, max_step) : max_step;
-    const double t_hi = std::min(t_lo + step, path.t_end);
+    double t_hi = path.t_end;
+    if (std::isfinite(g_lo)) {
+      const double b = std::sqrt(ball_speed / gap.params->robot.a_max);
+      const double root = std::sqrt(b * b + g_lo) - b;
+      const double step = std::min(std::min(root * root, g_lo / rate), max_step);
+      // On the scan's grid: the last grid point within the step, or the next one.
+      const double next = std::floor(t_lo / h_min + 1e-9) + 1.0;
+      t_hi = std::max(next, std::floor((t_lo + step) / h_min + 1e-9)) * h_min;
+    } else {
+      t_hi = t_lo + max_step;
+    }
+    t_hi = std::min(t_hi, path.t_end);
     const double g_hi = openBound(t_hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (t_hi - t_lo) : 0.0;
     if (g_hi <= 0) {

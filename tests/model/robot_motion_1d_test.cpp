@@ -462,3 +462,91 @@ TEST_CASE("1D brute force detects a suboptimal time", "[model][motion1d]") {
 }
 
 }  // namespace ssl
+
+namespace ssl {
+
+// v0 = v_target = 1 m/s = v_max, a_max = 1 m/s², 0.5 m to go. In D seconds the axis covers at
+// most D (cruising) and at least D − D²/4 (slowing to 1 − D/2 and back up), so it fits D ∈
+// [0.5, 2 − √2] (0.586 s) and from 2 + √2 (3.414 s) on: the gap is where it must slow down so much
+// to waste time that it overshoots, then turn and come back.
+TEST_CASE("1D timed arrival: the durations that fit, with their gap", "[model][motion1d]") {
+  const MotionLimits1D limits{1.0, 1.0};
+  CHECK(firstTimedArrival1D(0.0, 1.0, 0.5, 1.0, limits, 0.0) == approx(0.5, 1e-12));
+  CHECK(firstTimedArrival1D(0.0, 1.0, 0.5, 1.0, limits, 0.55) == approx(0.55, 1e-12));
+  CHECK(firstTimedArrival1D(0.0, 1.0, 0.5, 1.0, limits, 2.0 - std::sqrt(2.0)) ==
+        approx(2.0 - std::sqrt(2.0), 1e-12));
+  CHECK(firstTimedArrival1D(0.0, 1.0, 0.5, 1.0, limits, 1.0) == approx(2.0 + std::sqrt(2.0), 1e-12));
+  CHECK(firstTimedArrival1D(0.0, 1.0, 0.5, 1.0, limits, 5.0) == approx(5.0, 1e-12));
+  CHECK(std::isinf(planMotion1DTimed(0.0, 1.0, 0.5, 1.0, limits, 1.0).time));
+  for (const double duration : {0.55, 2.0 + std::sqrt(2.0), 5.0}) {
+    CAPTURE(duration);
+    const Profile1D prof = planMotion1DTimed(0.0, 1.0, 0.5, 1.0, limits, duration);
+    CHECK(prof.time == approx(duration, 1e-12));
+    checkReachesTarget(prof, 0.0, 1.0, 0.5, 1.0, 1.0);
+  }
+  // The mirror image (moving the other way) has the same gap.
+  CHECK(firstTimedArrival1D(0.0, -1.0, -0.5, -1.0, limits, 1.0) == approx(2.0 + std::sqrt(2.0), 1e-12));
+  // At rest on a target at rest, any duration fits, even with zero limits (the axis holds).
+  const Profile1D hold = planMotion1DTimed(1.0, 0.0, 1.0, 0.0, {0.0, 0.0}, 3.0);
+  CHECK(hold.time == 3.0);
+  CHECK(positionAt(hold, 2.0) == 1.0);
+  CHECK(firstTimedArrival1D(1.0, 0.0, 1.0, 0.0, {0.0, 0.0}, 3.0) == 3.0);
+  CHECK(std::isinf(firstTimedArrival1D(0.0, 0.0, 1.0, 0.0, {0.0, 0.0}, 3.0)));
+}
+
+// firstTimedArrival1D against the independent reachable-displacement brute force: from a random
+// not_before, the duration returned fits (the brute force reaches d then, and planMotion1DTimed
+// lands on the target at exactly that time), and no earlier duration from not_before on, 100 of
+// them evenly spaced, has d well inside its reachable interval. From not_before = 0 it is the
+// time-optimal time. Half the inputs are of the kind that has a gap, and look just past τ.
+TEST_CASE("1D timed arrival is the first duration that fits, against a brute force", "[model][motion1d][property]") {
+  const std::uint64_t count = propertyCount(200);
+  const std::uint64_t seed = propertySeed();
+  INFO("SSL_PROPERTY_SEED=" << seed << " SSL_PROPERTY_COUNT=" << count);
+  std::mt19937_64 rng(seed);
+  constexpr int kSamples = 2000;
+  std::uint64_t checked = 0, beyond_gap = 0;
+  for (std::uint64_t i = 0; i < count; ++i) {
+    Case1D c = randomCase(rng, i);
+    if (i % 2 == 0) {
+      // Half of them moving fast, the same way at the start and the end, with a short way to go:
+      // where the gaps are. These start looking just past the time-optimal time.
+      std::uniform_real_distribution<double> share(0.3, 1.0), way(0.05, 1.0);
+      const double sign = c.v0 < 0 ? -1.0 : 1.0;
+      c.v0 = sign * share(rng) * c.limits.v_max;
+      c.vt = sign * share(rng) * c.limits.v_max;
+      c.pt = c.p0 + sign * way(rng) * (c.v0 * c.v0 + c.vt * c.vt) / (2 * c.limits.a_max);
+    }
+    if (std::abs(c.v0) > c.limits.v_max) continue;  // the brute force assumes a start within v_max
+    const double tau = motionTime1D(c.p0, c.v0, c.pt, c.vt, c.limits);
+    const double not_before = i % 2 == 0 ? tau * std::uniform_real_distribution<double>(1.0, 1.5)(rng)
+                                         : std::uniform_real_distribution<double>(0.0, 3.0 * tau + 1.0)(rng);
+    CAPTURE(i, c.p0, c.v0, c.pt, c.vt, c.limits.v_max, c.limits.a_max, tau, not_before);
+    CHECK(firstTimedArrival1D(c.p0, c.v0, c.pt, c.vt, c.limits, 0.0) == approx(tau, 1e-6 * (1 + tau)));
+    const double first = firstTimedArrival1D(c.p0, c.v0, c.pt, c.vt, c.limits, not_before);
+    CAPTURE(first);
+    REQUIRE(std::isfinite(first));
+    REQUIRE(first >= not_before);
+    REQUIRE(first >= tau - 1e-6 * (1 + tau));  // the end-position tolerance lets it fit a hair early
+    const double d = c.pt - c.p0;
+    REQUIRE(reachableDisplacements(c.v0, c.vt, c.limits.v_max, c.limits.a_max, first, kSamples).contains(d));
+    const Profile1D prof = planMotion1DTimed(c.p0, c.v0, c.pt, c.vt, c.limits, first);
+    REQUIRE(prof.time == approx(first, 1e-9 * (1 + first)));
+    checkReachesTarget(prof, c.p0, c.v0, c.pt, c.vt, c.limits.a_max);
+    const double earliest_checked = first - 1e-3 * (1 + first);
+    for (int k = 0; k < 100; ++k) {
+      const double duration = not_before + (earliest_checked - not_before) * k / 100;
+      if (duration >= earliest_checked) break;
+      const Reachable r = reachableDisplacements(c.v0, c.vt, c.limits.v_max, c.limits.a_max, duration, kSamples);
+      CAPTURE(duration, r.feasible, r.lo, r.hi);
+      REQUIRE_FALSE((r.feasible && d >= r.lo + 1e-6 && d <= r.hi - 1e-6));
+    }
+    beyond_gap += first > not_before + 1e-9 && not_before > tau;
+    ++checked;
+  }
+  CHECK(checked >= count / 2);
+  INFO("answers past a gap: " << beyond_gap);
+  CHECK(beyond_gap >= count / 20);  // the gaps are exercised
+}
+
+}  // namespace ssl

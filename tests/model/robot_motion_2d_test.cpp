@@ -428,12 +428,35 @@ TEST_CASE("2D profiles reach the target state at the reported time", "[model][mo
   CHECK(synchronized >= count / 2);
 }
 
-// The search found the best split: for a start within v_max, a dense scan of α (2000 values) finds
-// no split that keeps |v| ≤ v_max and whose slower axis is 1 % faster than the reported α's, and the
-// reported time beats no axis alone with the full limits (a lower bound for any motion within
-// |v| ≤ v_max, |a| ≤ a_max). The reported time is the reported α's slower axis's time, or later
-// where the early axis cannot be stretched to it (it must turn and come back) and both axes are
-// stretched to a later common time; never earlier.
+// The search found the best split. The planner's time is the earliest at which both axes of one
+// split arrive together (each within its share of the limits), minimised over the splits that keep
+// |v| ≤ v_max. Against a brute force, for a start within v_max: over 200 evenly spaced α that keep
+// the circle, no split lets both axes arrive together (the slower axis's own profile, the other
+// stretched by planMotion1DTimed, tried every 5 ms from the slower axis's time on) 1 % sooner than
+// the reported time; the reported time is no sooner than the slower axis of the best such split
+// (a dense scan of 2000 α: a lower bound for every common time) nor than either axis alone with
+// the full limits (a lower bound for any motion within |v| ≤ v_max, |a| ≤ a_max).
+namespace {
+
+// The earliest common arrival time of split α [s] among durations `step` apart from its slower
+// axis's time up to `until`; ∞ where none fits.
+double bruteCommonTime(const Case2D& c, double alpha, double until, double step) {
+  const Profile2D split = splitProfile(c, alpha);
+  if (!std::isfinite(split.time)) return std::numeric_limits<double>::infinity();
+  const double cx = std::max(0.0, std::cos(alpha)), sy = std::max(0.0, std::sin(alpha));
+  const MotionLimits1D lx{c.robot.v_max * cx, c.robot.a_max * cx}, ly{c.robot.v_max * sy, c.robot.a_max * sy};
+  for (double D = split.time; D <= until; D += step) {
+    const bool x_fits =
+        split.x.time == D || std::isfinite(planMotion1DTimed(c.p0.x(), c.v0.x(), c.pt.x(), c.vt.x(), lx, D).time);
+    const bool y_fits =
+        split.y.time == D || std::isfinite(planMotion1DTimed(c.p0.y(), c.v0.y(), c.pt.y(), c.vt.y(), ly, D).time);
+    if (x_fits && y_fits) return D;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
 TEST_CASE("2D split angle is the best one against a brute force", "[model][motion2d][property]") {
   const std::uint64_t count = propertyCount(200);
   const std::uint64_t seed = propertySeed();
@@ -459,7 +482,19 @@ TEST_CASE("2D split angle is the best one against a brute force", "[model][motio
     const SplitScan scan = scanSplits(c, 2000);
     CAPTURE(scan.best_within_limits, scan.alpha_within_limits, scan.best_any, scan.alpha_any);
     if (scan.anyWithinLimits()) {
-      REQUIRE(scan.best_within_limits >= 0.99 * at_alpha);
+      REQUIRE(T >= 0.99 * scan.best_within_limits);
+      double best_common = std::numeric_limits<double>::infinity(), best_alpha = 0;
+      for (int k = 0; k < 200; ++k) {
+        const double alpha = 0.5 * kPi * k / 199;
+        if (maxSpeedFrom(splitProfile(c, alpha), 0.0) > c.robot.v_max + 1e-9) continue;
+        const double common = bruteCommonTime(c, alpha, 0.99 * T, 0.005);
+        if (common < best_common) {
+          best_common = common;
+          best_alpha = alpha;
+        }
+      }
+      CAPTURE(best_common, best_alpha);
+      REQUIRE(best_common >= 0.99 * T);
       ++checked;
     }
     const double full_x = fullLimitsTime(c.p0.x(), c.v0.x(), c.pt.x(), c.vt.x(), c.robot);

@@ -167,20 +167,16 @@ TEST_CASE("scan and fast agree on random scenarios", "[predict][pursuit][propert
       const double ball_speed = std::max(scan.ball_velocity.norm(), sc.ball_vel.norm());
       const bool agree = std::abs(scan.time - fast.time) <= tol_t + 1e-9 &&
                          (scan.point - fast.point).norm() <= ball_speed * tol_t + 1e-9;
-      if (!agree) {
-        // Known: where the 2D robot time T(t) jumps (an axis's arrival times have a gap), T(t) − t
-        // can dip into the acceptance band for less than Δt; one method sees the dip, the other
-        // steps over it. Counted and bounded below, each one printed.
-        ++disagreements;
-        WARN("scan and fast disagree: scan " << scan.time << " s, fast " << fast.time << " s");
-      }
+      CHECK(agree);
+      disagreements += !agree;
       ++checked;
     }
   }
   CHECK(checked == 2 * n);
   CHECK(flag_mismatches <= std::max(1, n / 100));
-  // At most 1 in 1000 predictions; 10,000 scenarios with the default seed give 2 of 20,000.
-  CHECK(disagreements <= std::max(1, 2 * n / 1000));
+  // Every one: close to a crossing the fast method walks the scan's own grid, and far from one it
+  // steps only as far as the gap cannot close (100,000 scenarios of three seeds agree too).
+  CHECK(disagreements == 0);
 }
 
 TEST_CASE("batch results do not depend on the thread count", "[predict][pursuit]") {
