@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "core/error.hpp"
 #include "model/robot_motion_2d.hpp"
@@ -14,49 +13,63 @@
 namespace ssl {
 namespace detail::motion_2d {
 
-// The search on α stops when the bracket is this narrow [rad] (well below what changes a time by
-// kSyncTolerance_s at SSL speeds) or when the axes' times agree within kSyncTolerance_s.
-inline constexpr double kAlphaTolerance_rad = 1e-10;
+// The split is searched in u = tan(α/2) ∈ [0, 1], which gives cos α = (1 − u²)/(1 + u²) and
+// sin α = 2u/(1 + u²) without trigonometry (the search evaluates many splits), and α = 2·atan(u)
+// once at the end. The search stops when the bracket in u is this narrow (α changes by at most
+// twice as much; well below what changes a time by kSyncTolerance_s at SSL speeds) or when the
+// axes' times agree within kSyncTolerance_s.
+inline constexpr double kSplitTolerance = 1e-10;
 inline constexpr int kMaxBisectionSteps = 64;
-// Splits sampled to find those that keep |v| ≤ v_max when the split found does not.
+// Splits sampled where the bisection's split cannot be used as it is.
 inline constexpr int kScanSplits = 32;
 // Golden-section steps that narrow the best sampled split where the axes cannot meet: the
 // bracket, two sample spacings wide, shrinks to 0.618^20 ≈ 1e-4 of that.
 inline constexpr int kGoldenSteps = 20;
 
-// The two axes' time-optimal times for a split angle α (no segments built).
+// The shares of the limits of split u = tan(α/2): x gets cos α, y gets sin α.
+struct SplitShares {
+  double x = 1;
+  double y = 0;
+};
+
+SSL_HD inline SplitShares splitShares(double u) {
+  const double w = 1.0 / (1.0 + u * u);
+  return {std::max(0.0, (1.0 - u * u) * w), std::max(0.0, 2.0 * u * w)};
+}
+
+// tan(α/2) of the angle with sin α = `sine`, cos α = `cosine` (both ≥ 0, not both 0).
+SSL_HD inline double halfTangent(double sine, double cosine) { return sine / (1.0 + cosine); }
+
+// The two axes' time-optimal times for a split (no segments built).
 struct AxisTimes {
   double x = 0;
   double y = 0;
   SSL_HD double slower() const { return std::max(x, y); }
 };
 
-SSL_HD inline AxisTimes axisTimes(double alpha, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
+SSL_HD inline AxisTimes axisTimes(double u, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
                                   const RobotParams& robot) {
-  // Clamp the tiny negative cosines of α = π/2 in floating point.
-  const double c = std::max(0.0, std::cos(alpha));
-  const double s = std::max(0.0, std::sin(alpha));
-  return {motionTime1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * c, robot.a_max * c}),
-          motionTime1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s, robot.a_max * s})};
+  const SplitShares k = splitShares(u);
+  return {motionTime1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * k.x, robot.a_max * k.x}),
+          motionTime1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * k.y, robot.a_max * k.y})};
 }
 
-// Whether the split α keeps the combined speed within v_max (+1e-9) until the slower axis arrives.
+// Whether split u keeps the combined speed within v_max (+1e-9) until the slower axis arrives.
 // Both axes are piecewise linear in v, so |v|² is convex between segment ends: checking those is
 // exact. A split where no axis starts over its speed limit always passes (checked first, cheaply).
-SSL_HD inline bool keepsSpeedLimit(double alpha, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
+SSL_HD inline bool keepsSpeedLimit(double u, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
                                    const RobotParams& robot) {
-  const double c = std::max(0.0, std::cos(alpha));
-  const double s = std::max(0.0, std::sin(alpha));
-  if (std::abs(v0.x()) <= robot.v_max * c && std::abs(v0.y()) <= robot.v_max * s) return true;
-  const Profile1D x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * c, robot.a_max * c});
-  const Profile1D y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * s, robot.a_max * s});
+  const SplitShares k = splitShares(u);
+  if (std::abs(v0.x()) <= robot.v_max * k.x && std::abs(v0.y()) <= robot.v_max * k.y) return true;
+  const Profile1D x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * k.x, robot.a_max * k.x});
+  const Profile1D y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * k.y, robot.a_max * k.y});
   const double t_end = std::max(x.time, y.time);
   if (!std::isfinite(t_end)) return false;
   auto within = [&](double t) { return std::hypot(velocityAt(x, t), velocityAt(y, t)) <= robot.v_max + 1e-9; };
   if (!within(0.0)) return false;
   for (const Profile1D* axis : {&x, &y}) {
-    for (std::size_t k = 0; k < axis->count; ++k) {
-      const double end = axis->segments[k].t_start + axis->segments[k].duration;
+    for (std::size_t i = 0; i < axis->count; ++i) {
+      const double end = axis->segments[i].t_start + axis->segments[i].duration;
       if (end <= t_end && !within(end * (1 - 1e-15))) return false;  // the left limit at the end
     }
   }
@@ -65,21 +78,21 @@ SSL_HD inline bool keepsSpeedLimit(double alpha, const Vec2& p0, const Vec2& v0,
 
 struct AlphaSearch {
   bool reachable = true;
-  double alpha = 0;
+  double u = 0;  ///< the split found, tan(α/2)
   AxisTimes times;
-  double range_lo = 0, range_hi = 0;  ///< the α range where each axis can reach its target velocity
+  double range_lo = 0, range_hi = 0;  ///< the u range where each axis can reach its target velocity
 };
 
-// The first time [s] at which both axes of split α can arrive together, given their time-optimal
+// The first time [s] at which both axes of split u can arrive together, given their time-optimal
 // `times` there (∞ when never). An axis fits from its time-optimal time on, except in at most one
 // gap where, moving fast close to its target, it must turn and come back (firstTimedArrival1D):
 // where the slower time falls in the early axis's gap, step past it, and on until both fit.
-SSL_HD inline double commonArrivalTime(double alpha, const AxisTimes& times, const Vec2& p0, const Vec2& v0,
+SSL_HD inline double commonArrivalTime(double u, const AxisTimes& times, const Vec2& p0, const Vec2& v0,
                                        const Vec2& pt, const Vec2& vt, const RobotParams& robot) {
-  const double c = std::max(0.0, std::cos(alpha));
-  const double s = std::max(0.0, std::sin(alpha));
-  const MotionLimits1D limits_x{robot.v_max * c, robot.a_max * c}, limits_y{robot.v_max * s, robot.a_max * s};
+  const SplitShares k = splitShares(u);
+  const MotionLimits1D limits_x{robot.v_max * k.x, robot.a_max * k.x}, limits_y{robot.v_max * k.y, robot.a_max * k.y};
   double t_fit = times.slower();
+  if (std::abs(times.x - times.y) <= kSyncTolerance_s) return t_fit;  // they meet: nothing to stretch
   for (int round = 0; round < 4 && std::isfinite(t_fit); ++round) {  // one gap an axis: two rounds suffice
     const double tx = times.x == t_fit ? t_fit : firstTimedArrival1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x, t_fit);
     const double ty = times.y == t_fit ? t_fit : firstTimedArrival1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y, t_fit);
@@ -103,37 +116,41 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
     result.times = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     return result;
   }
-  // The α range in which each axis can still reach its component of the target velocity.
-  auto alphaRange = [&](double vx, double vy) {
-    return std::pair{std::asin(std::min(1.0, vy / robot.v_max)), std::acos(std::min(1.0, vx / robot.v_max))};
-  };
-  auto [lo, hi] = alphaRange(std::abs(v_target_F.x()), std::abs(v_target_F.y()));
-  if (lo > hi) {  // |v_target| = v_max up to rounding: one α only
+  // The split range in which each axis can still reach its component of the target velocity:
+  // sin α ≥ |vt_y|/v_max, cos α ≥ |vt_x|/v_max.
+  const double sin_lo = std::min(1.0, std::abs(v_target_F.y()) / robot.v_max);
+  const double cos_hi = std::min(1.0, std::abs(v_target_F.x()) / robot.v_max);
+  // The ends are pulled in by 1e-12, so that rounding in the shares (from u, or from α = 2·atan(u)
+  // with cos and sin) never puts a target velocity component over its axis's share of v_max.
+  double lo = std::min(1.0, halfTangent(sin_lo, std::sqrt(std::max(0.0, 1.0 - sin_lo * sin_lo))) + 1e-12);
+  double hi = std::max(0.0, halfTangent(std::sqrt(std::max(0.0, 1.0 - cos_hi * cos_hi)), cos_hi) - 1e-12);
+  if (lo > hi) {  // |v_target| = v_max up to rounding: one split only
     lo = hi = 0.5 * (lo + hi);
   }
   result.range_lo = lo;
   result.range_hi = hi;
 
-  // Tx(α) never decreases with α (x's limits shrink), Ty(α) never increases: find the root of
-  // f(α) = Tx − Ty by regula falsi (Illinois variant), with a bisection step whenever a value is
+  // Tx never decreases with α (x's limits shrink), Ty never increases: find the root of
+  // f(u) = Tx − Ty by regula falsi (Illinois variant), with a bisection step whenever a value is
   // infinite or the bracket fails to shrink by half, so a jump in f is bracketed like a root.
   const Vec2 &p0 = p0_F, &v0 = v0_F, &pt = p_target_F, &vt = v_target_F;
   AxisTimes t_lo = axisTimes(lo, p0, v0, pt, vt, robot);
   AxisTimes t_hi = axisTimes(hi, p0, v0, pt, vt, robot);
   AxisTimes best = t_lo.slower() <= t_hi.slower() ? t_lo : t_hi;
-  double best_alpha = t_lo.slower() <= t_hi.slower() ? lo : hi;
+  double best_u = t_lo.slower() <= t_hi.slower() ? lo : hi;
   double f_lo = t_lo.x - t_lo.y;
   double f_hi = t_hi.x - t_hi.y;
   if (f_lo < 0 && f_hi > 0) {
     // First guess: the direction of the move, exact for moves from and to rest with the axes'
     // distances in the ratio tan α; it splits the bracket before regula falsi starts.
     const Vec2 d = pt - p0;
-    const double guess = std::atan2(std::abs(d.y()), std::abs(d.x()));
+    const double distance = d.norm();
+    const double guess = distance > 0 ? halfTangent(std::abs(d.y()) / distance, std::abs(d.x()) / distance) : 0.0;
     if (guess > lo && guess < hi) {
       const AxisTimes t = axisTimes(guess, p0, v0, pt, vt, robot);
       if (t.slower() < best.slower()) {
         best = t;
-        best_alpha = guess;
+        best_u = guess;
       }
       const double f = t.x - t.y;
       if (f > 0) {
@@ -148,7 +165,7 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
   if (f_lo < 0 && f_hi > 0 && std::abs(best.x - best.y) > kSyncTolerance_s) {
     int side = 0;
     double width = hi - lo;
-    for (int step = 0; step < kMaxBisectionSteps && hi - lo > kAlphaTolerance_rad; ++step) {
+    for (int step = 0; step < kMaxBisectionSteps && hi - lo > kSplitTolerance; ++step) {
       const bool finite = std::isfinite(f_lo) && std::isfinite(f_hi);
       double mid = finite ? (lo * f_hi - hi * f_lo) / (f_hi - f_lo) : 0.5 * (lo + hi);
       if (!(mid > lo && mid < hi) || (step % 4 == 3 && hi - lo > 0.5 * width)) mid = 0.5 * (lo + hi);
@@ -156,7 +173,7 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
       const AxisTimes t = axisTimes(mid, p0, v0, pt, vt, robot);
       if (t.slower() < best.slower()) {
         best = t;
-        best_alpha = mid;
+        best_u = mid;
       }
       const double f = t.x - t.y;
       if (std::abs(f) <= kSyncTolerance_s) break;
@@ -173,9 +190,8 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
       }
     }
   }
-  result.alpha = best_alpha;
+  result.u = best_u;
   result.times = best;
-
   return result;
 }
 
@@ -190,7 +206,7 @@ SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F,
     return out;
   }
   const Vec2 &p0 = p0_F, &v0 = v0_F, &pt = p_target_F, &vt = v_target_F;
-  double alpha = found.alpha;
+  double u = found.u;
   AxisTimes times = found.times;
   // The common arrival time of split a, or ∞ where the split leaves |v| ≤ v_max from a start
   // within it.
@@ -200,7 +216,7 @@ SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F,
     if (check_speed && !keepsSpeedLimit(a, p0, v0, pt, vt, robot)) return std::numeric_limits<double>::infinity();
     return commonArrivalTime(a, t, p0, v0, pt, vt, robot);
   };
-  double t_common = commonAt(alpha, times);
+  double t_common = commonAt(u, times);
   if (t_common > times.slower()) {
     // The split found cannot be used as it is: the early axis cannot wait for the slower one
     // without turning back, or the split leaves the circle. Another split, slower in its slower
@@ -212,7 +228,7 @@ SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F,
       const double common = commonAt(a, t);
       if (common < t_common) {
         t_common = common;
-        alpha = a;
+        u = a;
         times = t;
       }
       return common;
@@ -223,7 +239,7 @@ SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F,
     if (width > 0) {
       // Golden-section search around the best so far: one new split a step, the other kept.
       constexpr double kGolden = 0.6180339887498949;
-      double left = std::max(lo, alpha - width), right = std::min(hi, alpha + width);
+      double left = std::max(lo, u - width), right = std::min(hi, u + width);
       double m1 = right - kGolden * (right - left), m2 = left + kGolden * (right - left);
       double c1 = consider(m1), c2 = consider(m2);
       for (int step = 0; step < kGoldenSteps; ++step) {
@@ -243,16 +259,15 @@ SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F,
       }
     }
     if (!std::isfinite(t_common)) {  // nothing fits: keep the split found
-      alpha = found.alpha;
+      u = found.u;
       times = found_times;
     }
   }
-  const double c = std::max(0.0, std::cos(alpha));
-  const double s = std::max(0.0, std::sin(alpha));
-  const MotionLimits1D limits_x{robot.v_max * c, robot.a_max * c}, limits_y{robot.v_max * s, robot.a_max * s};
+  const SplitShares k = splitShares(u);
+  const MotionLimits1D limits_x{robot.v_max * k.x, robot.a_max * k.x}, limits_y{robot.v_max * k.y, robot.a_max * k.y};
   out.x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x);
   out.y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y);
-  out.alpha = alpha;
+  out.alpha = 2.0 * std::atan(u);
   out.time = times.slower();
   out.synchronized = std::abs(times.x - times.y) <= kSyncTolerance_s;
   if (!out.synchronized && std::isfinite(t_common)) {
@@ -302,7 +317,7 @@ SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& 
   if (!found.reachable) return std::numeric_limits<double>::infinity();
   if (std::abs(found.times.x - found.times.y) <= kSyncTolerance_s &&
       (v_robot_F.norm() > robot.v_max ||
-       keepsSpeedLimit(found.alpha, p_robot_F, v_robot_F, p_target_F, v_target_F, robot))) {
+       keepsSpeedLimit(found.u, p_robot_F, v_robot_F, p_target_F, v_target_F, robot))) {
     return found.times.slower();
   }
   return buildProfile(found, p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
