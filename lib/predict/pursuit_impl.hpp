@@ -157,18 +157,24 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
 }
 
 // Case: fast. The same acceptance rule as the scan, found without evaluating every grid point:
-// step forward while the gap is open, with steps that the gap cannot close in, then refine the
-// bracket by regula falsi (Illinois) to kFastTimeTolerance_s and report its accepted end.
-// How fast can the gap close? Time passing closes it at rate 1. The robot's time changes as the
-// ball moves its target: moving a time-optimal target by δ changes the arrival by at most about
-// 2·sqrt(δ/a_max) (a rest-to-rest move of δ; with the ball's velocity, fall back and catch up by
-// δ), and the ball moves at most s·h in a step h (s its speed at the step's start; it slows). So a
-// step h with h + 2·sqrt(s·h/a_max) < gap cannot step over a crossing: sqrt(h) = sqrt(b² + gap) − b,
-// b = sqrt(s/a_max). The step is that, or shorter where the linear rate 1 + 2·s/v_max or the last
-// step's measured rate says so, and at most kFastMaxStep_s, rounded down to a point of the scan's
-// own grid (t = kΔt; at least the next one). So the method evaluates only points the scan
-// evaluates, skipping those the gap cannot close by, and close to a crossing it walks the grid
-// point by point: a window of T(t) − t ≤ threshold shorter than Δt is found by both or by neither.
+// step forward while the gap is open, with steps that cannot jump over the acceptance, then
+// refine the bracket by regula falsi (Illinois) to kFastTimeTolerance_s and report its accepted
+// end.
+// How far may a step go? The steps land on points of the scan's own grid (t = kΔt: the last one
+// within the step, at least the next one), so the method evaluates only points the scan evaluates.
+// - Pursuit: the gap does not reopen once closed. A robot that reaches the ball's state at some
+//   time can shadow the ball from then on (the ball is slower than v_max and decelerates at less
+//   than a_max), so T(t + h) ≤ T(t) + h and T(t) − t never grows. A step cannot jump over the
+//   acceptance then; it is only kept short for a narrow bracket: the gap over its closing rate,
+//   1 + 2·s/v_max (s the ball's speed at the step's start; it slows) or what the last step
+//   measured, at most kFastMaxStep_s.
+// - Interception: a robot waiting at rest cannot shadow the ball, and T(t) − t ≤ 0 can last a
+//   short while (the ball passing close by). Moving a target at rest by δ changes the time-optimal
+//   arrival by at most 2·sqrt(δ/a_max) (a rest-to-rest move of δ), and the ball moves at most s·h
+//   in a step h, so a step with h + 2·sqrt(s·h/a_max) < gap cannot jump over a crossing:
+//   sqrt(h) = sqrt(b² + gap) − b, b = sqrt(s/a_max). Close to a crossing that is shorter than Δt
+//   and the method walks the grid point by point: a window shorter than Δt is found by both
+//   methods or by neither.
 SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
   const BallPath& path = *gap.path;
   auto open = [&](double t) { return gap(t) - threshold; };  // > 0 while not yet accepted
@@ -190,9 +196,12 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
     double t_hi = path.t_end;
     if (std::isfinite(g_lo)) {
-      const double b = std::sqrt(ball_speed / gap.params->robot.a_max);
-      const double root = std::sqrt(b * b + g_lo) - b;
-      const double step = std::min(std::min(root * root, g_lo / rate), max_step);
+      double step = std::min(g_lo / rate, max_step);
+      if (!gap.pursuit) {
+        const double b = std::sqrt(ball_speed / gap.params->robot.a_max);
+        const double root = std::sqrt(b * b + g_lo) - b;
+        step = std::min(step, root * root);
+      }
       // On the scan's grid: the last grid point within the step, or the next one.
       const double next = std::floor(t_lo / h_min + 1e-9) + 1.0;
       t_hi = std::max(next, std::floor((t_lo + step) / h_min + 1e-9)) * h_min;
