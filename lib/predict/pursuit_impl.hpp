@@ -164,7 +164,9 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
 // within the step, at least the next one), so the method evaluates only points the scan evaluates.
 // - Pursuit: the gap does not reopen once closed. A robot that reaches the ball's state at some
 //   time can shadow the ball from then on (the ball is slower than v_max and decelerates at less
-//   than a_max), so T(t + h) ≤ T(t) + h and T(t) − t never grows. A step cannot jump over the
+//   than a_max: 3.0 < 3.5 m/s² by default), so T(t + h) ≤ T(t) + h and T(t) − t never grows
+//   (for the exact time-optimal T; the split model's T comes close enough that no disagreement
+//   shows in 600,000 random predictions). A step cannot jump over the
 //   acceptance then; it is only kept short for a narrow bracket: the gap over its closing rate,
 //   1 + 2·s/v_max (s the ball's speed at the step's start; it slows) or what the last step
 //   measured, at most kFastMaxStep_s.
@@ -188,26 +190,21 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
   double g_lo = openBound(t_lo);
   if (g_lo <= 0) return resultAt(gap, t_lo, SearchMethod::kFast);
   double closing_rate = 0;  // how fast the gap closed over the last step [s/s]
-  const double max_step = kFastMaxStep_s;  // a copy: std::clamp takes references, which device
+  const double max_step = kFastMaxStep_s;  // a copy: std::min takes references, which device
                                            // code cannot bind to a namespace-scope constant
   for (;;) {
     if (t_lo >= path.t_end) return resultUncaught(gap, path.t_end, SearchMethod::kFast);
     const double ball_speed = ballSpeedAt(path.phases, path.params, t_lo);
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
-    double t_hi = path.t_end;
-    if (std::isfinite(g_lo)) {
-      double step = std::min(g_lo / rate, max_step);
-      if (!gap.pursuit) {
-        const double b = std::sqrt(ball_speed / gap.params->robot.a_max);
-        const double root = std::sqrt(b * b + g_lo) - b;
-        step = std::min(step, root * root);
-      }
-      // On the scan's grid: the last grid point within the step, or the next one.
-      const double next = std::floor(t_lo / h_min + 1e-9) + 1.0;
-      t_hi = std::max(next, std::floor((t_lo + step) / h_min + 1e-9)) * h_min;
-    } else {
-      t_hi = t_lo + max_step;
+    double step = std::isfinite(g_lo) ? std::min(g_lo / rate, max_step) : max_step;
+    if (!gap.pursuit && std::isfinite(g_lo)) {
+      const double b = std::sqrt(ball_speed / gap.params->robot.a_max);
+      const double root = std::sqrt(b * b + g_lo) - b;
+      step = std::min(step, root * root);
     }
+    // On the scan's grid: the last grid point within the step, or the next one.
+    const double next = std::floor(t_lo / h_min + 1e-9) + 1.0;
+    double t_hi = std::max(next, std::floor((t_lo + step) / h_min + 1e-9)) * h_min;
     t_hi = std::min(t_hi, path.t_end);
     const double g_hi = openBound(t_hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (t_hi - t_lo) : 0.0;
