@@ -220,8 +220,8 @@ SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F,
   if (t_common > times.slower()) {
     // The split found cannot be used as it is: the early axis cannot wait for the slower one
     // without turning back, or the split leaves the circle. Another split, slower in its slower
-    // axis, may let both arrive together sooner: take the best of kScanSplits + 1 evenly spaced
-    // splits, then narrow the best one's neighbourhood by golden-section steps.
+    // axis, may let both arrive together sooner: take the best of kScanSplits + 1 splits evenly
+    // spaced in u, then narrow the best one's neighbourhood by golden-section steps.
     const AxisTimes found_times = times;
     auto consider = [&](double a) {
       AxisTimes t;
