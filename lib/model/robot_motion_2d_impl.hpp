@@ -37,6 +37,11 @@ SSL_HD inline SplitShares splitShares(double u) {
   return {std::max(0.0, (1.0 - u * u) * w), std::max(0.0, 2.0 * u * w)};
 }
 
+// One axis's limits under its share of the robot's.
+SSL_HD inline MotionLimits1D shareLimits(const RobotParams& robot, double share) {
+  return {robot.v_max * share, robot.a_max * share};
+}
+
 // tan(α/2) of the angle with sin α = `sine`, cos α = `cosine` (both ≥ 0, not both 0).
 SSL_HD inline double halfTangent(double sine, double cosine) { return sine / (1.0 + cosine); }
 
@@ -50,8 +55,8 @@ struct AxisTimes {
 SSL_HD inline AxisTimes axisTimes(double u, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
                                   const RobotParams& robot) {
   const SplitShares k = splitShares(u);
-  return {motionTime1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * k.x, robot.a_max * k.x}),
-          motionTime1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * k.y, robot.a_max * k.y})};
+  return {motionTime1D(p0.x(), v0.x(), pt.x(), vt.x(), shareLimits(robot, k.x)),
+          motionTime1D(p0.y(), v0.y(), pt.y(), vt.y(), shareLimits(robot, k.y))};
 }
 
 // Whether split u keeps the combined speed within v_max (+1e-9) until the slower axis arrives.
@@ -61,8 +66,8 @@ SSL_HD inline bool keepsSpeedLimit(double u, const Vec2& p0, const Vec2& v0, con
                                    const RobotParams& robot) {
   const SplitShares k = splitShares(u);
   if (std::abs(v0.x()) <= robot.v_max * k.x && std::abs(v0.y()) <= robot.v_max * k.y) return true;
-  const Profile1D x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), {robot.v_max * k.x, robot.a_max * k.x});
-  const Profile1D y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), {robot.v_max * k.y, robot.a_max * k.y});
+  const Profile1D x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), shareLimits(robot, k.x));
+  const Profile1D y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), shareLimits(robot, k.y));
   const double t_end = std::max(x.time, y.time);
   if (!std::isfinite(t_end)) return false;
   auto within = [&](double t) { return std::hypot(velocityAt(x, t), velocityAt(y, t)) <= robot.v_max + 1e-9; };
@@ -90,7 +95,7 @@ struct AlphaSearch {
 SSL_HD inline double commonArrivalTime(double u, const AxisTimes& times, const Vec2& p0, const Vec2& v0,
                                        const Vec2& pt, const Vec2& vt, const RobotParams& robot) {
   const SplitShares k = splitShares(u);
-  const MotionLimits1D limits_x{robot.v_max * k.x, robot.a_max * k.x}, limits_y{robot.v_max * k.y, robot.a_max * k.y};
+  const MotionLimits1D limits_x = shareLimits(robot, k.x), limits_y = shareLimits(robot, k.y);
   double t_fit = times.slower();
   if (std::abs(times.x - times.y) <= kSyncTolerance_s) return t_fit;  // they meet: nothing to stretch
   for (int round = 0; round < 4 && std::isfinite(t_fit); ++round) {  // one gap an axis: two rounds suffice
@@ -195,76 +200,72 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
   return result;
 }
 
-// The profiles for the split that searchAlpha found, the early axis stretched where needed.
-SSL_HD inline Profile2D buildProfile(const AlphaSearch& found, const Vec2& p0_F, const Vec2& v0_F,
-                                     const Vec2& p_target_F, const Vec2& v_target_F, const RobotParams& robot) {
-  Profile2D out;
-  if (!found.reachable) {
-    out.reachable = false;
-    out.synchronized = false;
-    out.time = std::numeric_limits<double>::infinity();
-    return out;
-  }
-  const Vec2 &p0 = p0_F, &v0 = v0_F, &pt = p_target_F, &vt = v_target_F;
-  double u = found.u;
-  AxisTimes times = found.times;
-  // The common arrival time of split a, or ∞ where the split leaves |v| ≤ v_max from a start
-  // within it.
-  const bool check_speed = v0_F.norm() <= robot.v_max;
-  auto commonAt = [&](double a, AxisTimes& t) {
-    t = axisTimes(a, p0, v0, pt, vt, robot);
-    if (check_speed && !keepsSpeedLimit(a, p0, v0, pt, vt, robot)) return std::numeric_limits<double>::infinity();
-    return commonArrivalTime(a, t, p0, v0, pt, vt, robot);
+// The split to plan with, and the common arrival time of its axes (∞ where none fits).
+struct SplitChoice {
+  double u = 0;
+  AxisTimes times;
+  double t_common = 0;
+};
+
+// The split searchAlpha found where its axes can arrive together as they are; else the best split
+// by common arrival time. Splits that leave |v| ≤ v_max from a start within it do not count.
+SSL_HD inline SplitChoice chooseSplit(const AlphaSearch& found, const Vec2& p0, const Vec2& v0, const Vec2& pt,
+                                      const Vec2& vt, const RobotParams& robot) {
+  const bool check_speed = v0.norm() <= robot.v_max;
+  auto commonOf = [&](double u, const AxisTimes& t) {
+    if (check_speed && !keepsSpeedLimit(u, p0, v0, pt, vt, robot)) return std::numeric_limits<double>::infinity();
+    return commonArrivalTime(u, t, p0, v0, pt, vt, robot);
   };
-  double t_common = commonAt(u, times);
-  if (t_common > times.slower()) {
-    // The split found cannot be used as it is: the early axis cannot wait for the slower one
-    // without turning back, or the split leaves the circle. Another split, slower in its slower
-    // axis, may let both arrive together sooner: take the best of kScanSplits + 1 splits evenly
-    // spaced in u, then narrow the best one's neighbourhood by golden-section steps.
-    const AxisTimes found_times = times;
-    auto consider = [&](double a) {
-      AxisTimes t;
-      const double common = commonAt(a, t);
-      if (common < t_common) {
-        t_common = common;
-        u = a;
-        times = t;
+  SplitChoice best{found.u, found.times, commonOf(found.u, found.times)};
+  if (best.t_common <= found.times.slower()) return best;
+  // The split found cannot be used as it is: the early axis cannot wait for the slower one
+  // without turning back, or the split leaves the circle. Another split, slower in its slower
+  // axis, may let both arrive together sooner: take the best of kScanSplits + 1 splits evenly
+  // spaced in u, then narrow the best one's neighbourhood by golden-section steps.
+  auto consider = [&](double u) {
+    const AxisTimes t = axisTimes(u, p0, v0, pt, vt, robot);
+    const double common = commonOf(u, t);
+    if (common < best.t_common) best = {u, t, common};
+    return common;
+  };
+  const double lo = found.range_lo, hi = found.range_hi;
+  const double width = (hi - lo) / kScanSplits;
+  for (int i = 0; i <= kScanSplits; ++i) consider(lo + (hi - lo) * i / kScanSplits);
+  if (width > 0) {
+    // Golden-section search around the best so far: one new split a step, the other kept.
+    constexpr double kGolden = 0.6180339887498949;
+    double left = std::max(lo, best.u - width), right = std::min(hi, best.u + width);
+    double m1 = right - kGolden * (right - left), m2 = left + kGolden * (right - left);
+    double c1 = consider(m1), c2 = consider(m2);
+    for (int step = 0; step < kGoldenSteps; ++step) {
+      if (c1 <= c2) {
+        right = m2;
+        m2 = m1;
+        c2 = c1;
+        m1 = right - kGolden * (right - left);
+        c1 = consider(m1);
+      } else {
+        left = m1;
+        m1 = m2;
+        c1 = c2;
+        m2 = left + kGolden * (right - left);
+        c2 = consider(m2);
       }
-      return common;
-    };
-    const double lo = found.range_lo, hi = found.range_hi;
-    const double width = (hi - lo) / kScanSplits;
-    for (int i = 0; i <= kScanSplits; ++i) consider(lo + (hi - lo) * i / kScanSplits);
-    if (width > 0) {
-      // Golden-section search around the best so far: one new split a step, the other kept.
-      constexpr double kGolden = 0.6180339887498949;
-      double left = std::max(lo, u - width), right = std::min(hi, u + width);
-      double m1 = right - kGolden * (right - left), m2 = left + kGolden * (right - left);
-      double c1 = consider(m1), c2 = consider(m2);
-      for (int step = 0; step < kGoldenSteps; ++step) {
-        if (c1 <= c2) {
-          right = m2;
-          m2 = m1;
-          c2 = c1;
-          m1 = right - kGolden * (right - left);
-          c1 = consider(m1);
-        } else {
-          left = m1;
-          m1 = m2;
-          c1 = c2;
-          m2 = left + kGolden * (right - left);
-          c2 = consider(m2);
-        }
-      }
-    }
-    if (!std::isfinite(t_common)) {  // nothing fits: keep the split found
-      u = found.u;
-      times = found_times;
     }
   }
+  if (!std::isfinite(best.t_common)) best = {found.u, found.times, best.t_common};  // nothing fits
+  return best;
+}
+
+// The profiles for the chosen split, the axes stretched to their common arrival time where needed.
+SSL_HD inline Profile2D buildProfile(const SplitChoice& choice, const Vec2& p0, const Vec2& v0, const Vec2& pt,
+                                     const Vec2& vt, const RobotParams& robot) {
+  Profile2D out;
+  const double u = choice.u;
+  const AxisTimes& times = choice.times;
+  double t_common = choice.t_common;
   const SplitShares k = splitShares(u);
-  const MotionLimits1D limits_x{robot.v_max * k.x, robot.a_max * k.x}, limits_y{robot.v_max * k.y, robot.a_max * k.y};
+  const MotionLimits1D limits_x = shareLimits(robot, k.x), limits_y = shareLimits(robot, k.y);
   out.x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x);
   out.y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y);
   out.alpha = 2.0 * std::atan(u);
@@ -302,8 +303,16 @@ SSL_HD inline Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const V
   using namespace detail::motion_2d;
   SSL_DEMAND(allFinite(p0_F) && allFinite(v0_F) && allFinite(p_target_F) && allFinite(v_target_F));
   SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
-  return buildProfile(searchAlpha(p0_F, v0_F, p_target_F, v_target_F, robot), p0_F, v0_F, p_target_F, v_target_F,
-                      robot);
+  const AlphaSearch found = searchAlpha(p0_F, v0_F, p_target_F, v_target_F, robot);
+  if (!found.reachable) {
+    Profile2D out;
+    out.reachable = false;
+    out.synchronized = false;
+    out.time = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  return buildProfile(chooseSplit(found, p0_F, v0_F, p_target_F, v_target_F, robot), p0_F, v0_F, p_target_F,
+                      v_target_F, robot);
 }
 
 SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
@@ -311,16 +320,13 @@ SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& 
   using namespace detail::motion_2d;
   SSL_DEMAND(allFinite(p_robot_F) && allFinite(v_robot_F) && allFinite(p_target_F) && allFinite(v_target_F));
   SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
-  // Times only; the profiles are built (and the early axis stretched) only when the axes do not
-  // meet, where the stretching may move the arrival time.
+  // Times only; the profiles are built (and the axes stretched) only when the axes do not meet,
+  // where the stretching may move the arrival time.
   const AlphaSearch found = searchAlpha(p_robot_F, v_robot_F, p_target_F, v_target_F, robot);
   if (!found.reachable) return std::numeric_limits<double>::infinity();
-  if (std::abs(found.times.x - found.times.y) <= kSyncTolerance_s &&
-      (v_robot_F.norm() > robot.v_max ||
-       keepsSpeedLimit(found.u, p_robot_F, v_robot_F, p_target_F, v_target_F, robot))) {
-    return found.times.slower();
-  }
-  return buildProfile(found, p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
+  const SplitChoice choice = chooseSplit(found, p_robot_F, v_robot_F, p_target_F, v_target_F, robot);
+  if (std::abs(choice.times.x - choice.times.y) <= kSyncTolerance_s) return choice.times.slower();
+  return buildProfile(choice, p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
 }
 
 SSL_HD inline double robotArrivalTimeLowerBound(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
