@@ -17,6 +17,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Relative RUNPATHs only: bin/ssltool finds lib/libssltool.so as $ORIGIN/../lib, in the build tree
+# and once installed.
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 # Dependencies: Debian packages only, nothing downloaded or vendored.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -25,7 +28,7 @@ find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Protobuf 3.21 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(ZLIB REQUIRED)  # gzip SSL log files (lib/io/ssl_log)
+find_package(ZLIB REQUIRED)  # gzip SSL log files (lib/logfile/ssl_log)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(NOT Protobuf_PROTOC_EXECUTABLE)
@@ -34,7 +37,7 @@ endif()
 
 # A fuzzing build is its own configuration: the protocol messages and the fuzz targets, nothing else.
 if(SSL_FUZZ)
-  add_subdirectory(lib/proto)
+  add_subdirectory(lib/protocol/proto)
   add_subdirectory(fuzz)
   return()
 endif()

@@ -11,6 +11,6 @@ add_executable(ssltool
   cmd_flash.cpp
   cmd_log.cpp)
 target_include_directories(ssltool PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(ssltool PRIVATE ssl::ssl CLI11::CLI11 ssl_warnings)
+target_link_libraries(ssltool PRIVATE ssltool::ssltool CLI11::CLI11 ssl_warnings)
 set_target_properties(ssltool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
-  BUILD_RPATH "$<TARGET_FILE_DIR:ssl>")
+  BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")

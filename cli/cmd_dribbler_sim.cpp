@@ -6,10 +6,10 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "core/atomic_file.hpp"
-#include "core/error.hpp"
-#include "dribbler/sweep.hpp"
-#include "io/figure.hpp"
+#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/dribbler/sweep.hpp"
+#include "ssltool/plot/figure.hpp"
 
 namespace ssl::cli {
 namespace {

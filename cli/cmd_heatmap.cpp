@@ -10,11 +10,11 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "compute/backends.hpp"
-#include "compute/heatmap.hpp"
-#include "core/atomic_file.hpp"
-#include "core/error.hpp"
-#include "io/figure.hpp"
+#include "ssltool/compute/backends.hpp"
+#include "ssltool/compute/heatmap.hpp"
+#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/plot/figure.hpp"
 
 namespace ssl::cli {
 namespace {

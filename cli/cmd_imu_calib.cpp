@@ -10,14 +10,14 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "core/angles.hpp"
-#include "core/atomic_file.hpp"
-#include "core/error.hpp"
-#include "imu/synthetic_log.hpp"
-#include "imu/trackline_sim.hpp"
-#include "imu/yaw_calibration.hpp"
-#include "io/figure.hpp"
-#include "io/imu_csv.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/synth/synthetic_imu_log.hpp"
+#include "ssltool/imu/trackline_sim.hpp"
+#include "ssltool/imu/yaw_calibration.hpp"
+#include "ssltool/plot/figure.hpp"
+#include "ssltool/imu/imu_csv.hpp"
 
 namespace ssl::cli {
 namespace {

@@ -15,14 +15,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
-#include "core/error.hpp"
-#include "io/log_record.hpp"
-#include "core/atomic_file.hpp"
-#include "io/log_summary.hpp"
-#include "io/log_world.hpp"
-#include "io/ssl_log.hpp"
-#include "io/world_state_json.hpp"
-#include "sim/sample_log.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/logfile/log_record.hpp"
+#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/logfile/log_summary.hpp"
+#include "ssltool/pipeline/log_world.hpp"
+#include "ssltool/logfile/ssl_log.hpp"
+#include "ssltool/core/world_state_json.hpp"
+#include "ssltool/synth/sample_log.hpp"
 
 namespace ssl::cli {
 namespace {
@@ -140,12 +140,12 @@ void printSummary(const LogSummary& s) {
   fmt::print("  stages          {}\n", countsText(s.stages));
   fmt::print("  commands        {}\n", countsText(s.commands));
   if (s.geometry) {
-    const LogGeometry& g = *s.geometry;
+    const VisionGeometry& g = *s.geometry;
     fmt::print("  field           {:.3f} x {:.3f} m, goal {:.3f} m, boundary {:.3f} m, {} camera calibrations\n",
-               g.field_length_m, g.field_width_m, g.goal_width_m, g.boundary_width_m, g.cameras_calibrated);
-    if (g.acc_slide) {
-      fmt::print("  ball model      two-phase: acc_slide {} m/s², acc_roll {} m/s², k_switch {}\n", *g.acc_slide,
-                 *g.acc_roll, *g.k_switch);
+               g.field.length, g.field.width, g.field.goal_width, g.field.boundary_width_touch, g.cameras_calibrated);
+    if (g.ball_model) {
+      fmt::print("  ball model      two-phase: acc_slide {} m/s², acc_roll {} m/s², k_switch {}\n",
+                 g.ball_model->acc_slide, g.ball_model->acc_roll, g.ball_model->k_switch);
     }
   } else {
     fmt::print("  field           no geometry packet\n");

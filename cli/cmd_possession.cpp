@@ -13,13 +13,13 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "core/error.hpp"
-#include "io/log_world.hpp"
-#include "io/possession_figure.hpp"
-#include "io/possession_json.hpp"
-#include "io/possession_timeline.hpp"
-#include "io/world_state_json.hpp"
-#include "predict/possession.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/pipeline/log_world.hpp"
+#include "ssltool/predict/possession_figure.hpp"
+#include "ssltool/predict/possession_json.hpp"
+#include "ssltool/predict/possession_timeline.hpp"
+#include "ssltool/core/world_state_json.hpp"
+#include "ssltool/predict/possession.hpp"
 
 namespace ssl::cli {
 namespace {
@@ -31,7 +31,7 @@ struct Options {
   bool example = false;          // --example: the built-in state
   std::string input;             // --input FILE|-
   std::string output = "-";
-  std::string log;               // --log FILE: through the tracker (io/log_world.hpp)
+  std::string log;               // --log FILE: through the tracker (pipeline/log_world.hpp)
   bool keep_going = false;
   bool json = false;
   bool all_robots = false;
@@ -255,7 +255,7 @@ double parseTime(const std::string& text) {
   return (*v)[0];
 }
 
-// A figure file must end in .png or .svg (io/figure.hpp); checked before anything is written.
+// A figure file must end in .png or .svg (plot/figure.hpp); checked before anything is written.
 void checkFigurePath(std::string_view option, const std::string& path) {
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

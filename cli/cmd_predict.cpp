@@ -4,9 +4,9 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "core/error.hpp"
-#include "io/scenario_json.hpp"
-#include "predict/pursuit.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/predict/scenario_json.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 namespace ssl::cli {
 namespace {

@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/params.hpp"
+#include "ssltool/core/params.hpp"
 
 namespace ssl::cli {
 

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl::cli {
 

@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
-#include "compute/backends.hpp"
-#include "core/error.hpp"
-#include "core/params.hpp"
+#include "ssltool/compute/backends.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/core/params.hpp"
 
 namespace {
 

@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include "core/atomic_file.hpp"
-#include "core/error.hpp"
+#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 #include <string_view>
 
-#include "core/vec2.hpp"
+#include "ssltool/core/vec2.hpp"
 
 namespace ssl::cli {
 

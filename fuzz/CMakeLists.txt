@@ -1,6 +1,6 @@
 # libFuzzer targets (issue #7 point 5): the SSL log reader and protocol packet decoding, built with
 # clang under AddressSanitizer and UndefinedBehaviorSanitizer. Configured alone (SSL_FUZZ=ON builds
-# only lib/proto and these, from the sources they exercise); scripts/fuzz drives them.
+# only lib/protocol/proto and these, from the sources they exercise); scripts/fuzz drives them.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SSL_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -9,13 +9,18 @@ set(SSL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 set(SSL_FUZZ_LIB_SOURCES
   ${PROJECT_SOURCE_DIR}/lib/core/error.cpp
   ${PROJECT_SOURCE_DIR}/lib/core/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/lib/io/ssl_log.cpp
-  ${PROJECT_SOURCE_DIR}/lib/io/log_summary.cpp
-  ${PROJECT_SOURCE_DIR}/lib/io/league_packets.cpp)
+  ${PROJECT_SOURCE_DIR}/lib/logfile/ssl_log.cpp
+  ${PROJECT_SOURCE_DIR}/lib/logfile/log_summary.cpp
+  ${PROJECT_SOURCE_DIR}/lib/protocol/league_packets.cpp)
 
 # The library code under test, compiled once with the fuzzers' instrumentation (but not their main).
 add_library(ssl_fuzz_lib STATIC ${SSL_FUZZ_LIB_SOURCES})
-target_include_directories(ssl_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+# The modules' include roots ("ssltool/MODULE/x.hpp"), as the main build makes them.
+include(${PROJECT_SOURCE_DIR}/cmake/ssl_module.cmake)
+foreach(module core protocol logfile)
+  ssl_module_include_root(${module} root)
+  target_include_directories(ssl_fuzz_lib PUBLIC ${root})
+endforeach()
 target_compile_options(ssl_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                        -fno-omit-frame-pointer -g)
 target_link_libraries(ssl_fuzz_lib PUBLIC ssl_proto fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen ZLIB::ZLIB)

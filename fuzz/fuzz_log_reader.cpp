@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/error.hpp"
-#include "io/log_summary.hpp"
-#include "io/ssl_log.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/logfile/log_summary.hpp"
+#include "ssltool/logfile/ssl_log.hpp"
 
 namespace {
 

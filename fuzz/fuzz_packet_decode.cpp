@@ -1,13 +1,13 @@
 // libFuzzer target: any bytes as each of the league's packets, decoded with our message definitions
-// (lib/proto), and where they decode, through our own code that reads them. Must never crash, leak,
+// (lib/protocol/proto), and where they decode, through our own code that reads them. Must never crash, leak,
 // hit undefined behaviour or hang.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "core/error.hpp"
-#include "io/league_packets.hpp"
-#include "io/parse_message.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/protocol/league_packets.hpp"
+#include "ssltool/protocol/parse_message.hpp"
 #include "proto/grSim_Packet.pb.h"
 #include "proto/grSim_Robotstatus.pb.h"
 #include "proto/ssl_gc_referee_message.pb.h"

@@ -13,38 +13,43 @@ endif()
 # One executable per library module, one ctest test per TEST_CASE (catch_discover_tests).
 function(ssl_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ssl::ssl ssl_test_main ssl_warnings)
+  target_link_libraries(${name} PRIVATE ssltool::ssltool ssl_test_main ssl_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>"
                                              SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 120 ${SSL_TEST_ENVIRONMENT})
 endfunction()
 
-ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp)
+ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp
+             core/world_state_json_test.cpp)
 ssl_add_test(model_test model/ball_model_test.cpp model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
 ssl_add_test(predict_test predict/pursuit_test.cpp)
-ssl_add_test(possession_test predict/possession_test.cpp io/world_state_json_test.cpp io/possession_timeline_test.cpp
-             io/possession_figure_test.cpp)
+ssl_add_test(possession_test predict/possession_test.cpp predict/possession_timeline_test.cpp
+             predict/possession_figure_test.cpp)
 target_link_libraries(possession_test PRIVATE PkgConfig::CAIRO)  # the figure test reads its PNG back
 ssl_add_test(possession_cli_test cli/possession_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(possession_cli_test ssltool)
-ssl_add_test(io_test io/figure_test.cpp)
-ssl_add_test(udp_test io/udp_test.cpp)
-ssl_add_test(proto_test proto/wire_test.cpp)
-ssl_add_test(log_test io/ssl_log_test.cpp io/league_packets_test.cpp support/run_ssltool.cpp)
-target_link_libraries(log_test PRIVATE ZLIB::ZLIB)  # the test gzips bytes of its own
-target_link_libraries(io_test PRIVATE PkgConfig::CAIRO)  # the test reads its PNGs back with cairo
+ssl_add_test(plot_test plot/figure_test.cpp)
+target_link_libraries(plot_test PRIVATE PkgConfig::CAIRO)  # the test reads its PNGs back with cairo
+ssl_add_test(net_test net/udp_test.cpp)
+# The wire tests write league packets with protoc's classes: the only tests that see *.pb.h.
+ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.cpp)
+target_link_libraries(protocol_test PRIVATE ssl_proto)
+ssl_add_test(logfile_test logfile/ssl_log_test.cpp support/run_ssltool.cpp)
+target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
 ssl_add_test(compute_test compute/heatmap_test.cpp)
 ssl_add_test(dribbler_test dribbler/contact_model_test.cpp)
 ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
 ssl_add_test(trackline_test imu/trackline_sim_test.cpp)
 ssl_add_test(world_test world/tracker_test.cpp world/ball_filter_test.cpp world/robot_filter_test.cpp world/cv_covariance_test.cpp)
-ssl_add_test(sim_test sim/camera_model_test.cpp sim/scripted_scene_test.cpp)
+ssl_add_test(sim_test sim/camera_model_test.cpp)
+ssl_add_test(synth_test synth/scripted_scene_test.cpp)
 ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(cli_test ssltool)
 ssl_add_test(log_cli_test cli/log_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_cli_test ssltool)
-ssl_add_test(log_world_test io/log_world_test.cpp support/run_ssltool.cpp)
+ssl_add_test(pipeline_test pipeline/log_world_test.cpp support/run_ssltool.cpp)
+add_dependencies(pipeline_test ssltool)
 ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_export_cli_test ssltool)
 
@@ -52,4 +57,5 @@ add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_pla
 target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)
 catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:")
 
+add_subdirectory(architecture)
 add_subdirectory(bench)

@@ -1,4 +1,4 @@
-#include "compute/backends.hpp"
+#include "ssltool/compute/backends.hpp"
 
 #include <omp.h>
 

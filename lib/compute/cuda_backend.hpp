@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "compute/heatmap.hpp"
-#include "core/params.hpp"
+#include "ssltool/compute/heatmap.hpp"
+#include "ssltool/core/params.hpp"
 
 namespace ssl {
 

@@ -10,8 +10,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "compute/cuda_backend.hpp"
-#include "compute/heatmap.hpp"
+#include "ssltool/compute/cuda_backend.hpp"
+#include "ssltool/compute/heatmap.hpp"
 
 namespace ssl {
 namespace {

@@ -1,8 +1,8 @@
-#include "compute/grid.hpp"
+#include "ssltool/compute/grid.hpp"
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 

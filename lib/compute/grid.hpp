@@ -19,8 +19,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/host_device.hpp"
-#include "core/vec2.hpp"
+#include "ssltool/core/host_device.hpp"
+#include "ssltool/core/vec2.hpp"
 
 namespace ssl {
 

@@ -1,10 +1,10 @@
-#include "compute/heatmap.hpp"
+#include "ssltool/compute/heatmap.hpp"
 
 #include <chrono>
 #include <stdexcept>
 
 #ifdef SSL_HAVE_CUDA
-#include "compute/cuda_backend.hpp"
+#include "ssltool/compute/cuda_backend.hpp"
 #endif
 
 namespace ssl {

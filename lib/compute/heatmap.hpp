@@ -13,10 +13,10 @@
 #include <limits>
 #include <vector>
 
-#include "compute/grid.hpp"
-#include "core/host_device.hpp"
-#include "core/params.hpp"
-#include "predict/pursuit.hpp"
+#include "ssltool/compute/grid.hpp"
+#include "ssltool/core/host_device.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 namespace ssl {
 

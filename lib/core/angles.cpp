@@ -1,9 +1,9 @@
-#include "core/angles.hpp"
+#include "ssltool/core/angles.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 

@@ -1,4 +1,4 @@
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 #include <cstdio>
 #include <cstdlib>

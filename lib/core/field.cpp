@@ -1,4 +1,4 @@
-#include "core/field.hpp"
+#include "ssltool/core/field.hpp"
 
 #include <algorithm>
 #include <cmath>

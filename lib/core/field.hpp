@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "core/host_device.hpp"
-#include "core/vec2.hpp"
+#include "ssltool/core/host_device.hpp"
+#include "ssltool/core/vec2.hpp"
 
 namespace ssl {
 

@@ -1,4 +1,4 @@
-#include "core/params.hpp"
+#include "ssltool/core/params.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "core/embedded_params.hpp"
-#include "core/error.hpp"
+#include "ssltool/core/embedded_params.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

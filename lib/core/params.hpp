@@ -14,7 +14,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "core/field.hpp"
+#include "ssltool/core/field.hpp"
 
 namespace ssl {
 

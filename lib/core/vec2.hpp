@@ -7,7 +7,7 @@
 // SSL_HD code.
 #pragma once
 
-#include "core/host_device.hpp"
+#include "ssltool/core/host_device.hpp"
 
 #if defined(__CUDACC__)
 // Eigen 3.4.0 marks its defaulted DenseStorage copy and move members __host__ __device__, which

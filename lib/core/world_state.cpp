@@ -1,4 +1,4 @@
-#include "core/world_state.hpp"
+#include "ssltool/core/world_state.hpp"
 
 namespace ssl {
 

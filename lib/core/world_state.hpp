@@ -2,7 +2,7 @@
 // (predict/possession.hpp) and later the strategy read. SI units, field frame F (core/vec2.hpp):
 // positions in m, velocities in m/s, orientations in rad (wrapped to (−π, π], 0 along +x, CCW).
 //
-// Its JSON schema (io/world_state_json.hpp) is the one `ssltool log export --jsonl` writes and
+// Its JSON schema (core/world_state_json.hpp) is the one `ssltool log export --jsonl` writes and
 // `ssltool possession --state` reads.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/vec2.hpp"
+#include "ssltool/core/vec2.hpp"
 
 namespace ssl {
 

@@ -1,4 +1,4 @@
-#include "dribbler/contact_model.hpp"
+#include "ssltool/dribbler/contact_model.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

@@ -1,4 +1,4 @@
-#include "dribbler/sweep.hpp"
+#include "ssltool/dribbler/sweep.hpp"
 
 #include <omp.h>
 
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "dribbler/contact_model.hpp"
+#include "ssltool/dribbler/contact_model.hpp"
 
 namespace ssl {
 

@@ -1,4 +1,4 @@
-#include "imu/trackline_sim.hpp"
+#include "ssltool/imu/trackline_sim.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 #include "ssl_fw/angle_planner.hpp"
 #include "ssl_fw/velocity_pid.hpp"
 #include "ssl_fw/yaw_correction.hpp"

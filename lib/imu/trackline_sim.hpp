@@ -30,7 +30,7 @@
 
 #include <vector>
 
-#include "core/params.hpp"
+#include "ssltool/core/params.hpp"
 
 namespace ssl {
 

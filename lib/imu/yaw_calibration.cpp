@@ -1,4 +1,4 @@
-#include "imu/yaw_calibration.hpp"
+#include "ssltool/imu/yaw_calibration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "core/angles.hpp"
-#include "core/error.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 

@@ -1,5 +1,5 @@
 // The host-only Vec2 helpers of the ball model; the scalar model is in model/ball_model_impl.hpp.
-#include "model/ball_model.hpp"
+#include "ssltool/model/ball_model.hpp"
 
 namespace ssl {
 

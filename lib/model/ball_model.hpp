@@ -10,9 +10,9 @@
 // device), defined once in model/ball_model_impl.hpp; the Vec2 ones are host-only (ball_model.cpp).
 #pragma once
 
-#include "core/host_device.hpp"
-#include "core/params.hpp"
-#include "core/vec2.hpp"
+#include "ssltool/core/host_device.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/vec2.hpp"
 
 namespace ssl {
 
@@ -49,4 +49,4 @@ Vec2 ballStopPoint(const BallParams& params, const Vec2& p0_F, const Vec2& v0_F)
 
 }  // namespace ssl
 
-#include "model/ball_model_impl.hpp"
+#include "ssltool/model/ball_model_impl.hpp"

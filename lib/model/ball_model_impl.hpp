@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/error.hpp"
-#include "model/ball_model.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/model/ball_model.hpp"
 
 namespace ssl {
 namespace detail::ball_model {

@@ -1,5 +1,5 @@
 // The host-only part of the 1D robot motion; the motion itself is in model/robot_motion_1d_impl.hpp.
-#include "model/robot_motion_1d.hpp"
+#include "ssltool/model/robot_motion_1d.hpp"
 
 namespace ssl {
 

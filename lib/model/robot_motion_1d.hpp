@@ -14,7 +14,7 @@
 #include <array>
 #include <cstddef>
 
-#include "core/host_device.hpp"
+#include "ssltool/core/host_device.hpp"
 
 namespace ssl {
 
@@ -88,4 +88,4 @@ double accelerationAt(const Profile1D& profile, double t);
 
 }  // namespace ssl
 
-#include "model/robot_motion_1d_impl.hpp"
+#include "ssltool/model/robot_motion_1d_impl.hpp"

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/error.hpp"
-#include "model/robot_motion_1d.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/model/robot_motion_1d.hpp"
 
 namespace ssl {
 namespace detail::motion_1d {

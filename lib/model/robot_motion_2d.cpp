@@ -1,6 +1,6 @@
 // The host-only part of the 2D robot motion (sampling a profile); the motion itself is in
 // model/robot_motion_2d_impl.hpp.
-#include "model/robot_motion_2d.hpp"
+#include "ssltool/model/robot_motion_2d.hpp"
 
 namespace ssl {
 

@@ -32,10 +32,10 @@
 // model/robot_motion_2d_impl.hpp; sampling a Profile2D (positionAt...) is host-only.
 #pragma once
 
-#include "core/host_device.hpp"
-#include "core/params.hpp"
-#include "core/vec2.hpp"
-#include "model/robot_motion_1d.hpp"
+#include "ssltool/core/host_device.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/vec2.hpp"
+#include "ssltool/model/robot_motion_1d.hpp"
 
 namespace ssl {
 
@@ -71,4 +71,4 @@ Vec2 accelerationAt(const Profile2D& profile, double t);
 
 }  // namespace ssl
 
-#include "model/robot_motion_2d_impl.hpp"
+#include "ssltool/model/robot_motion_2d_impl.hpp"

@@ -1,4 +1,4 @@
-#include "predict/possession.hpp"
+#include "ssltool/predict/possession.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
-#include "core/angles.hpp"
-#include "core/embedded_params.hpp"
-#include "core/error.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/embedded_params.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

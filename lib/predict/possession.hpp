@@ -36,9 +36,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "core/params.hpp"
-#include "core/world_state.hpp"
-#include "predict/pursuit.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/world_state.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 namespace ssl {
 

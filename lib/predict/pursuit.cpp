@@ -1,12 +1,12 @@
-#include "predict/pursuit.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 #include <omp.h>
 
-#include "core/error.hpp"
-#include "model/robot_motion_2d.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/model/robot_motion_2d.hpp"
 
 // The prediction itself is in predict/pursuit_impl.hpp (SSL_HD, shared with the CUDA backend); here
 // are the host-only parts: the Params wrappers, input checks, batches, names and trajectories.

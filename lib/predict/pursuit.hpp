@@ -24,9 +24,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/host_device.hpp"
-#include "core/params.hpp"
-#include "core/vec2.hpp"
+#include "ssltool/core/host_device.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/vec2.hpp"
 
 namespace ssl {
 
@@ -119,4 +119,4 @@ std::vector<TrajectorySample> robotTrajectory(const Params& params, const Pursui
 
 }  // namespace ssl
 
-#include "predict/pursuit_impl.hpp"
+#include "ssltool/predict/pursuit_impl.hpp"

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <limits>
 
-#include "core/error.hpp"
-#include "model/ball_model.hpp"
-#include "model/robot_motion_2d.hpp"
-#include "predict/pursuit.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/model/ball_model.hpp"
+#include "ssltool/model/robot_motion_2d.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 namespace ssl {
 namespace detail::pursuit {

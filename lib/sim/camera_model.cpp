@@ -1,4 +1,4 @@
-#include "sim/camera_model.hpp"
+#include "ssltool/sim/camera_model.hpp"
 
 #include <fmt/format.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/angles.hpp"
-#include "core/error.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

@@ -21,10 +21,10 @@
 #include <random>
 #include <vector>
 
-#include "core/field.hpp"
-#include "core/vec2.hpp"
-#include "core/world_state.hpp"
-#include "world/detection.hpp"
+#include "ssltool/core/field.hpp"
+#include "ssltool/core/vec2.hpp"
+#include "ssltool/core/world_state.hpp"
+#include "ssltool/core/detection.hpp"
 
 namespace ssl {
 

@@ -1,9 +1,9 @@
-#include "world/ball_filter.hpp"
+#include "ssltool/world/ball_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "model/ball_model.hpp"
+#include "ssltool/model/ball_model.hpp"
 
 namespace ssl {
 namespace {

@@ -14,7 +14,7 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 

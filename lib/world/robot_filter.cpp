@@ -1,6 +1,6 @@
-#include "world/robot_filter.hpp"
+#include "ssltool/world/robot_filter.hpp"
 
-#include "core/angles.hpp"
+#include "ssltool/core/angles.hpp"
 
 namespace ssl {
 namespace {

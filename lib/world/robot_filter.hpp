@@ -11,10 +11,10 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/params.hpp"
-#include "core/vec2.hpp"
-#include "core/world_state.hpp"
-#include "world/cv_covariance.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/vec2.hpp"
+#include "ssltool/core/world_state.hpp"
+#include "ssltool/world/cv_covariance.hpp"
 
 namespace ssl {
 

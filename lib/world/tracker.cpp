@@ -1,4 +1,4 @@
-#include "world/tracker.hpp"
+#include "ssltool/world/tracker.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

@@ -1,5 +1,5 @@
 // The tracker: from the camera frames of up to 8 overlapping cameras to one world state with
-// velocities (issue #8). Input: CameraFrames (world/detection.hpp) in any camera order and in
+// velocities (issue #8). Input: CameraFrames (core/detection.hpp) in any camera order and in
 // arrival order; output: WorldStates (core/world_state.hpp), predicted to any requested time.
 //
 // Time base: every time in and out is the cameras' t_capture clock [s] (ssl-vision's camera
@@ -32,11 +32,11 @@
 #include <optional>
 #include <vector>
 
-#include "core/params.hpp"
-#include "core/world_state.hpp"
-#include "world/ball_filter.hpp"
-#include "world/detection.hpp"
-#include "world/robot_filter.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/world_state.hpp"
+#include "ssltool/world/ball_filter.hpp"
+#include "ssltool/core/detection.hpp"
+#include "ssltool/world/robot_filter.hpp"
 
 namespace ssl {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "bench_stats.hpp"
-#include "dribbler/sweep.hpp"
+#include "ssltool/dribbler/sweep.hpp"
 
 int main(int argc, char** argv) {
   using namespace ssl;

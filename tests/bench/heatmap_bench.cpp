@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "compute/backends.hpp"
-#include "compute/heatmap.hpp"
+#include "ssltool/compute/backends.hpp"
+#include "ssltool/compute/heatmap.hpp"
 #include "bench_stats.hpp"
 
 namespace {

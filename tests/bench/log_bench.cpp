@@ -1,4 +1,4 @@
-// Benchmark of SSL log reading and writing (io/ssl_log.hpp): a synthetic log of four cameras at
+// Benchmark of SSL log reading and writing (logfile/ssl_log.hpp): a synthetic log of four cameras at
 // 60, 65, 70 and 75 Hz (vision-sized SSL_WrapperPacket payloads, hand-encoded in the protobuf wire
 // format: frame fields, a ball and 5-12 robots a camera, about 290-520 bytes), written plain and gzip to
 // a temporary directory, then read back `repetitions` times each on one thread. Prints seconds
@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "bench_stats.hpp"
-#include "io/league_packets.hpp"
-#include "io/ssl_log.hpp"
+#include "ssltool/protocol/league_packets.hpp"
+#include "ssltool/logfile/ssl_log.hpp"
 
 namespace {
 

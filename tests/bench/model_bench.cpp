@@ -12,11 +12,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/params.hpp"
-#include "core/vec2.hpp"
-#include "model/ball_model.hpp"
-#include "model/robot_motion_1d.hpp"
-#include "model/robot_motion_2d.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/vec2.hpp"
+#include "ssltool/model/ball_model.hpp"
+#include "ssltool/model/robot_motion_1d.hpp"
+#include "ssltool/model/robot_motion_2d.hpp"
 
 namespace ssl {
 namespace {

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "bench_stats.hpp"
-#include "predict/possession.hpp"
+#include "ssltool/predict/possession.hpp"
 #include "support/random_world_states.hpp"
 
 namespace {

@@ -14,7 +14,7 @@
 #include <random>
 #include <vector>
 
-#include "predict/pursuit.hpp"
+#include "ssltool/predict/pursuit.hpp"
 #include "support/random_scenarios.hpp"
 #include "bench_stats.hpp"
 

@@ -1,5 +1,5 @@
 // Benchmark of the tracker (lib/world/tracker.hpp): accuracy against the truth of the scripted
-// scene of issue #8 (sim/scripted_scene.hpp) seen through the camera model (sim/camera_model.hpp),
+// scene of issue #8 (synth/scripted_scene.hpp) seen through the camera model (sim/camera_model.hpp),
 // and throughput on one core.
 //
 // Accuracy: after each accepted frame, the tracker's state at the newest capture time is compared
@@ -19,13 +19,13 @@
 #include <vector>
 
 #include "bench_stats.hpp"
-#include "core/angles.hpp"
-#include "core/params.hpp"
-#include "sim/camera_model.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/sim/camera_model.hpp"
 #include "support/rms_error.hpp"
 
-#include "sim/scripted_scene.hpp"
-#include "world/tracker.hpp"
+#include "ssltool/synth/scripted_scene.hpp"
+#include "ssltool/world/tracker.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "compute/backends.hpp"
+#include "ssltool/compute/backends.hpp"
 #include "support/run_ssltool.hpp"
 
 namespace ssl::test {

@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "imu/synthetic_log.hpp"
+#include "ssltool/synth/synthetic_imu_log.hpp"
 #include "support/run_ssltool.hpp"
 
 namespace ssl::test {

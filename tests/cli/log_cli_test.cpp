@@ -14,9 +14,9 @@
 
 #include "support/run_ssltool.hpp"
 
-#include "io/league_packets.hpp"
-#include "io/ssl_log.hpp"
-#include "io/udp.hpp"
+#include "ssltool/protocol/league_packets.hpp"
+#include "ssltool/logfile/ssl_log.hpp"
+#include "ssltool/net/udp.hpp"
 
 namespace ssl {
 namespace {

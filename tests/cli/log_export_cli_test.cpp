@@ -12,10 +12,10 @@
 
 #include "support/run_ssltool.hpp"
 
-#include "core/params.hpp"
-#include "io/ssl_log.hpp"
-#include "io/world_state_json.hpp"
-#include "sim/sample_log.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/logfile/ssl_log.hpp"
+#include "ssltool/core/world_state_json.hpp"
+#include "ssltool/synth/sample_log.hpp"
 
 namespace ssl {
 namespace {

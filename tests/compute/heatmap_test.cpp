@@ -1,12 +1,12 @@
-#include "compute/heatmap.hpp"
+#include "ssltool/compute/heatmap.hpp"
 
 #include <cmath>
 #include <string>
 
 #include <catch2/catch.hpp>
 
-#include "compute/backends.hpp"
-#include "core/error.hpp"
+#include "ssltool/compute/backends.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

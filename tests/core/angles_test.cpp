@@ -1,4 +1,4 @@
-#include "core/angles.hpp"
+#include "ssltool/core/angles.hpp"
 
 #include <cmath>
 #include <random>

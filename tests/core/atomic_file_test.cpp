@@ -1,4 +1,4 @@
-#include "core/atomic_file.hpp"
+#include "ssltool/core/atomic_file.hpp"
 
 #include <filesystem>
 #include <fstream>

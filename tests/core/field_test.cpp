@@ -1,8 +1,8 @@
-#include "core/field.hpp"
+#include "ssltool/core/field.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "core/params.hpp"
+#include "ssltool/core/params.hpp"
 
 namespace ssl {
 

@@ -1,12 +1,12 @@
-#include "dribbler/contact_model.hpp"
+#include "ssltool/dribbler/contact_model.hpp"
 
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
-#include "core/error.hpp"
-#include "core/params.hpp"
-#include "dribbler/sweep.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/dribbler/sweep.hpp"
 
 namespace ssl {
 namespace {

@@ -1,11 +1,11 @@
-#include "io/imu_csv.hpp"
+#include "ssltool/imu/imu_csv.hpp"
 
 #include <cmath>
 #include <string>
 
 #include <catch2/catch.hpp>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 

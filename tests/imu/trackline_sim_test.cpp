@@ -1,10 +1,10 @@
-#include "imu/trackline_sim.hpp"
+#include "ssltool/imu/trackline_sim.hpp"
 
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {

@@ -1,4 +1,4 @@
-#include "imu/yaw_calibration.hpp"
+#include "ssltool/imu/yaw_calibration.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,9 +7,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "core/angles.hpp"
-#include "core/error.hpp"
-#include "imu/synthetic_log.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/synth/synthetic_imu_log.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

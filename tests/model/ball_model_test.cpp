@@ -2,7 +2,7 @@
 // numerical integration of the speed against the closed-form distance, and a seeded random sweep.
 //
 // Units: m, s, m/s, m/s². The sweep's size and seed come from SSL_PROPERTY_COUNT / SSL_PROPERTY_SEED.
-#include "model/ball_model.hpp"
+#include "ssltool/model/ball_model.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -15,8 +15,8 @@
 
 #include "support/property.hpp"
 
-#include "core/params.hpp"
-#include "core/vec2.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/vec2.hpp"
 
 namespace ssl {
 namespace {

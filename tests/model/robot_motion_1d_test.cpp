@@ -3,7 +3,7 @@
 // check the limits, the end state and optimality against an independent brute force.
 //
 // Units: m, s, m/s, m/s². The sweeps' size and seed come from SSL_PROPERTY_COUNT / SSL_PROPERTY_SEED.
-#include "model/robot_motion_1d.hpp"
+#include "ssltool/model/robot_motion_1d.hpp"
 
 #include <algorithm>
 #include <cmath>

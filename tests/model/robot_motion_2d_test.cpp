@@ -3,7 +3,7 @@
 // limits, the end state, and that the bisection found the best split angle α.
 //
 // Units: m, s, m/s, m/s², rad. The sweeps' size and seed come from SSL_PROPERTY_COUNT / SSL_PROPERTY_SEED.
-#include "model/robot_motion_2d.hpp"
+#include "ssltool/model/robot_motion_2d.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,10 +17,10 @@
 
 #include "support/property.hpp"
 
-#include "core/angles.hpp"
-#include "core/params.hpp"
-#include "core/vec2.hpp"
-#include "model/robot_motion_1d.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/core/vec2.hpp"
+#include "ssltool/model/robot_motion_1d.hpp"
 
 namespace ssl {
 namespace {

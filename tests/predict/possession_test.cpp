@@ -1,4 +1,4 @@
-#include "predict/possession.hpp"
+#include "ssltool/predict/possession.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
+#include "ssltool/core/error.hpp"
 #include "support/property.hpp"
 #include "support/random_scenarios.hpp"
 #include "support/random_world_states.hpp"

@@ -1,4 +1,4 @@
-#include "predict/pursuit.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -9,9 +9,9 @@
 #include "support/property.hpp"
 #include "support/random_scenarios.hpp"
 
-#include "core/error.hpp"
-#include "model/ball_model.hpp"
-#include "model/robot_motion_2d.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/model/ball_model.hpp"
+#include "ssltool/model/robot_motion_2d.hpp"
 
 namespace ssl {
 namespace {

@@ -1,16 +1,16 @@
 // Tests of the camera model (lib/sim/camera_model.hpp): noise statistics, frame timing, fault
 // rates, the views and their overlaps, reordering, determinism and validation. Statistical checks
 // allow 4 standard deviations of their estimator (stated at each), with fixed seeds.
-#include "sim/camera_model.hpp"
+#include "ssltool/sim/camera_model.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <vector>
 
-#include "core/angles.hpp"
-#include "core/error.hpp"
-#include "core/params.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/core/params.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

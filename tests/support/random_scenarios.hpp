@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "predict/pursuit.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 namespace ssl::test {
 

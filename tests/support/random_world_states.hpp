@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "core/world_state.hpp"
+#include "ssltool/core/world_state.hpp"
 
 namespace ssl::test {
 

@@ -1,12 +1,12 @@
 // Tests of the ball's Kalman filter (lib/world/ball_filter.hpp): an outlier held back and forgotten,
 // a kick confirmed by two detections, the slide-then-roll prediction against the model, and the
 // gate's growth. Noise-free detections, so expected values come from the model itself.
-#include "world/ball_filter.hpp"
+#include "ssltool/world/ball_filter.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "model/ball_model.hpp"
+#include "ssltool/model/ball_model.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

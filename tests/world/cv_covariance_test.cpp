@@ -1,7 +1,7 @@
 // Tests of the shared constant-velocity covariance (lib/world/cv_covariance.hpp): the prediction by
 // hand, the update's variance reduction, and the late-measurement update against the exact
 // retrodiction it stands for when there is no process noise.
-#include "world/cv_covariance.hpp"
+#include "ssltool/world/cv_covariance.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,12 +1,12 @@
 // Tests of the robot's Kalman filter (lib/world/robot_filter.hpp): convergence on exact constant
 // velocity detections, the orientation innovation through ±π, late measurements, and the
 // orientation starting with the first detection that has one.
-#include "world/robot_filter.hpp"
+#include "ssltool/world/robot_filter.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/angles.hpp"
+#include "ssltool/core/angles.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

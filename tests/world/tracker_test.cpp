@@ -1,8 +1,8 @@
 // Tests of the tracker (lib/world/tracker.hpp) on scenes with known truth: scripted scenes
-// (sim/scripted_scene.hpp) seen through the camera model (sim/camera_model.hpp), and hand-made
+// (synth/scripted_scene.hpp) seen through the camera model (sim/camera_model.hpp), and hand-made
 // frames for the exact cases. Units: m, s, rad. Tolerances are stated with their origin: the
 // camera noise is 2 mm per coordinate unless a test says otherwise.
-#include "world/tracker.hpp"
+#include "ssltool/world/tracker.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -13,12 +13,12 @@
 
 #include "support/rms_error.hpp"
 
-#include "core/angles.hpp"
-#include "core/error.hpp"
-#include "core/params.hpp"
-#include "model/ball_model.hpp"
-#include "sim/camera_model.hpp"
-#include "sim/scripted_scene.hpp"
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/core/params.hpp"
+#include "ssltool/model/ball_model.hpp"
+#include "ssltool/sim/camera_model.hpp"
+#include "ssltool/synth/scripted_scene.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

@@ -1,0 +1,43 @@
+// JSON of a world state (core/world_state.hpp), both ways: what `ssltool possession --state` and
+// `--input` read, and what `ssltool log export` writes. SI units, field frame F.
+//
+//   {"t": 12.5,                                   optional, s (0 when absent)
+//    "ours": "blue" | "yellow",                   optional here; possession requires it
+//    "ball": {"pos": [x, y], "vel": [vx, vy]},    absent or null: no ball; vel optional ([0, 0])
+//    "robots": [{"team": "blue" | "yellow", "id": 0..15, "pos": [x, y], "vel": [vx, vy],
+//                "orientation": rad, "angular_velocity": rad/s (optional, 0),
+//                "goalie": bool (optional, false)}, ...],
+//    "referee": {"stage": "...", "command": "...",                   optional
+//                "yellow_goalkeeper": id, "blue_goalkeeper": id}}     (−1: unknown)
+//
+// Keys not listed are ignored (a newer writer may add some). Refused: a value of the wrong type, a
+// non-finite number, a robot without a team or id, an id outside 0..15, two robots with the same
+// team and id. Orientations are wrapped to (−π, π].
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "ssltool/core/world_state.hpp"
+
+namespace ssl {
+
+/// Reads one world state. `label` prefixes every message ("--state s.json: ", "--input f: line 3: ").
+/// @throws InputError naming the key with its index, the value and the rule, e.g.
+///         `--state s.json: robots[2].team: expected "blue" or "yellow", got "red"`.
+WorldState worldStateFromJson(const nlohmann::json& object, std::string_view label);
+
+/// Parses `text` as JSON, then worldStateFromJson. @throws InputError, also for invalid JSON.
+WorldState parseWorldState(std::string_view text, std::string_view label);
+
+/// The state in the schema above (every key written: angular_velocity and goalie too, "ball": null
+/// when there is none, "ours" and "referee" only when set), so that worldStateFromJson reads it back
+/// equal.
+nlohmann::json toJson(const WorldState& state);
+
+/// "blue" / "yellow" → TeamColor; nothing for anything else.
+std::optional<TeamColor> teamFromString(std::string_view text);
+
+}  // namespace ssl

@@ -1,0 +1,1232 @@
+#include "ssltool/plot/figure.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <new>
+#include <numbers>
+#include <stdexcept>
+#include <string_view>
+
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <fmt/format.h>
+
+#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/error.hpp"
+
+namespace ssl {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Output: a cairo surface rendered in memory, then written atomically.
+
+enum class Format { kPng, kSvg };
+
+Format formatOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") {
+    return Format::kPng;
+  }
+  if (ext == ".svg") {
+    return Format::kSvg;
+  }
+  throw InputError(fmt::format("{}: unknown figure format \"{}\": expected a .png or .svg file", path, ext));
+}
+
+cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
+  try {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  } catch (const std::bad_alloc&) {
+    return CAIRO_STATUS_NO_MEMORY;
+  }
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+
+std::runtime_error cairoError(const std::string& path, cairo_status_t status) {
+  return std::runtime_error(fmt::format("{}: cannot render the figure: {}", path, cairo_status_to_string(status)));
+}
+
+/// A figure being drawn: the surface of its format, a context on it, and the bytes (SVG).
+class Canvas {
+ public:
+  Canvas(Format format, std::string path) : format_(format), path_(std::move(path)) {
+    if (format_ == Format::kSvg) {
+      surface_.reset(cairo_svg_surface_create_for_stream(&appendToString, &data_, kFigureWidth, kFigureHeight));
+#if CAIRO_VERSION >= CAIRO_VERSION_ENCODE(1, 16, 0)
+      cairo_svg_surface_set_document_unit(surface_.get(), CAIRO_SVG_UNIT_PT);
+#endif
+    } else {
+      surface_.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kFigureWidth, kFigureHeight));
+    }
+    check(cairo_surface_status(surface_.get()));
+    context_.reset(cairo_create(surface_.get()));
+    check(cairo_status(context_.get()));
+  }
+
+  cairo_t* cr() const { return context_.get(); }
+  Format format() const { return format_; }
+
+  /// Finishes the drawing and writes the file atomically.
+  void write() {
+    check(cairo_status(context_.get()));
+    context_.reset();
+    if (format_ == Format::kPng) {
+      cairo_surface_flush(surface_.get());
+      check(cairo_surface_write_to_png_stream(surface_.get(), &appendToString, &data_));
+    } else {
+      cairo_surface_finish(surface_.get());
+      check(cairo_surface_status(surface_.get()));
+    }
+    surface_.reset();
+    writeFileAtomic(path_, data_);
+  }
+
+ private:
+  void check(cairo_status_t status) const {
+    if (status != CAIRO_STATUS_SUCCESS) {
+      throw cairoError(path_, status);
+    }
+  }
+
+  Format format_;
+  std::string path_;
+  std::string data_;  // before the surface: the SVG surface writes into it until destroyed
+  SurfacePtr surface_;
+  ContextPtr context_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Drawing helpers.
+
+struct Rgb {
+  double r, g, b;
+};
+
+constexpr Rgb hexRgb(unsigned hex) {
+  return {static_cast<double>((hex >> 16) & 0xffU) / 255.0, static_cast<double>((hex >> 8) & 0xffU) / 255.0,
+          static_cast<double>(hex & 0xffU) / 255.0};
+}
+
+void setColor(cairo_t* cr, const Rgb& c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+
+/// The sequential red map at t ∈ [0, 1]: #fff5f0 → #fc9272 → #ef3b2c → #67000d, linear in RGB.
+constexpr std::array<Rgb, 4> kRedStops = {hexRgb(0xfff5f0), hexRgb(0xfc9272), hexRgb(0xef3b2c), hexRgb(0x67000d)};
+
+Rgb redMap(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  const double u = t * static_cast<double>(kRedStops.size() - 1);
+  const std::size_t k = std::min(static_cast<std::size_t>(u), kRedStops.size() - 2);
+  const double f = u - static_cast<double>(k);
+  const Rgb& a = kRedStops[k];
+  const Rgb& b = kRedStops[k + 1];
+  return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
+}
+
+const Rgb kBlack = hexRgb(0x000000);
+const Rgb kAxisGrey = hexRgb(0x333333);
+const Rgb kGridGrey = hexRgb(0xe0e0e0);
+constexpr double kTitleSize = 18.0;
+constexpr double kLabelSize = 14.0;
+constexpr double kTickSize = 12.0;
+constexpr double kTickLength = 5.0;
+
+enum class VAlign { kTop, kMiddle, kBaseline, kBottom };
+
+/// Draws `text` anchored at (x, y): h_align 0 = left, 0.5 = centre, 1 = right of the anchor;
+/// `angle` rotates it about the anchor (radians, cairo's clockwise sense: −π/2 reads upwards).
+void drawText(cairo_t* cr, const std::string& text, double x, double y, double size, double h_align, VAlign v_align,
+              bool bold = false, double angle = 0.0) {
+  if (text.empty()) {
+    return;
+  }
+  cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, angle);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, text.c_str(), &te);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  double dy = 0.0;
+  switch (v_align) {
+    case VAlign::kTop: dy = fe.ascent; break;
+    case VAlign::kMiddle: dy = 0.5 * (fe.ascent - fe.descent); break;
+    case VAlign::kBaseline: dy = 0.0; break;
+    case VAlign::kBottom: dy = -fe.descent; break;
+  }
+  cairo_move_to(cr, -h_align * te.x_advance, dy);
+  cairo_show_text(cr, text.c_str());
+  cairo_restore(cr);
+}
+
+double textWidth(cairo_t* cr, const std::string& text, double size) {
+  cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, text.c_str(), &te);
+  cairo_restore(cr);
+  return te.x_advance;
+}
+
+void paintBackground(cairo_t* cr) {
+  cairo_save(cr);
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_paint(cr);
+  cairo_restore(cr);
+}
+
+/// The title, centred on the figure, its baseline at `baseline` (figure units from the top).
+void drawTitle(cairo_t* cr, const std::string& title, double baseline = 36.0) {
+  setColor(cr, kBlack);
+  drawText(cr, title, 0.5 * kFigureWidth, baseline, kTitleSize, 0.5, VAlign::kBaseline, true);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ticks: "nice" values in 1-2-5 steps.
+
+/// The smallest step of 1, 2 or 5 × 10^k that splits `range` into at most about `target` parts.
+double niceStep(double range, double target) {
+  if (!(range > 0.0) || !std::isfinite(range)) {
+    return 1.0;
+  }
+  const double raw = range / std::max(target, 1.0);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * magnitude >= raw * (1.0 - 1e-9)) {
+      return m * magnitude;
+    }
+  }
+  return 10.0 * magnitude;
+}
+
+struct Ticks {
+  double step = 1.0;
+  std::vector<double> values;
+};
+
+/// The multiples of a nice step inside [lo, hi].
+Ticks niceTicks(double lo, double hi, double target) {
+  Ticks ticks;
+  ticks.step = niceStep(hi - lo, target);
+  const double eps = 1e-9 * ticks.step;
+  const double first = std::ceil((lo - eps) / ticks.step);
+  for (double k = first; k * ticks.step <= hi + eps && ticks.values.size() < 100; k += 1.0) {
+    const double v = k * ticks.step;
+    ticks.values.push_back(std::abs(v) < eps ? 0.0 : v);
+  }
+  return ticks;
+}
+
+std::string formatTick(double value, double step) {
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  return fmt::format("{:.{}f}", value, std::clamp(decimals, 0, 12));
+}
+
+/// A linear map from data to figure coordinates along one axis.
+struct AxisMap {
+  double lo, hi;          // data range
+  double pixel_lo, pixel_hi;  // figure coordinates of lo and hi
+  double operator()(double v) const { return pixel_lo + (v - lo) / (hi - lo) * (pixel_hi - pixel_lo); }
+};
+
+/// Frame, ticks, tick labels and axis labels of a plot area [x0, x1] × [y0, y1] (figure coordinates).
+void drawAxes(cairo_t* cr, double x0, double y0, double x1, double y1, const AxisMap& mx, const Ticks& tx,
+              const AxisMap& my, const Ticks& ty, const std::string& x_label, const std::string& y_label,
+              bool grid) {
+  cairo_save(cr);
+  cairo_set_line_width(cr, 1.0);
+  if (grid) {
+    setColor(cr, kGridGrey);
+    for (const double v : tx.values) {
+      cairo_move_to(cr, mx(v), y0);
+      cairo_line_to(cr, mx(v), y1);
+    }
+    for (const double v : ty.values) {
+      cairo_move_to(cr, x0, my(v));
+      cairo_line_to(cr, x1, my(v));
+    }
+    cairo_stroke(cr);
+  }
+  setColor(cr, kAxisGrey);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_stroke(cr);
+  double max_label_width = 0.0;
+  for (const double v : tx.values) {
+    cairo_move_to(cr, mx(v), y1);
+    cairo_line_to(cr, mx(v), y1 + kTickLength);
+    cairo_stroke(cr);
+    drawText(cr, formatTick(v, tx.step), mx(v), y1 + kTickLength + 3.0, kTickSize, 0.5, VAlign::kTop);
+  }
+  for (const double v : ty.values) {
+    cairo_move_to(cr, x0, my(v));
+    cairo_line_to(cr, x0 - kTickLength, my(v));
+    cairo_stroke(cr);
+    const std::string label = formatTick(v, ty.step);
+    max_label_width = std::max(max_label_width, textWidth(cr, label, kTickSize));
+    drawText(cr, label, x0 - kTickLength - 3.0, my(v), kTickSize, 1.0, VAlign::kMiddle);
+  }
+  setColor(cr, kBlack);
+  drawText(cr, x_label, 0.5 * (x0 + x1), y1 + kTickLength + 24.0, kLabelSize, 0.5, VAlign::kTop);
+  const double y_label_x = std::max(x0 - kTickLength - 10.0 - max_label_width, 22.0);
+  drawText(cr, y_label, y_label_x, 0.5 * (y0 + y1), kLabelSize, 0.5, VAlign::kBottom, false, -0.5 * std::numbers::pi);
+  cairo_restore(cr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Heatmap.
+
+void validate(const HeatmapFigure& f) {
+  if (f.nx == 0 || f.ny == 0) {
+    throw InputError(fmt::format("heatmap figure: expected a non-empty grid, got {}x{} cells", f.nx, f.ny));
+  }
+  if (!(f.res > 0.0) || !std::isfinite(f.res)) {
+    throw InputError(fmt::format("heatmap figure: res: expected a positive cell size, got {}", f.res));
+  }
+  if (!std::isfinite(f.x_min) || !std::isfinite(f.y_min)) {
+    throw InputError(fmt::format("heatmap figure: expected a finite grid origin, got ({}, {})", f.x_min, f.y_min));
+  }
+  if (f.values.size() != f.nx * f.ny) {
+    throw InputError(fmt::format("heatmap figure: expected nx*ny = {} values, got {}", f.nx * f.ny, f.values.size()));
+  }
+}
+
+/// The cell size along y [m]: y_res when set, else res.
+double yRes(const HeatmapFigure& f) { return f.y_res > 0.0 ? f.y_res : f.res; }
+
+/// The plot area of a heatmap: its data extent and where it lies in the figure (equal aspect
+/// unless the figure turns it off).
+struct HeatmapLayout {
+  double x_lo, x_hi, y_lo, y_hi;  // data extent [m]
+  double scale;                   // figure units per metre along x
+  double scale_y;                 // along y: equal to scale unless equal_aspect is off
+  double left, top, width, height;  // plot area in figure coordinates
+  double px(double x) const { return left + (x - x_lo) * scale; }
+  double py(double y) const { return top + (y_hi - y) * scale_y; }
+};
+
+constexpr double kHeatLeft = 84.0, kHeatRight = 150.0, kHeatTop = 56.0, kHeatBottom = 64.0;
+
+HeatmapLayout heatmapLayout(const HeatmapFigure& f) {
+  HeatmapLayout l{};
+  l.x_lo = f.x_min - 0.5 * f.res;
+  l.x_hi = f.x_min + (static_cast<double>(f.nx) - 0.5) * f.res;
+  const double ry = yRes(f);
+  l.y_lo = f.y_min - 0.5 * ry;
+  l.y_hi = f.y_min + (static_cast<double>(f.ny) - 0.5) * ry;
+  // Overlays widen the extent; a side that an overlay reaches gets a small margin, so that the
+  // field lines and the arrow head stay clear of the frame.
+  const double gx_lo = l.x_lo, gx_hi = l.x_hi, gy_lo = l.y_lo, gy_hi = l.y_hi;
+  double ox_lo = std::numeric_limits<double>::infinity(), ox_hi = -ox_lo, oy_lo = ox_lo, oy_hi = -ox_lo;
+  const auto include = [&](const Vec2& p) {
+    if (p.allFinite()) {
+      ox_lo = std::min(ox_lo, p.x());
+      ox_hi = std::max(ox_hi, p.x());
+      oy_lo = std::min(oy_lo, p.y());
+      oy_hi = std::max(oy_hi, p.y());
+    }
+  };
+  if (f.has_field && f.field_length > 0.0 && f.field_width > 0.0) {
+    include(Vec2(-0.5 * f.field_length, -0.5 * f.field_width));
+    include(Vec2(0.5 * f.field_length, 0.5 * f.field_width));
+  }
+  if (f.has_arrow) {
+    include(f.arrow_from);
+    include(f.arrow_from + 0.5 * f.arrow_vec);
+  }
+  if (ox_lo <= ox_hi) {
+    l.x_lo = std::min(l.x_lo, ox_lo);
+    l.x_hi = std::max(l.x_hi, ox_hi);
+    l.y_lo = std::min(l.y_lo, oy_lo);
+    l.y_hi = std::max(l.y_hi, oy_hi);
+    const double pad = 0.02 * std::max(l.x_hi - l.x_lo, l.y_hi - l.y_lo);
+    const double near = 0.5 * pad;
+    l.x_lo -= ox_lo < gx_lo + near ? pad : 0.0;
+    l.x_hi += ox_hi > gx_hi - near ? pad : 0.0;
+    l.y_lo -= oy_lo < gy_lo + near ? pad : 0.0;
+    l.y_hi += oy_hi > gy_hi - near ? pad : 0.0;
+  }
+  const double avail_w = kFigureWidth - kHeatLeft - kHeatRight;
+  const double avail_h = kFigureHeight - kHeatTop - kHeatBottom;
+  if (f.equal_aspect) {
+    l.scale = l.scale_y = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
+  } else {
+    l.scale = avail_w / (l.x_hi - l.x_lo);
+    l.scale_y = avail_h / (l.y_hi - l.y_lo);
+  }
+  l.width = (l.x_hi - l.x_lo) * l.scale;
+  l.height = (l.y_hi - l.y_lo) * l.scale_y;
+  l.left = kHeatLeft + 0.5 * (avail_w - l.width);
+  l.top = kHeatTop + 0.5 * (avail_h - l.height);
+  return l;
+}
+
+/// Colour range of the finite values: [min, max], or a range of 1 around them when all are equal.
+std::pair<double, double> colorRange(const std::vector<double>& values) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (const double v : values) {
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!std::isfinite(lo)) {
+    return {0.0, 1.0};
+  }
+  if (!(hi > lo)) {
+    return {lo - 0.5, lo + 0.5};
+  }
+  return {lo, hi};
+}
+
+/// The cells as an image, `k`×`k` pixels per cell, top row = largest y; NaN cells transparent.
+SurfacePtr cellImage(const HeatmapFigure& f, double c_lo, double c_hi, std::size_t k, const std::string& path) {
+  const int width = static_cast<int>(f.nx * k);
+  const int height = static_cast<int>(f.ny * k);
+  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
+  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
+    throw cairoError(path, cairo_surface_status(image.get()));
+  }
+  cairo_surface_flush(image.get());
+  unsigned char* data = cairo_image_surface_get_data(image.get());
+  const int stride = cairo_image_surface_get_stride(image.get());
+  const auto byte = [](double c) { return static_cast<std::uint32_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); };
+  std::vector<std::uint32_t> row(static_cast<std::size_t>(width));
+  for (std::size_t j = 0; j < f.ny; ++j) {
+    for (std::size_t i = 0; i < f.nx; ++i) {
+      const double v = f.values[j * f.nx + i];
+      std::uint32_t argb = 0;  // transparent: not painted
+      if (std::isfinite(v)) {
+        double t = (v - c_lo) / (c_hi - c_lo);
+        if (!f.lighter_is_smaller) {
+          t = 1.0 - t;
+        }
+        const Rgb c = redMap(t);
+        argb = 0xff000000U | (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
+      }
+      std::fill_n(row.begin() + static_cast<std::ptrdiff_t>(i * k), k, argb);
+    }
+    for (std::size_t r = 0; r < k; ++r) {
+      const std::size_t y = (f.ny - 1 - j) * k + r;
+      std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride, row.data(), row.size() * sizeof(std::uint32_t));
+    }
+  }
+  cairo_surface_mark_dirty(image.get());
+  return image;
+}
+
+void drawCells(cairo_t* cr, Format format, const HeatmapFigure& f, const HeatmapLayout& l, double c_lo, double c_hi,
+               const std::string& path) {
+  const double gx0 = l.px(f.x_min - 0.5 * f.res);
+  const double gx1 = l.px(f.x_min + (static_cast<double>(f.nx) - 0.5) * f.res);
+  const double gy0 = l.py(f.y_min + (static_cast<double>(f.ny) - 0.5) * yRes(f));
+  const double gy1 = l.py(f.y_min - 0.5 * yRes(f));
+  const double cell = f.res * l.scale;        // figure units per cell along x
+  const double cell_y = yRes(f) * l.scale_y;  // and along y
+  // PNG: one image pixel per cell, scaled with the nearest filter, so cells have sharp edges. SVG
+  // viewers smooth embedded images (cairo writes no image-rendering hint), so there each cell is a
+  // block of 8×8 pixels (fewer if the image would pass 4096 pixels): only its rim is blurred.
+  std::size_t k = 1;
+  if (format == Format::kSvg) {
+    k = std::clamp<std::size_t>(4096 / std::max(f.nx, f.ny), 1, 8);
+  }
+  const SurfacePtr image = cellImage(f, c_lo, c_hi, k, path);
+  cairo_save(cr);
+  cairo_rectangle(cr, gx0, gy0, gx1 - gx0, gy1 - gy0);
+  cairo_clip(cr);
+  cairo_translate(cr, gx0, gy0);
+  cairo_scale(cr, cell / static_cast<double>(k), cell_y / static_cast<double>(k));
+  cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
+  cairo_paint(cr);
+  cairo_restore(cr);
+}
+
+void drawField(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
+  if (!f.has_field || !(f.field_length > 0.0) || !(f.field_width > 0.0)) {
+    return;
+  }
+  cairo_save(cr);
+  const double x0 = l.px(-0.5 * f.field_length), x1 = l.px(0.5 * f.field_length);
+  const double y0 = l.py(0.5 * f.field_width), y1 = l.py(-0.5 * f.field_width);
+  cairo_set_line_width(cr, 1.5);
+  cairo_set_source_rgba(cr, 0.15, 0.15, 0.15, 0.9);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+void drawArrow(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
+  if (!f.has_arrow || !f.arrow_from.allFinite()) {
+    return;
+  }
+  cairo_save(cr);
+  const double x0 = l.px(f.arrow_from.x()), y0 = l.py(f.arrow_from.y());
+  const Rgb blue = hexRgb(0x1f4e9c);
+  if (f.arrow_vec.allFinite() && f.arrow_vec.norm() > 1e-12) {
+    // 1 m/s = 0.5 m, but at least 24 figure units long. Figure y points down.
+    double dx = 0.5 * f.arrow_vec.x() * l.scale;
+    double dy = -0.5 * f.arrow_vec.y() * l.scale_y;
+    const double len = std::hypot(dx, dy);
+    constexpr double kMinLength = 24.0;
+    if (len < kMinLength) {
+      dx *= kMinLength / len;
+      dy *= kMinLength / len;
+    }
+    const double length = std::hypot(dx, dy);
+    const double ux = dx / length, uy = dy / length;
+    const double head = std::min(12.0, 0.5 * length);
+    const double x1 = x0 + dx, y1 = y0 + dy;
+    const double bx = x1 - head * ux, by = y1 - head * uy;  // base of the head
+    const auto path = [&]() {
+      cairo_move_to(cr, x0, y0);
+      cairo_line_to(cr, bx, by);
+    };
+    const auto headPath = [&]() {
+      cairo_move_to(cr, x1, y1);
+      cairo_line_to(cr, bx - 0.45 * head * uy, by + 0.45 * head * ux);
+      cairo_line_to(cr, bx + 0.45 * head * uy, by - 0.45 * head * ux);
+      cairo_close_path(cr);
+    };
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    // A white halo, then the arrow, so it reads on light and dark cells alike.
+    cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+    cairo_set_line_width(cr, 5.5);
+    path();
+    cairo_stroke(cr);
+    headPath();
+    cairo_stroke(cr);
+    setColor(cr, blue);
+    cairo_set_line_width(cr, 2.5);
+    path();
+    cairo_stroke(cr);
+    headPath();
+    cairo_fill(cr);
+  }
+  cairo_arc(cr, x0, y0, 5.0, 0.0, 2.0 * std::numbers::pi);
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_fill_preserve(cr);
+  setColor(cr, blue);
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+  cairo_arc(cr, x0, y0, 2.5, 0.0, 2.0 * std::numbers::pi);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+void drawColorbar(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l, double c_lo, double c_hi) {
+  constexpr double kGap = 18.0, kBarWidth = 18.0;
+  const double height = std::min(std::max(l.height, 200.0), kFigureHeight - kHeatTop - kHeatBottom);
+  const double top = std::clamp(l.top + 0.5 * (l.height - height), kHeatTop, kFigureHeight - kHeatBottom - height);
+  const double x0 = l.left + l.width + kGap;
+  const double bottom = top + height;
+  cairo_save(cr);
+  cairo_pattern_t* gradient = cairo_pattern_create_linear(0.0, bottom, 0.0, top);  // c_lo at the bottom
+  for (std::size_t k = 0; k < kRedStops.size(); ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(kRedStops.size() - 1);
+    const Rgb& c = kRedStops[k];
+    cairo_pattern_add_color_stop_rgb(gradient, f.lighter_is_smaller ? t : 1.0 - t, c.r, c.g, c.b);
+  }
+  cairo_rectangle(cr, x0, top, kBarWidth, height);
+  cairo_set_source(cr, gradient);
+  cairo_fill(cr);
+  cairo_pattern_destroy(gradient);
+  setColor(cr, kAxisGrey);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, x0, top, kBarWidth, height);
+  cairo_stroke(cr);
+  const Ticks ticks = niceTicks(c_lo, c_hi, height / 60.0);
+  const AxisMap map{c_lo, c_hi, bottom, top};
+  double max_label_width = 0.0;
+  for (const double v : ticks.values) {
+    const double y = map(v);
+    cairo_move_to(cr, x0 + kBarWidth, y);
+    cairo_line_to(cr, x0 + kBarWidth + kTickLength, y);
+    cairo_stroke(cr);
+    const std::string label = formatTick(v, ticks.step);
+    max_label_width = std::max(max_label_width, textWidth(cr, label, kTickSize));
+    drawText(cr, label, x0 + kBarWidth + kTickLength + 3.0, y, kTickSize, 0.0, VAlign::kMiddle);
+  }
+  setColor(cr, kBlack);
+  const double label_x = std::min(x0 + kBarWidth + kTickLength + 10.0 + max_label_width, kFigureWidth - 20.0);
+  drawText(cr, f.colorbar_label, label_x, 0.5 * (top + bottom), kLabelSize, 0.5, VAlign::kTop, false, -0.5 * std::numbers::pi);
+  cairo_restore(cr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Line plot.
+
+constexpr std::array<unsigned, 10> kSeriesColors = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
+                                                    0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+
+/// A nice data range around [lo, hi] (widened when empty or degenerate) and its ticks.
+std::pair<AxisMap, Ticks> niceAxis(double lo, double hi, double pixel_lo, double pixel_hi, double target) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    lo = 0.0;
+    hi = 1.0;
+  } else if (!(hi - lo > 1e-12 * std::max(1.0, std::abs(lo)))) {
+    const double half = lo != 0.0 ? 0.1 * std::abs(lo) : 0.5;
+    lo -= half;
+    hi += half;
+  }
+  const double step = niceStep(hi - lo, target);
+  const double nice_lo = std::floor(lo / step + 1e-9) * step;
+  const double nice_hi = std::ceil(hi / step - 1e-9) * step;
+  return {AxisMap{nice_lo, nice_hi, pixel_lo, pixel_hi}, niceTicks(nice_lo, nice_hi, target)};
+}
+
+void validate(const LinePlotFigure& f) {
+  for (const LineSeries& s : f.series) {
+    if (s.x.size() != s.y.size()) {
+      throw InputError(fmt::format("line plot: series \"{}\": expected as many x as y values, got {} and {}", s.name,
+                                   s.x.size(), s.y.size()));
+    }
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+Vec2 heatmapFigurePosition(const HeatmapFigure& figure, const Vec2& p_F) {
+  validate(figure);
+  const HeatmapLayout l = heatmapLayout(figure);
+  return Vec2(l.px(p_F.x()), l.py(p_F.y()));
+}
+
+void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+  const HeatmapLayout l = heatmapLayout(figure);
+  const auto [c_lo, c_hi] = colorRange(figure.values);
+
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  drawCells(cr, format, figure, l, c_lo, c_hi, path);
+  drawField(cr, figure, l);
+  const AxisMap mx{l.x_lo, l.x_hi, l.left, l.left + l.width};
+  const AxisMap my{l.y_lo, l.y_hi, l.top + l.height, l.top};
+  const Ticks tx = niceTicks(l.x_lo, l.x_hi, std::max(2.0, l.width / 80.0));
+  const Ticks ty = niceTicks(l.y_lo, l.y_hi, std::max(2.0, l.height / 60.0));
+  drawAxes(cr, l.left, l.top, l.left + l.width, l.top + l.height, mx, tx, my, ty, figure.x_label, figure.y_label,
+           false);
+  drawArrow(cr, figure, l);
+  drawColorbar(cr, figure, l, c_lo, c_hi);
+  drawTitle(cr, figure.title, std::max(36.0, l.top - 16.0));  // just above the plot when it is wide
+  canvas.write();
+}
+
+void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+
+  constexpr double kLeft = 84.0, kRight = 30.0, kTop = 56.0, kBottom = 64.0;
+  const double x0 = kLeft, x1 = kFigureWidth - kRight, y0 = kTop, y1 = kFigureHeight - kBottom;
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  for (const LineSeries& s : figure.series) {
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) {
+        x_lo = std::min(x_lo, s.x[k]);
+        x_hi = std::max(x_hi, s.x[k]);
+        y_lo = std::min(y_lo, s.y[k]);
+        y_hi = std::max(y_hi, s.y[k]);
+      }
+    }
+  }
+  const auto [mx, tx] = niceAxis(x_lo, x_hi, x0, x1, (x1 - x0) / 90.0);
+  const auto [my, ty] = niceAxis(y_lo, y_hi, y1, y0, (y1 - y0) / 60.0);
+
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  drawAxes(cr, x0, y0, x1, y1, mx, tx, my, ty, figure.x_label, figure.y_label, true);
+
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, 2.0);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t n = 0; n < figure.series.size(); ++n) {
+    const LineSeries& s = figure.series[n];
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    std::size_t run = 0;  // points in the current unbroken run
+    double last_x = 0.0, last_y = 0.0;
+    const auto endRun = [&]() {
+      if (run == 1) {  // a lone point: a dot
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, last_x, last_y, 2.5, 0.0, 2.0 * std::numbers::pi);
+        cairo_fill(cr);
+      }
+      run = 0;
+    };
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+        cairo_stroke(cr);
+        endRun();
+        continue;
+      }
+      last_x = mx(s.x[k]);
+      last_y = my(s.y[k]);
+      if (run == 0) {
+        cairo_move_to(cr, last_x, last_y);
+      } else {
+        cairo_line_to(cr, last_x, last_y);
+      }
+      ++run;
+    }
+    cairo_stroke(cr);
+    endRun();
+  }
+  cairo_restore(cr);
+
+  // Legend: top right inside the plot area, one row per named series.
+  double legend_width = 0.0;
+  std::size_t rows = 0;
+  for (const LineSeries& s : figure.series) {
+    if (!s.name.empty()) {
+      legend_width = std::max(legend_width, textWidth(cr, s.name, kTickSize));
+      ++rows;
+    }
+  }
+  if (rows > 0) {
+    constexpr double kRow = 18.0, kPad = 8.0, kSample = 24.0;
+    const double w = legend_width + kSample + 3.0 * kPad;
+    const double h = static_cast<double>(rows) * kRow + kPad;
+    const double lx = x1 - 10.0 - w, ly = y0 + 10.0;
+    cairo_save(cr);
+    cairo_rectangle(cr, lx, ly, w, h);
+    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+    cairo_fill_preserve(cr);
+    cairo_set_line_width(cr, 1.0);
+    setColor(cr, hexRgb(0x999999));
+    cairo_stroke(cr);
+    std::size_t row = 0;
+    for (std::size_t n = 0; n < figure.series.size(); ++n) {
+      if (figure.series[n].name.empty()) {
+        continue;
+      }
+      const double y = ly + 0.5 * kPad + (static_cast<double>(row) + 0.5) * kRow;
+      setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+      cairo_set_line_width(cr, 2.0);
+      cairo_move_to(cr, lx + kPad, y);
+      cairo_line_to(cr, lx + kPad + kSample, y);
+      cairo_stroke(cr);
+      setColor(cr, kBlack);
+      drawText(cr, figure.series[n].name, lx + 2.0 * kPad + kSample, y, kTickSize, 0.0, VAlign::kMiddle);
+      ++row;
+    }
+    cairo_restore(cr);
+  }
+  drawTitle(cr, figure.title);
+  canvas.write();
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Field figure (robots, ball and paths on the field) and timeline strip.
+
+namespace {
+
+[[noreturn]] void failFigure(std::string_view what, std::string_view message) {
+  throw InputError(fmt::format("{}: {}", what, message));
+}
+
+void validate(const FieldFigure& f) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(f.field_length) || !positive(f.field_width)) {
+    failFigure("field figure", fmt::format("expected a positive field length and width, got {} x {}", f.field_length,
+                                           f.field_width));
+  }
+  const auto finite = [](const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
+  for (std::size_t i = 0; i < f.robots.size(); ++i) {
+    if (!finite(f.robots[i].pos) || !std::isfinite(f.robots[i].orientation)) {
+      failFigure("field figure", fmt::format("robots[{}]: expected a finite position and orientation", i));
+    }
+  }
+  for (std::size_t i = 0; i < f.paths.size(); ++i) {
+    for (const Vec2& p : f.paths[i].points) {
+      if (!finite(p)) failFigure("field figure", fmt::format("paths[{}]: expected finite points", i));
+    }
+  }
+  if (f.has_ball && !finite(f.ball)) failFigure("field figure", "ball: expected a finite position");
+}
+
+constexpr double kFieldLeft = 64.0, kFieldRight = 24.0, kFieldTop = 78.0, kFieldBottom = 56.0;
+
+/// The field figure's plot area: the field with its boundary at equal aspect.
+struct FieldLayout {
+  double x_lo, x_hi, y_lo, y_hi;    // data extent [m]
+  double scale;                     // figure units per metre
+  double left, top, width, height;  // plot area
+  double px(double x) const { return left + (x - x_lo) * scale; }
+  double py(double y) const { return top + (y_hi - y) * scale; }
+};
+
+FieldLayout fieldLayout(const FieldFigure& f) {
+  FieldLayout l{};
+  const double hx = 0.5 * f.field_length + std::max({f.boundary_goal, f.goal_depth, 0.0});
+  const double hy = 0.5 * f.field_width + std::max(f.boundary_touch, 0.0);
+  l.x_lo = -hx;
+  l.x_hi = hx;
+  l.y_lo = -hy;
+  l.y_hi = hy;
+  const double avail_w = kFigureWidth - kFieldLeft - kFieldRight;
+  const double avail_h = kFigureHeight - kFieldTop - kFieldBottom;
+  l.scale = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
+  l.width = (l.x_hi - l.x_lo) * l.scale;
+  l.height = (l.y_hi - l.y_lo) * l.scale;
+  l.left = kFieldLeft + 0.5 * (avail_w - l.width);
+  l.top = kFieldTop + 0.5 * (avail_h - l.height);
+  return l;
+}
+
+const Rgb kCarpet = hexRgb(0x3f8f46);
+const Rgb kWhite = hexRgb(0xffffff);
+
+/// `text` with a dark halo, legible on the carpet and on robots alike.
+void drawHaloText(cairo_t* cr, const std::string& text, double x, double y, double size, double h_align,
+                  VAlign v_align) {
+  if (text.empty()) return;
+  cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, text.c_str(), &te);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  double dy = 0.0;
+  switch (v_align) {
+    case VAlign::kTop: dy = fe.ascent; break;
+    case VAlign::kMiddle: dy = 0.5 * (fe.ascent - fe.descent); break;
+    case VAlign::kBaseline: dy = 0.0; break;
+    case VAlign::kBottom: dy = -fe.descent; break;
+  }
+  cairo_move_to(cr, x - h_align * te.x_advance, y + dy);
+  cairo_text_path(cr, text.c_str());
+  cairo_set_line_width(cr, 3.0);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  setColor(cr, hexRgb(0x111111), 0.85);
+  cairo_stroke_preserve(cr);
+  setColor(cr, kWhite);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+void drawFieldLines(cairo_t* cr, const FieldFigure& f, const FieldLayout& l) {
+  cairo_save(cr);
+  setColor(cr, kCarpet);
+  cairo_rectangle(cr, l.left, l.top, l.width, l.height);
+  cairo_fill(cr);
+  setColor(cr, kWhite, 0.9);
+  cairo_set_line_width(cr, 1.5);
+  const double hl = 0.5 * f.field_length, hw = 0.5 * f.field_width;
+  const auto rect = [&](double x0, double y0, double x1, double y1) {
+    cairo_rectangle(cr, l.px(std::min(x0, x1)), l.py(std::max(y0, y1)), std::abs(x1 - x0) * l.scale,
+                    std::abs(y1 - y0) * l.scale);
+  };
+  rect(-hl, -hw, hl, hw);
+  cairo_move_to(cr, l.px(0.0), l.py(hw));
+  cairo_line_to(cr, l.px(0.0), l.py(-hw));
+  cairo_move_to(cr, l.px(-hl), l.py(0.0));
+  cairo_line_to(cr, l.px(hl), l.py(0.0));
+  cairo_stroke(cr);
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, l.px(0.0), l.py(0.0), f.center_circle_radius * l.scale, 0.0, 2.0 * std::numbers::pi);
+  cairo_stroke(cr);
+  for (const double side : {-1.0, 1.0}) {
+    if (f.defense_depth > 0.0 && f.defense_width > 0.0) {
+      rect(side * hl, -0.5 * f.defense_width, side * (hl - f.defense_depth), 0.5 * f.defense_width);
+      cairo_stroke(cr);
+    }
+    if (f.goal_width > 0.0 && f.goal_depth > 0.0) {
+      const double gx = side * hl, gd = side * (hl + f.goal_depth), gw = 0.5 * f.goal_width;
+      cairo_move_to(cr, l.px(gx), l.py(gw));
+      cairo_line_to(cr, l.px(gd), l.py(gw));
+      cairo_line_to(cr, l.px(gd), l.py(-gw));
+      cairo_line_to(cr, l.px(gx), l.py(-gw));
+      cairo_set_line_width(cr, 3.0);
+      setColor(cr, hexRgb(0x1a1a1a));
+      cairo_stroke(cr);
+      cairo_set_line_width(cr, 1.5);
+      setColor(cr, kWhite, 0.9);
+    }
+  }
+  cairo_restore(cr);
+}
+
+void drawPath(cairo_t* cr, const FieldPath& p, const FieldLayout& l) {
+  if (p.points.empty()) return;
+  cairo_save(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  const auto polyline = [&]() {
+    cairo_move_to(cr, l.px(p.points[0].x()), l.py(p.points[0].y()));
+    for (std::size_t k = 1; k < p.points.size(); ++k) cairo_line_to(cr, l.px(p.points[k].x()), l.py(p.points[k].y()));
+  };
+  if (p.points.size() >= 2) {
+    // A pale halo, then the line, so it reads on the carpet.
+    setColor(cr, kWhite, 0.55);
+    cairo_set_line_width(cr, p.width + 2.5);
+    polyline();
+    cairo_stroke(cr);
+    if (p.dashed) {
+      const double dash[] = {3.0 * p.width, 2.0 * p.width};
+      cairo_set_dash(cr, dash, 2, 0.0);
+    }
+    setColor(cr, hexRgb(p.color));
+    cairo_set_line_width(cr, p.width);
+    polyline();
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+  const Vec2& last = p.points.back();
+  const double x1 = l.px(last.x()), y1 = l.py(last.y());
+  if (p.arrow && p.points.size() >= 2) {
+    const Vec2& prev = p.points[p.points.size() - 2];
+    const double dx = x1 - l.px(prev.x()), dy = y1 - l.py(prev.y());
+    const double len = std::hypot(dx, dy);
+    if (len > 1e-9) {
+      const double ux = dx / len, uy = dy / len, head = 4.0 + 2.5 * p.width;
+      const double bx = x1 - head * ux, by = y1 - head * uy;
+      cairo_move_to(cr, x1, y1);
+      cairo_line_to(cr, bx - 0.45 * head * uy, by + 0.45 * head * ux);
+      cairo_line_to(cr, bx + 0.45 * head * uy, by - 0.45 * head * ux);
+      cairo_close_path(cr);
+      setColor(cr, hexRgb(p.color));
+      cairo_fill(cr);
+    }
+  }
+  if (p.end_cross) {
+    constexpr double kArm = 6.0;
+    const auto cross = [&]() {
+      cairo_move_to(cr, x1 - kArm, y1 - kArm);
+      cairo_line_to(cr, x1 + kArm, y1 + kArm);
+      cairo_move_to(cr, x1 - kArm, y1 + kArm);
+      cairo_line_to(cr, x1 + kArm, y1 - kArm);
+    };
+    setColor(cr, hexRgb(0x111111), 0.9);
+    cairo_set_line_width(cr, 5.0);
+    cross();
+    cairo_stroke(cr);
+    setColor(cr, hexRgb(p.color));
+    cairo_set_line_width(cr, 2.5);
+    cross();
+    cairo_stroke(cr);
+  }
+  if (p.end_label_above_left) {
+    drawHaloText(cr, p.end_label, x1 - 9.0, y1 - 9.0, kTickSize, 1.0, VAlign::kBottom);
+  } else {
+    drawHaloText(cr, p.end_label, x1 + 9.0, y1 + 9.0, kTickSize, 0.0, VAlign::kTop);
+  }
+  cairo_restore(cr);
+}
+
+void drawRobot(cairo_t* cr, const FieldRobot& r, double radius_m, const FieldLayout& l) {
+  const double x = l.px(r.pos.x()), y = l.py(r.pos.y());
+  const double radius = std::max(radius_m * l.scale, 4.5);
+  const double alpha = r.faded ? 0.4 : 1.0;
+  cairo_save(cr);
+  if (r.highlight) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x, y, radius + 3.5, 0.0, 2.0 * std::numbers::pi);
+    setColor(cr, kWhite);
+    cairo_set_line_width(cr, 2.5);
+    cairo_stroke(cr);
+  }
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x, y, radius, 0.0, 2.0 * std::numbers::pi);
+  setColor(cr, hexRgb(r.fill), alpha);
+  cairo_fill_preserve(cr);
+  setColor(cr, hexRgb(0x111111), alpha);
+  cairo_set_line_width(cr, 1.2);
+  cairo_stroke(cr);
+  // The dribbler: a bar across the front, perpendicular to the heading (figure y points down).
+  const double ux = std::cos(r.orientation), uy = -std::sin(r.orientation);
+  const double cx = x + 0.75 * radius * ux, cy = y + 0.75 * radius * uy, half = 0.6 * radius;
+  cairo_move_to(cr, cx - half * uy, cy + half * ux);
+  cairo_line_to(cr, cx + half * uy, cy - half * ux);
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  drawHaloText(cr, r.label, x + radius + 1.5, y - radius - 1.0, 10.0, 0.0, VAlign::kBottom);
+}
+
+/// One row of legend entries (line or disc sample, then text), centred at `y`.
+void drawLegendRow(cairo_t* cr, const FieldFigure& f, double y) {
+  struct Entry {
+    std::string text;
+    unsigned color;
+    bool disc;
+    bool dashed;
+  };
+  std::vector<Entry> entries;
+  for (const FieldPath& p : f.paths) {
+    if (!p.name.empty()) entries.push_back({p.name, p.color, false, p.dashed});
+  }
+  for (const auto& [text, color] : f.legend_discs) entries.push_back({text, color, true, false});
+  if (entries.empty()) return;
+  constexpr double kSample = 22.0, kGap = 6.0, kSpacing = 18.0;
+  double total = 0.0;
+  for (const Entry& e : entries) total += kSample + kGap + textWidth(cr, e.text, kTickSize) + kSpacing;
+  total -= kSpacing;
+  double x = std::max(8.0, 0.5 * (kFigureWidth - total));
+  cairo_save(cr);
+  for (const Entry& e : entries) {
+    if (e.disc) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x + 0.5 * kSample, y, 5.5, 0.0, 2.0 * std::numbers::pi);
+      setColor(cr, hexRgb(e.color));
+      cairo_fill_preserve(cr);
+      setColor(cr, hexRgb(0x111111));
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+    } else {
+      if (e.dashed) {
+        const double dash[] = {5.0, 3.0};
+        cairo_set_dash(cr, dash, 2, 0.0);
+      }
+      setColor(cr, hexRgb(e.color));
+      cairo_set_line_width(cr, 2.5);
+      cairo_move_to(cr, x, y);
+      cairo_line_to(cr, x + kSample, y);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+    }
+    setColor(cr, kBlack);
+    drawText(cr, e.text, x + kSample + kGap, y, kTickSize, 0.0, VAlign::kMiddle);
+    x += kSample + kGap + textWidth(cr, e.text, kTickSize) + kSpacing;
+  }
+  cairo_restore(cr);
+}
+
+void validate(const TimelineStripFigure& f) {
+  for (std::size_t i = 0; i < f.intervals.size(); ++i) {
+    const StripInterval& s = f.intervals[i];
+    if (!std::isfinite(s.t0) || !std::isfinite(s.t1) || s.t1 < s.t0) {
+      failFigure("timeline figure", fmt::format("intervals[{}]: expected finite t0 <= t1, got {} and {}", i, s.t0, s.t1));
+    }
+  }
+  for (const LineSeries& s : f.series) {
+    if (s.x.size() != s.y.size()) {
+      failFigure("timeline figure", fmt::format("series \"{}\": expected as many x as y values, got {} and {}", s.name,
+                                                s.x.size(), s.y.size()));
+    }
+  }
+}
+
+/// The series as lines (a lone finite point as a dot), clipped to the plot area, and their legend.
+void drawSeries(cairo_t* cr, const std::vector<LineSeries>& series, const AxisMap& mx, const AxisMap& my, double x0,
+                double y0, double x1, double y1) {
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, 2.0);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t n = 0; n < series.size(); ++n) {
+    const LineSeries& s = series[n];
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    std::size_t run = 0;
+    double last_x = 0.0, last_y = 0.0;
+    const auto endRun = [&]() {
+      cairo_stroke(cr);
+      if (run == 1) {
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, last_x, last_y, 2.5, 0.0, 2.0 * std::numbers::pi);
+        cairo_fill(cr);
+      }
+      run = 0;
+    };
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+        endRun();
+        continue;
+      }
+      last_x = mx(s.x[k]);
+      last_y = my(s.y[k]);
+      if (run == 0) {
+        cairo_move_to(cr, last_x, last_y);
+      } else {
+        cairo_line_to(cr, last_x, last_y);
+      }
+      ++run;
+    }
+    endRun();
+  }
+  cairo_restore(cr);
+  double legend_width = 0.0;
+  std::size_t rows = 0;
+  for (const LineSeries& s : series) {
+    if (!s.name.empty()) {
+      legend_width = std::max(legend_width, textWidth(cr, s.name, kTickSize));
+      ++rows;
+    }
+  }
+  if (rows == 0) return;
+  constexpr double kRow = 18.0, kPad = 8.0, kSample = 24.0;
+  const double w = legend_width + kSample + 3.0 * kPad, h = static_cast<double>(rows) * kRow + kPad;
+  const double lx = x1 - 10.0 - w, ly = y0 + 10.0;
+  cairo_save(cr);
+  cairo_rectangle(cr, lx, ly, w, h);
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 1.0);
+  setColor(cr, hexRgb(0x999999));
+  cairo_stroke(cr);
+  std::size_t row = 0;
+  for (std::size_t n = 0; n < series.size(); ++n) {
+    if (series[n].name.empty()) continue;
+    const double y = ly + 0.5 * kPad + (static_cast<double>(row) + 0.5) * kRow;
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    cairo_set_line_width(cr, 2.0);
+    cairo_move_to(cr, lx + kPad, y);
+    cairo_line_to(cr, lx + kPad + kSample, y);
+    cairo_stroke(cr);
+    setColor(cr, kBlack);
+    drawText(cr, series[n].name, lx + 2.0 * kPad + kSample, y, kTickSize, 0.0, VAlign::kMiddle);
+    ++row;
+  }
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+Vec2 fieldFigurePosition(const FieldFigure& figure, const Vec2& p_F) {
+  validate(figure);
+  const FieldLayout l = fieldLayout(figure);
+  return Vec2(l.px(p_F.x()), l.py(p_F.y()));
+}
+
+void writeFieldFigure(const FieldFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+  const FieldLayout l = fieldLayout(figure);
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  drawFieldLines(cr, figure, l);
+  const AxisMap mx{l.x_lo, l.x_hi, l.left, l.left + l.width};
+  const AxisMap my{l.y_lo, l.y_hi, l.top + l.height, l.top};
+  const Ticks tx = niceTicks(l.x_lo, l.x_hi, std::max(2.0, l.width / 70.0));
+  const Ticks ty = niceTicks(l.y_lo, l.y_hi, std::max(2.0, l.height / 60.0));
+  drawAxes(cr, l.left, l.top, l.left + l.width, l.top + l.height, mx, tx, my, ty, "x [m]", "y [m]", false);
+  cairo_save(cr);
+  cairo_rectangle(cr, l.left, l.top, l.width, l.height);
+  cairo_clip(cr);
+  for (const FieldPath& p : figure.paths) drawPath(cr, p, l);
+  for (const FieldRobot& r : figure.robots) drawRobot(cr, r, figure.robot_radius, l);
+  if (figure.has_ball) {
+    const double bx = l.px(figure.ball.x()), by = l.py(figure.ball.y());
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, bx, by, std::max(figure.ball_radius * l.scale, 3.5), 0.0, 2.0 * std::numbers::pi);
+    setColor(cr, hexRgb(0xff7f0e));
+    cairo_fill_preserve(cr);
+    setColor(cr, hexRgb(0x111111));
+    cairo_set_line_width(cr, 1.2);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  drawTitle(cr, figure.title, 26.0);
+  setColor(cr, kBlack);
+  drawText(cr, figure.subtitle, 0.5 * kFigureWidth, 46.0, kTickSize, 0.5, VAlign::kBaseline);
+  drawLegendRow(cr, figure, 64.0);
+  canvas.write();
+}
+
+void writeTimelineStripFigure(const TimelineStripFigure& figure, const std::string& path) {
+  const Format format = formatOf(path);
+  validate(figure);
+  constexpr double kLeft = 84.0, kRight = 30.0;
+  const double x0 = kLeft, x1 = kFigureWidth - kRight;
+  double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, y_lo = t_lo, y_hi = -t_lo;
+  for (const StripInterval& s : figure.intervals) {
+    t_lo = std::min(t_lo, s.t0);
+    t_hi = std::max(t_hi, s.t1);
+  }
+  for (const LineSeries& s : figure.series) {
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) {
+        t_lo = std::min(t_lo, s.x[k]);
+        t_hi = std::max(t_hi, s.x[k]);
+        y_lo = std::min(y_lo, s.y[k]);
+        y_hi = std::max(y_hi, s.y[k]);
+      }
+    }
+  }
+  const bool plot = !figure.series.empty();
+  // The strip under the title, its legend under it, then the line plot (or the time axis).
+  const double strip_top = 56.0, strip_bottom = plot ? 100.0 : 200.0;
+  const double legend_y = strip_bottom + (plot ? 18.0 : 70.0);
+  const double plot_top = legend_y + 24.0, plot_bottom = kFigureHeight - 64.0;
+  const auto [mx, tx] = niceAxis(t_lo, t_hi, x0, x1, (x1 - x0) / 90.0);
+
+  Canvas canvas(format, path);
+  cairo_t* cr = canvas.cr();
+  paintBackground(cr);
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, strip_top, x1 - x0, strip_bottom - strip_top);
+  cairo_clip(cr);
+  for (const StripInterval& s : figure.intervals) {
+    // At least one figure unit wide, so that a one-frame interval still shows.
+    const double a = mx(s.t0), b = std::max(mx(s.t1), a + 1.0);
+    cairo_rectangle(cr, a, strip_top, b - a, strip_bottom - strip_top);
+    setColor(cr, hexRgb(s.color));
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+  const AxisMap strip_y{0.0, 1.0, strip_bottom, strip_top};
+  drawAxes(cr, x0, strip_top, x1, strip_bottom, mx, plot ? Ticks{} : tx, strip_y, Ticks{}, plot ? "" : figure.x_label,
+           "", false);
+  setColor(cr, kBlack);
+  drawText(cr, figure.strip_label, x0 - 8.0, 0.5 * (strip_top + strip_bottom), kTickSize, 1.0, VAlign::kMiddle);
+  // The strip's legend: one row of colour swatches, centred.
+  {
+    constexpr double kSwatch = 14.0, kGap = 6.0, kSpacing = 18.0;
+    double total = 0.0;
+    for (const auto& [text, color] : figure.legend) total += kSwatch + kGap + textWidth(cr, text, kTickSize) + kSpacing;
+    double x = std::max(8.0, 0.5 * (kFigureWidth - (total - kSpacing)));
+    for (const auto& [text, color] : figure.legend) {
+      cairo_rectangle(cr, x, legend_y - 0.5 * kSwatch, kSwatch, kSwatch);
+      setColor(cr, hexRgb(color));
+      cairo_fill_preserve(cr);
+      setColor(cr, kAxisGrey);
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+      setColor(cr, kBlack);
+      drawText(cr, text, x + kSwatch + kGap, legend_y, kTickSize, 0.0, VAlign::kMiddle);
+      x += kSwatch + kGap + textWidth(cr, text, kTickSize) + kSpacing;
+    }
+  }
+  if (plot) {
+    const auto [my, ty] = niceAxis(y_lo, y_hi, plot_bottom, plot_top, (plot_bottom - plot_top) / 60.0);
+    drawAxes(cr, x0, plot_top, x1, plot_bottom, mx, tx, my, ty, figure.x_label, figure.y_label, true);
+    drawSeries(cr, figure.series, mx, my, x0, plot_top, x1, plot_bottom);
+  }
+  drawTitle(cr, figure.title, 36.0);
+  canvas.write();
+}
+
+}  // namespace ssl

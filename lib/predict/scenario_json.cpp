@@ -1,0 +1,59 @@
+#include "ssltool/predict/scenario_json.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ssltool/core/error.hpp"
+
+namespace ssl {
+namespace {
+using nlohmann::json;
+
+Vec2 readVec2(const json& object, const char* key, std::string_view label) {
+  if (!object.contains(key)) {
+    throw InputError(fmt::format("{}{}: missing key", label, key));
+  }
+  const json& v = object.at(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+    throw InputError(fmt::format("{}{}: expected [x, y], two numbers, got {}", label, key, v.dump()));
+  }
+  return {v[0].get<double>(), v[1].get<double>()};
+}
+
+json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
+}  // namespace
+
+PursuitScenario scenarioFromJson(const json& object, std::string_view label) {
+  if (!object.is_object()) {
+    throw InputError(fmt::format("{}expected a JSON object, got {}", label, object.dump()));
+  }
+  PursuitScenario sc;
+  sc.ball_pos = readVec2(object, "ball_pos", label);
+  sc.ball_vel = readVec2(object, "ball_vel", label);
+  sc.robot_pos = readVec2(object, "robot_pos", label);
+  sc.robot_vel = readVec2(object, "robot_vel", label);
+  return sc;
+}
+
+json toJson(const PursuitResult& r) {
+  return json{{"time", r.time},
+              {"point", vec(r.point)},
+              {"ball_velocity", vec(r.ball_velocity)},
+              {"robot_velocity", vec(r.robot_velocity)},
+              {"detour_cost", r.detour_cost},
+              {"robot_motion_time", r.robot_motion_time},
+              {"mode", toString(r.mode)},
+              {"method", toString(r.method)},
+              {"ball_stopped", r.ball_stopped},
+              {"out_of_field", r.out_of_field},
+              {"iterations", r.iterations}};
+}
+
+json toJson(const std::vector<TrajectorySample>& trajectory) {
+  json out = json::array();
+  for (const TrajectorySample& s : trajectory) out.push_back(json::array({s.t, s.x, s.y, s.vx, s.vy}));
+  return out;
+}
+
+}  // namespace ssl

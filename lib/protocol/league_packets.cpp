@@ -1,0 +1,267 @@
+#include "ssltool/protocol/league_packets.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "ssltool/core/error.hpp"
+#include "ssltool/protocol/parse_message.hpp"
+#include "proto/ssl_gc_referee_message.pb.h"
+#include "proto/ssl_vision_wrapper.pb.h"
+#include "proto/ssl_vision_wrapper_tracked.pb.h"
+
+namespace ssl {
+namespace {
+
+constexpr double kMetresPerMillimetre = 1e-3;
+constexpr double kMillimetresPerMetre = 1e3;
+
+double metres(double millimetres) { return millimetres * kMetresPerMillimetre; }
+float millimetres(double metres_value) { return static_cast<float>(metres_value * kMillimetresPerMetre); }
+std::int32_t millimetresInt(double metres_value) {
+  return static_cast<std::int32_t>(std::lround(metres_value * kMillimetresPerMetre));
+}
+
+double confidenceOf(float c) { return std::isfinite(c) ? std::clamp(static_cast<double>(c), 0.0, 1.0) : 0.0; }
+
+void addRobots(const google::protobuf::RepeatedPtrField<SSL_DetectionRobot>& robots, TeamColor team,
+               CameraFrame& frame) {
+  for (const SSL_DetectionRobot& r : robots) {
+    if (!r.has_robot_id() || r.robot_id() > static_cast<std::uint32_t>(kMaxRobotId)) continue;
+    if (!std::isfinite(r.x()) || !std::isfinite(r.y())) continue;
+    RobotDetection d;
+    d.team = team;
+    d.id = static_cast<int>(r.robot_id());
+    d.pos = Vec2(metres(r.x()), metres(r.y()));
+    if (r.has_orientation() && std::isfinite(r.orientation())) d.orientation = r.orientation();
+    d.confidence = confidenceOf(r.confidence());
+    frame.robots.push_back(d);
+  }
+}
+
+CameraFrame cameraFrameOf(const SSL_DetectionFrame& f) {
+  CameraFrame frame;
+  frame.camera_id = static_cast<int>(std::min<std::uint32_t>(f.camera_id(), static_cast<std::uint32_t>(kMaxCameraId) + 1));
+  frame.frame_number = f.frame_number();
+  frame.t_capture = f.t_capture();
+  frame.t_sent = f.t_sent();
+  for (const SSL_DetectionBall& b : f.balls()) {
+    if (!std::isfinite(b.x()) || !std::isfinite(b.y())) continue;
+    BallDetection d;
+    d.pos = Vec2(metres(b.x()), metres(b.y()));
+    d.z = b.has_z() && std::isfinite(b.z()) ? metres(b.z()) : 0.0;
+    d.confidence = confidenceOf(b.confidence());
+    frame.balls.push_back(d);
+  }
+  addRobots(f.robots_yellow(), TeamColor::kYellow, frame);
+  addRobots(f.robots_blue(), TeamColor::kBlue, frame);
+  return frame;
+}
+
+VisionGeometry geometryOf(const SSL_GeometryData& g) {
+  VisionGeometry out;
+  const SSL_GeometryFieldSize& f = g.field();
+  FieldGeometry& field = out.field;
+  field.length = metres(f.field_length());
+  field.width = metres(f.field_width());
+  field.goal_width = metres(f.goal_width());
+  field.goal_depth = metres(f.goal_depth());
+  field.boundary_width_touch = metres(f.boundary_width());
+  field.boundary_width_goal = f.has_boundary_width_goal_line() ? metres(f.boundary_width_goal_line())
+                                                               : field.boundary_width_touch;
+  field.defense_depth = metres(f.penalty_area_depth());
+  field.defense_width = metres(f.penalty_area_width());
+  field.center_circle_radius = metres(f.center_circle_radius());
+  out.has_defense_depth = f.has_penalty_area_depth();
+  out.has_defense_width = f.has_penalty_area_width();
+  out.has_center_circle_radius = f.has_center_circle_radius();
+  out.cameras_calibrated = static_cast<std::uint64_t>(g.calib_size());
+  field.ball_radius = f.has_ball_radius() && f.ball_radius() > 0 ? metres(f.ball_radius()) : 0.0215;
+  field.robot_radius = f.has_max_robot_radius() && f.max_robot_radius() > 0 ? metres(f.max_robot_radius()) : 0.09;
+  if (g.has_models() && g.models().has_straight_two_phase()) {
+    const SSL_BallModelStraightTwoPhase& m = g.models().straight_two_phase();
+    out.ball_model = BallParams{m.acc_slide(), m.acc_roll(), m.k_switch()};
+  }
+  if (g.has_models() && g.models().has_chip_fixed_loss()) {
+    const SSL_BallModelChipFixedLoss& m = g.models().chip_fixed_loss();
+    out.chip_model = ChipBallDamping{m.damping_xy_first_hop(), m.damping_xy_other_hops(), m.damping_z()};
+  }
+  return out;
+}
+
+void fillRobot(const RobotDetection& d, SSL_DetectionRobot& r) {
+  r.set_confidence(static_cast<float>(d.confidence));
+  r.set_robot_id(static_cast<std::uint32_t>(d.id));
+  r.set_x(millimetres(d.pos.x()));
+  r.set_y(millimetres(d.pos.y()));
+  if (d.orientation) r.set_orientation(static_cast<float>(*d.orientation));
+  r.set_pixel_x(0);
+  r.set_pixel_y(0);
+}
+
+}  // namespace
+
+std::optional<VisionPacket> decodeVisionPacket(std::string_view payload) {
+  SSL_WrapperPacket wrapper;
+  if (!parseWhole(wrapper, payload)) return std::nullopt;
+  VisionPacket packet;
+  if (wrapper.has_detection()) packet.detection = cameraFrameOf(wrapper.detection());
+  if (wrapper.has_geometry()) packet.geometry = geometryOf(wrapper.geometry());
+  return packet;
+}
+
+std::string encodeVisionPacket(const CameraFrame& frame, const VisionGeometry* geometry) {
+  SSL_WrapperPacket wrapper;
+  SSL_DetectionFrame& f = *wrapper.mutable_detection();
+  f.set_frame_number(frame.frame_number);
+  f.set_t_capture(frame.t_capture);
+  f.set_t_sent(frame.t_sent);
+  f.set_camera_id(static_cast<std::uint32_t>(frame.camera_id));
+  for (const BallDetection& b : frame.balls) {
+    SSL_DetectionBall& ball = *f.add_balls();
+    ball.set_confidence(static_cast<float>(b.confidence));
+    ball.set_x(millimetres(b.pos.x()));
+    ball.set_y(millimetres(b.pos.y()));
+    if (b.z != 0) ball.set_z(millimetres(b.z));
+    ball.set_pixel_x(0);
+    ball.set_pixel_y(0);
+  }
+  for (const RobotDetection& r : frame.robots) {
+    fillRobot(r, r.team == TeamColor::kYellow ? *f.add_robots_yellow() : *f.add_robots_blue());
+  }
+  if (geometry != nullptr) {
+    SSL_GeometryData& g = *wrapper.mutable_geometry();
+    SSL_GeometryFieldSize& s = *g.mutable_field();
+    const FieldGeometry& field = geometry->field;
+    s.set_field_length(millimetresInt(field.length));
+    s.set_field_width(millimetresInt(field.width));
+    s.set_goal_width(millimetresInt(field.goal_width));
+    s.set_goal_depth(millimetresInt(field.goal_depth));
+    s.set_boundary_width(millimetresInt(field.boundary_width_touch));
+    s.set_boundary_width_goal_line(millimetresInt(field.boundary_width_goal));
+    s.set_penalty_area_depth(millimetresInt(field.defense_depth));
+    s.set_penalty_area_width(millimetresInt(field.defense_width));
+    s.set_center_circle_radius(millimetresInt(field.center_circle_radius));
+    s.set_ball_radius(millimetres(field.ball_radius));
+    s.set_max_robot_radius(millimetres(field.robot_radius));
+    if (geometry->ball_model) {
+      SSL_BallModelStraightTwoPhase& m = *g.mutable_models()->mutable_straight_two_phase();
+      m.set_acc_slide(geometry->ball_model->acc_slide);
+      m.set_acc_roll(geometry->ball_model->acc_roll);
+      m.set_k_switch(geometry->ball_model->k_switch);
+    }
+  }
+  return wrapper.SerializeAsString();
+}
+
+std::optional<RefereeMessage> decodeReferee(std::string_view payload) {
+  Referee referee;
+  if (!parseWhole(referee, payload)) return std::nullopt;
+  RefereeMessage m;
+  m.info.stage = Referee_Stage_Name(referee.stage());
+  m.info.command = Referee_Command_Name(referee.command());
+  if (m.info.stage.empty()) m.info.stage = fmt::format("STAGE_{}", static_cast<int>(referee.stage()));
+  if (m.info.command.empty()) m.info.command = fmt::format("COMMAND_{}", static_cast<int>(referee.command()));
+  m.info.yellow_goalkeeper = referee.yellow().goalkeeper() <= static_cast<std::uint32_t>(kMaxRobotId)
+                                 ? static_cast<int>(referee.yellow().goalkeeper()) : -1;
+  m.info.blue_goalkeeper = referee.blue().goalkeeper() <= static_cast<std::uint32_t>(kMaxRobotId)
+                               ? static_cast<int>(referee.blue().goalkeeper()) : -1;
+  m.command_counter = referee.command_counter();
+  m.packet_timestamp_us = referee.packet_timestamp();
+  m.yellow_name = referee.yellow().name();
+  m.blue_name = referee.blue().name();
+  if (referee.has_blue_team_on_positive_half()) m.blue_team_on_positive_half = referee.blue_team_on_positive_half();
+  return m;
+}
+
+std::string encodeReferee(const RefereeMessage& message) {
+  Referee referee;
+  Referee_Stage stage{};
+  Referee_Command command{};
+  if (!Referee_Stage_Parse(message.info.stage, &stage)) {
+    throw InputError(fmt::format("referee: unknown stage '{}'", message.info.stage));
+  }
+  if (!Referee_Command_Parse(message.info.command, &command)) {
+    throw InputError(fmt::format("referee: unknown command '{}'", message.info.command));
+  }
+  referee.set_packet_timestamp(message.packet_timestamp_us);
+  referee.set_stage(stage);
+  referee.set_command(command);
+  referee.set_command_counter(message.command_counter);
+  referee.set_command_timestamp(message.packet_timestamp_us);
+  auto fillTeam = [](Referee_TeamInfo& team, const std::string& name, int goalkeeper) {
+    team.set_name(name);
+    team.set_score(0);
+    team.set_red_cards(0);
+    team.set_yellow_cards(0);
+    team.set_timeouts(4);
+    team.set_timeout_time(300'000'000);
+    team.set_goalkeeper(static_cast<std::uint32_t>(std::max(goalkeeper, 0)));
+  };
+  fillTeam(*referee.mutable_yellow(), message.yellow_name, message.info.yellow_goalkeeper);
+  fillTeam(*referee.mutable_blue(), message.blue_name, message.info.blue_goalkeeper);
+  if (message.blue_team_on_positive_half) referee.set_blue_team_on_positive_half(*message.blue_team_on_positive_half);
+  return referee.SerializeAsString();
+}
+
+struct PacketDigester::Messages {
+  SSL_WrapperPacket wrapper;
+  Referee referee;
+  TrackerWrapperPacket tracker;
+};
+
+PacketDigester::PacketDigester() : messages_(std::make_unique<Messages>()) {}
+PacketDigester::~PacketDigester() = default;
+
+bool PacketDigester::vision(std::string_view payload, VisionDigest& out) {
+  SSL_WrapperPacket& wrapper = messages_->wrapper;
+  if (!parseWhole(wrapper, payload)) return false;
+  out.has_detection = wrapper.has_detection();
+  out.yellow_ids.clear();
+  out.blue_ids.clear();
+  if (out.has_detection) {
+    const SSL_DetectionFrame& d = wrapper.detection();
+    out.camera_id = d.camera_id();
+    out.t_capture = d.t_capture();
+    for (const SSL_DetectionRobot& r : d.robots_yellow()) {
+      if (r.has_robot_id()) out.yellow_ids.push_back(r.robot_id());
+    }
+    for (const SSL_DetectionRobot& r : d.robots_blue()) {
+      if (r.has_robot_id()) out.blue_ids.push_back(r.robot_id());
+    }
+  }
+  out.geometry.reset();
+  if (wrapper.has_geometry()) out.geometry = geometryOf(wrapper.geometry());
+  return true;
+}
+
+bool PacketDigester::referee(std::string_view payload, RefereeDigest& out) {
+  Referee& referee = messages_->referee;
+  if (!parseWhole(referee, payload)) return false;
+  out.stage = Referee_Stage_Name(referee.stage());
+  if (out.stage.empty()) out.stage = fmt::format("stage_{}", static_cast<int>(referee.stage()));
+  out.command = Referee_Command_Name(referee.command());
+  if (out.command.empty()) out.command = fmt::format("command_{}", static_cast<int>(referee.command()));
+  out.command_counter = referee.command_counter();
+  out.yellow_name = referee.yellow().name();
+  out.blue_name = referee.blue().name();
+  return true;
+}
+
+bool PacketDigester::tracker(std::string_view payload, TrackerDigest& out) {
+  TrackerWrapperPacket& tracker = messages_->tracker;
+  if (!parseWhole(tracker, payload)) return false;
+  out.yellow_ids.clear();
+  out.blue_ids.clear();
+  if (tracker.has_tracked_frame()) {
+    for (const TrackedRobot& r : tracker.tracked_frame().robots()) {
+      if (r.robot_id().team() == ::YELLOW) out.yellow_ids.push_back(r.robot_id().id());
+      if (r.robot_id().team() == ::BLUE) out.blue_ids.push_back(r.robot_id().id());
+    }
+  }
+  return true;
+}
+
+}  // namespace ssl

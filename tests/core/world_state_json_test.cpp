@@ -1,0 +1,150 @@
+#include "ssltool/core/world_state_json.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <catch2/catch.hpp>
+
+#include "ssltool/core/error.hpp"
+
+namespace ssl {
+namespace {
+
+using nlohmann::json;
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseWorldState(text, "s.json: ");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kState = R"({"t": 12.5, "ours": "yellow",
+  "ball": {"pos": [1.0, -0.5], "vel": [0.3, 0.4]},
+  "robots": [
+    {"team": "blue", "id": 0, "pos": [-5.5, 0.1], "vel": [0, 0], "orientation": 0.0, "goalie": true},
+    {"team": "yellow", "id": 3, "pos": [2, 1], "vel": [-1, 0.5], "orientation": 4.0, "angular_velocity": 1.5},
+    {"team": "blue", "id": 3, "pos": [0, 0], "vel": [0, 0], "orientation": -1.0, "extra": "ignored"}],
+  "referee": {"stage": "NORMAL_FIRST_HALF", "command": "FORCE_START", "yellow_goalkeeper": 1, "blue_goalkeeper": 0}})";
+
+}  // namespace
+
+TEST_CASE("a world state reads from the issue's schema", "[io][world_state]") {
+  const WorldState s = parseWorldState(kState, "s.json: ");
+  CHECK(s.t == 12.5);
+  REQUIRE(s.ours);
+  CHECK(*s.ours == TeamColor::kYellow);
+  REQUIRE(s.ball);
+  CHECK(s.ball->pos == Vec2(1.0, -0.5));
+  CHECK(s.ball->vel == Vec2(0.3, 0.4));
+  REQUIRE(s.robots.size() == 3);
+  CHECK(s.robots[0].team == TeamColor::kBlue);
+  CHECK(s.robots[0].goalie);
+  CHECK(s.robots[1].team == TeamColor::kYellow);
+  CHECK(s.robots[1].id == 3);
+  CHECK(s.robots[1].vel == Vec2(-1, 0.5));
+  // 4.0 rad wraps to 4 − 2π = −2.28319 rad.
+  CHECK(s.robots[1].orientation == Approx(4.0 - 2.0 * std::numbers::pi).margin(1e-12));
+  CHECK(s.robots[1].angular_velocity == 1.5);
+  CHECK_FALSE(s.robots[1].goalie);
+  CHECK(s.robots[2].angular_velocity == 0.0);  // absent: 0
+  REQUIRE(s.referee);
+  CHECK(s.referee->stage == "NORMAL_FIRST_HALF");
+  CHECK(s.referee->command == "FORCE_START");
+  CHECK(s.referee->yellow_goalkeeper == 1);
+  CHECK(s.referee->blue_goalkeeper == 0);
+}
+
+TEST_CASE("the optional keys default to no t and no ours and no ball and no referee", "[io][world_state]") {
+  const WorldState s = parseWorldState(R"({"robots": []})", "");
+  CHECK(s.t == 0.0);
+  CHECK_FALSE(s.ours);
+  CHECK_FALSE(s.ball);
+  CHECK(s.robots.empty());
+  CHECK_FALSE(s.referee);
+  CHECK_FALSE(parseWorldState(R"({"ball": null, "robots": []})", "").ball);
+  const WorldState resting = parseWorldState(R"({"ball": {"pos": [1, 2]}, "robots": []})", "");
+  REQUIRE(resting.ball);
+  CHECK(resting.ball->vel == Vec2::Zero());
+}
+
+TEST_CASE("toJson writes a state that reads back equal", "[io][world_state]") {
+  const WorldState s = parseWorldState(kState, "");
+  const json j = toJson(s);
+  CHECK(j["ours"] == "yellow");
+  CHECK(j["robots"][2].contains("goalie"));
+  CHECK_FALSE(j["robots"][2].contains("extra"));
+  const WorldState back = worldStateFromJson(json::parse(j.dump()), "");
+  CHECK(back.t == s.t);
+  CHECK(back.ours == s.ours);
+  CHECK(back.ball->pos == s.ball->pos);
+  CHECK(back.ball->vel == s.ball->vel);
+  REQUIRE(back.robots.size() == s.robots.size());
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    CAPTURE(i);
+    CHECK(back.robots[i].team == s.robots[i].team);
+    CHECK(back.robots[i].id == s.robots[i].id);
+    CHECK(back.robots[i].pos == s.robots[i].pos);
+    CHECK(back.robots[i].vel == s.robots[i].vel);
+    CHECK(back.robots[i].orientation == s.robots[i].orientation);  // exact: dump keeps every digit
+    CHECK(back.robots[i].angular_velocity == s.robots[i].angular_velocity);
+    CHECK(back.robots[i].goalie == s.robots[i].goalie);
+  }
+  CHECK(back.referee->command == s.referee->command);
+  CHECK(back.referee->blue_goalkeeper == s.referee->blue_goalkeeper);
+  CHECK(toJson(back) == j);
+
+  WorldState bare;
+  const json b = toJson(bare);
+  CHECK(b["ball"].is_null());
+  CHECK_FALSE(b.contains("ours"));
+  CHECK_FALSE(b.contains("referee"));
+  CHECK_FALSE(worldStateFromJson(b, "").ball);
+}
+
+TEST_CASE("malformed states are refused with the key and the value and the rule", "[io][world_state]") {
+  CHECK(errorOf("[1, 2]") == "s.json: expected a JSON object (a world state), got [1,2]");
+  CHECK_THAT(errorOf("{\"robots\": ["), Catch::StartsWith("s.json: not valid JSON: "));
+  CHECK(errorOf(R"({"ours": "red", "robots": []})") == R"(s.json: ours: expected "blue" or "yellow", got "red")");
+  CHECK(errorOf(R"({"ours": "blue"})") == "s.json: robots: missing key");
+  CHECK(errorOf(R"({"robots": {}})") == "s.json: robots: expected an array, got {}");
+  CHECK(errorOf(R"({"robots": [{"id": 1, "pos": [0, 0], "vel": [0, 0], "orientation": 0}]})") ==
+        "s.json: robots[0].team: missing key");
+  CHECK(errorOf(R"({"robots": [{"team": "blue", "pos": [0, 0], "vel": [0, 0], "orientation": 0}]})") ==
+        "s.json: robots[0].id: missing key");
+  CHECK(errorOf(R"({"robots": [{"team": "blue", "id": 16, "pos": [0, 0], "vel": [0, 0], "orientation": 0}]})") ==
+        "s.json: robots[0].id: expected an integer in 0..15, got 16");
+  CHECK(errorOf(R"({"robots": [{"team": "blue", "id": 1.5, "pos": [0, 0], "vel": [0, 0], "orientation": 0}]})") ==
+        "s.json: robots[0].id: expected an integer in 0..15, got 1.5");
+  CHECK(errorOf(R"({"robots": [{"team": "blue", "id": 1, "pos": [0], "vel": [0, 0], "orientation": 0}]})") ==
+        "s.json: robots[0].pos: expected [x, y], two numbers, got [0]");
+  CHECK(errorOf(R"({"robots": [{"team": "blue", "id": 1, "pos": [0, 0], "vel": [0, 0]}]})") ==
+        "s.json: robots[0].orientation: missing key");
+  CHECK(errorOf(R"({"robots": [{"team": "blue", "id": 1, "pos": [0, 0], "vel": [0, 0], "orientation": 0,
+                    "goalie": 1}]})") == "s.json: robots[0].goalie: expected true or false, got 1");
+  CHECK(errorOf(R"({"ball": {"vel": [0, 0]}, "robots": []})") == "s.json: ball.pos: missing key");
+  CHECK(errorOf(R"({"ball": [0, 0], "robots": []})") == "s.json: ball: expected an object or null, got [0,0]");
+  CHECK(errorOf(R"({"t": "now", "robots": []})") == R"(s.json: t: expected a number, got "now")");
+  CHECK(errorOf(R"({"robots": [], "referee": {"blue_goalkeeper": 20}})") ==
+        "s.json: referee.blue_goalkeeper: expected an integer in -1..15, got 20");
+  CHECK_THAT(errorOf(R"({"t": 1e999, "robots": []})"), Catch::StartsWith("s.json: not a finite number"));
+}
+
+TEST_CASE("two robots with the same team and id are refused naming both", "[io][world_state]") {
+  const char* text = R"({"robots": [
+    {"team": "blue", "id": 2, "pos": [0, 0], "vel": [0, 0], "orientation": 0},
+    {"team": "yellow", "id": 2, "pos": [1, 0], "vel": [0, 0], "orientation": 0},
+    {"team": "blue", "id": 2, "pos": [2, 0], "vel": [0, 0], "orientation": 0}]})";
+  CHECK(errorOf(text) == "s.json: robots[2]: blue robot 2 appears twice (also robots[0])");
+}
+
+TEST_CASE("team names", "[io][world_state]") {
+  CHECK(teamFromString("blue") == TeamColor::kBlue);
+  CHECK(teamFromString("yellow") == TeamColor::kYellow);
+  CHECK_FALSE(teamFromString("Blue"));
+  CHECK(toString(TeamColor::kBlue) == "blue");
+}
+
+}  // namespace ssl

@@ -1,0 +1,308 @@
+#include "ssltool/plot/figure.hpp"
+
+#include <cmath>
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <cairo.h>
+#include <catch2/catch.hpp>
+
+#include "support/files.hpp"
+#include <unistd.h>
+
+#include "ssltool/core/error.hpp"
+
+namespace ssl {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path freshDir(const std::string& name) { return test::freshTestDir("ssl_figure_test", name); }
+
+std::size_t entries(const fs::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) {
+    ++n;
+  }
+  return n;
+}
+
+std::uint32_t bigEndian32(const std::string& data, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    v = (v << 8) | static_cast<unsigned char>(data[at + k]);
+  }
+  return v;
+}
+
+constexpr std::size_t kNx = 20, kNy = 10;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// 20×10 cells of 0.1 m from (−1, −0.5): value = i + 2j (gradient), a NaN block at i = 15..17, j = 2..4.
+HeatmapFigure testHeatmap() {
+  HeatmapFigure f;
+  f.title = "Interception time";
+  f.nx = kNx;
+  f.ny = kNy;
+  f.res = 0.1;
+  f.x_min = -0.95;
+  f.y_min = -0.45;
+  f.values.resize(kNx * kNy);
+  for (std::size_t j = 0; j < kNy; ++j) {
+    for (std::size_t i = 0; i < kNx; ++i) {
+      f.values[j * kNx + i] = static_cast<double>(i) + 2.0 * static_cast<double>(j);
+    }
+  }
+  for (std::size_t j = 2; j <= 4; ++j) {
+    for (std::size_t i = 15; i <= 17; ++i) {
+      f.values[j * kNx + i] = kNaN;
+    }
+  }
+  f.has_arrow = true;
+  f.arrow_from = Vec2(-0.5, 0.0);
+  f.arrow_vec = Vec2(1.5, 0.5);
+  f.has_field = true;
+  f.field_length = 2.0;
+  f.field_width = 1.0;
+  return f;
+}
+
+Vec2 cellCentre(const HeatmapFigure& f, std::size_t i, std::size_t j) {
+  return Vec2(f.x_min + static_cast<double>(i) * f.res, f.y_min + static_cast<double>(j) * f.res);
+}
+
+/// A PNG read back with cairo: the pixels as (R, G, B, A) 0..255.
+class Png {
+ public:
+  explicit Png(const fs::path& path) : surface_(cairo_image_surface_create_from_png(path.c_str())) {}
+  ~Png() { cairo_surface_destroy(surface_); }
+  Png(const Png&) = delete;
+  Png& operator=(const Png&) = delete;
+
+  bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
+  int width() const { return cairo_image_surface_get_width(surface_); }
+  int height() const { return cairo_image_surface_get_height(surface_); }
+
+  /// R + G + B of the pixel at figure coordinates `p` (un-premultiplied; transparent counts 0).
+  int brightness(const Vec2& p) const {
+    const std::uint32_t argb = pixel(p);
+    return static_cast<int>(((argb >> 16) & 0xffU) + ((argb >> 8) & 0xffU) + (argb & 0xffU));
+  }
+  std::uint32_t pixel(const Vec2& p) const {
+    cairo_surface_flush(surface_);
+    const int x = static_cast<int>(std::floor(p.x()));
+    const int y = static_cast<int>(std::floor(p.y()));
+    REQUIRE(x >= 0);
+    REQUIRE(y >= 0);
+    REQUIRE(x < width());
+    REQUIRE(y < height());
+    const unsigned char* row = cairo_image_surface_get_data(surface_) + y * cairo_image_surface_get_stride(surface_);
+    std::uint32_t argb = 0;
+    std::memcpy(&argb, row + 4 * x, 4);
+    return argb;
+  }
+
+ private:
+  cairo_surface_t* surface_;
+};
+}  // namespace
+
+TEST_CASE("writeHeatmapFigure writes a PNG of the figure size and no temporary", "[io][figure]") {
+  const fs::path dir = freshDir("png");
+  const fs::path path = dir / "heat.png";
+  writeHeatmapFigure(testHeatmap(), path.string());
+  REQUIRE(fs::exists(path));
+  CHECK(entries(dir) == 1);  // the temporary was renamed, not left beside it
+  const std::string data = test::readFile(path);
+  REQUIRE(data.size() > 24);
+  CHECK(data.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  CHECK(data.substr(12, 4) == "IHDR");
+  CHECK(bigEndian32(data, 16) == static_cast<std::uint32_t>(kFigureWidth));
+  CHECK(bigEndian32(data, 20) == static_cast<std::uint32_t>(kFigureHeight));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("writeHeatmapFigure writes an SVG document", "[io][figure]") {
+  const fs::path dir = freshDir("svg");
+  const fs::path path = dir / "heat.svg";
+  writeHeatmapFigure(testHeatmap(), path.string());
+  REQUIRE(fs::exists(path));
+  CHECK(entries(dir) == 1);
+  const std::string data = test::readFile(path);
+  CHECK(data.rfind("<?xml", 0) == 0);
+  CHECK(data.find("<svg") != std::string::npos);
+  CHECK(data.find("800pt") != std::string::npos);  // figure size in points
+  CHECK(data.find("</svg>") != std::string::npos);  // finished, not truncated
+  fs::remove_all(dir);
+}
+
+TEST_CASE("heatmap PNG pixels follow the colour map and leave NaN cells unpainted", "[io][figure]") {
+  const fs::path dir = freshDir("pixels");
+  const fs::path path = dir / "heat.png";
+  HeatmapFigure f = testHeatmap();
+  f.has_arrow = false;  // keep the overlays off the sampled cells
+  writeHeatmapFigure(f, path.string());
+  const Png png(path);
+  REQUIRE(png.ok());
+  REQUIRE(png.width() == kFigureWidth);
+  REQUIRE(png.height() == kFigureHeight);
+
+  const Vec2 smallest = heatmapFigurePosition(f, cellCentre(f, 0, 0));        // value 0
+  const Vec2 largest = heatmapFigurePosition(f, cellCentre(f, kNx - 1, kNy - 1));  // value 37
+  const Vec2 middle = heatmapFigurePosition(f, cellCentre(f, 10, 5));         // value 20
+  const Vec2 nan_cell = heatmapFigurePosition(f, cellCentre(f, 16, 3));
+  CAPTURE(smallest.transpose(), largest.transpose(), nan_cell.transpose());
+  CHECK(largest.x() > smallest.x());
+  CHECK(largest.y() < smallest.y());  // y up in the field is up in the figure
+  CHECK(png.brightness(smallest) > png.brightness(middle));
+  CHECK(png.brightness(middle) > png.brightness(largest));
+  CHECK(png.brightness(largest) < 200);  // dark red (#67000d: 103 + 0 + 13)
+  CHECK(png.brightness(smallest) > 700);  // near-white (#fff5f0)
+  // A NaN cell is not painted: the white background shows, unlike its painted neighbour.
+  const Vec2 neighbour = heatmapFigurePosition(f, cellCentre(f, 14, 3));
+  CHECK(png.pixel(nan_cell) == 0xffffffffU);
+  CHECK(png.pixel(nan_cell) != png.pixel(neighbour));
+
+  // Reversed map: now the largest value is the lightest.
+  f.lighter_is_smaller = false;
+  writeHeatmapFigure(f, path.string());  // overwrites in place
+  const Png reversed(path);
+  REQUIRE(reversed.ok());
+  CHECK(reversed.brightness(smallest) < reversed.brightness(largest));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("heatmapFigurePosition keeps an equal aspect ratio", "[io][figure]") {
+  const HeatmapFigure f = testHeatmap();
+  const Vec2 a = heatmapFigurePosition(f, Vec2(0.0, 0.0));
+  const Vec2 b = heatmapFigurePosition(f, Vec2(1.0, 0.0));
+  const Vec2 c = heatmapFigurePosition(f, Vec2(0.0, 1.0));
+  CHECK((b - a).norm() > 100.0);
+  CHECK((b - a).norm() == Approx((c - a).norm()).epsilon(1e-12));
+  CHECK(b.y() == Approx(a.y()));
+  CHECK(c.x() == Approx(a.x()));
+  CHECK(c.y() < a.y());
+  // The whole plot lies inside the figure.
+  for (const Vec2& p : {Vec2(-1.0, -0.5), Vec2(1.0, 0.5)}) {
+    const Vec2 q = heatmapFigurePosition(f, p);
+    CHECK(q.x() > 0.0);
+    CHECK(q.x() < kFigureWidth);
+    CHECK(q.y() > 0.0);
+    CHECK(q.y() < kFigureHeight);
+  }
+}
+
+TEST_CASE("writeHeatmapFigure rejects an unknown extension and writes nothing", "[io][figure]") {
+  const fs::path dir = freshDir("ext");
+  const fs::path path = dir / "heat.jpg";
+  CHECK_THROWS_AS(writeHeatmapFigure(testHeatmap(), path.string()), InputError);
+  CHECK_THROWS_WITH(writeHeatmapFigure(testHeatmap(), path.string()),
+                    Catch::Contains(path.string()) && Catch::Contains("expected a .png or .svg file"));
+  CHECK_THROWS_AS(writeHeatmapFigure(testHeatmap(), (dir / "heat").string()), InputError);
+  CHECK_THROWS_AS(writeLinePlotFigure(LinePlotFigure{}, path.string()), InputError);
+  CHECK_FALSE(fs::exists(path));
+  CHECK(entries(dir) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("writeHeatmapFigure into a missing directory throws and leaves nothing", "[io][figure]") {
+  const fs::path dir = freshDir("missing");
+  const fs::path missing = dir / "no_such_dir";
+  CHECK_THROWS_AS(writeHeatmapFigure(testHeatmap(), (missing / "heat.png").string()), std::runtime_error);
+  CHECK_THROWS_AS(writeHeatmapFigure(testHeatmap(), (missing / "heat.svg").string()), std::runtime_error);
+  CHECK_FALSE(fs::exists(missing));
+  CHECK(entries(dir) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("writeHeatmapFigure rejects a malformed grid and writes nothing", "[io][figure]") {
+  const fs::path dir = freshDir("grid");
+  HeatmapFigure f = testHeatmap();
+  f.values.pop_back();
+  CHECK_THROWS_AS(writeHeatmapFigure(f, (dir / "a.png").string()), InputError);
+  f = testHeatmap();
+  f.res = 0.0;
+  CHECK_THROWS_AS(writeHeatmapFigure(f, (dir / "b.png").string()), InputError);
+  f = testHeatmap();
+  f.nx = 0;
+  f.values.clear();
+  CHECK_THROWS_AS(writeHeatmapFigure(f, (dir / "c.svg").string()), InputError);
+  CHECK(entries(dir) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("writeHeatmapFigure draws a figure whose values are all equal or all NaN", "[io][figure]") {
+  const fs::path dir = freshDir("flat");
+  HeatmapFigure f = testHeatmap();
+  std::fill(f.values.begin(), f.values.end(), 3.0);
+  writeHeatmapFigure(f, (dir / "flat.png").string());
+  std::fill(f.values.begin(), f.values.end(), kNaN);
+  writeHeatmapFigure(f, (dir / "nan.png").string());
+  const Png flat(dir / "flat.png");
+  const Png nan(dir / "nan.png");
+  REQUIRE(flat.ok());
+  REQUIRE(nan.ok());
+  const Vec2 p = heatmapFigurePosition(f, cellCentre(f, 3, 3));
+  CHECK(flat.pixel(p) != 0xffffffffU);  // a mid-range colour
+  CHECK(nan.pixel(p) == 0xffffffffU);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("writeLinePlotFigure writes a valid PNG and SVG", "[io][figure]") {
+  const fs::path dir = freshDir("line");
+  LinePlotFigure f;
+  f.title = "Ball speed";
+  f.x_label = "time [s]";
+  f.y_label = "speed [m/s]";
+  LineSeries a{"measured", {}, {}};
+  LineSeries b{"model", {}, {}};
+  for (int k = 0; k <= 50; ++k) {
+    const double t = 0.05 * k;
+    a.x.push_back(t);
+    a.y.push_back(6.0 * std::exp(-0.5 * t) + 0.1 * std::sin(7.0 * t));
+    b.x.push_back(t);
+    b.y.push_back(6.0 * std::exp(-0.5 * t));
+  }
+  a.y[20] = kNaN;  // a gap
+  f.series = {a, b};
+  const fs::path png_path = dir / "line.png";
+  writeLinePlotFigure(f, png_path.string());
+  const std::string data = test::readFile(png_path);
+  REQUIRE(data.size() > 24);
+  CHECK(data.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  CHECK(bigEndian32(data, 16) == static_cast<std::uint32_t>(kFigureWidth));
+  CHECK(bigEndian32(data, 20) == static_cast<std::uint32_t>(kFigureHeight));
+  const Png png(png_path);
+  REQUIRE(png.ok());
+  // Something besides the white background was drawn in the middle of the plot area.
+  bool coloured = false;
+  for (int y = 60; y < kFigureHeight - 70 && !coloured; y += 2) {
+    for (int x = 90; x < kFigureWidth - 40 && !coloured; x += 2) {
+      const std::uint32_t argb = png.pixel(Vec2(x, y));
+      const unsigned r = (argb >> 16) & 0xffU, g = (argb >> 8) & 0xffU, bl = argb & 0xffU;
+      coloured = (r > g + 60 && r > bl + 60) || (bl > r + 60);  // orange or blue line
+    }
+  }
+  CHECK(coloured);
+
+  writeLinePlotFigure(f, (dir / "line.svg").string());
+  const std::string svg = test::readFile(dir / "line.svg");
+  CHECK(svg.rfind("<?xml", 0) == 0);
+  CHECK(svg.find("<svg") != std::string::npos);
+  CHECK(entries(dir) == 2);
+
+  LinePlotFigure bad = f;
+  bad.series[0].y.pop_back();
+  CHECK_THROWS_AS(writeLinePlotFigure(bad, (dir / "bad.png").string()), InputError);
+  CHECK_FALSE(fs::exists(dir / "bad.png"));
+  CHECK_NOTHROW(writeLinePlotFigure(LinePlotFigure{}, (dir / "empty.png").string()));
+  fs::remove_all(dir);
+}
+
+}  // namespace ssl

@@ -1,0 +1,137 @@
+#include "ssltool/protocol/league_packets.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <catch2/catch.hpp>
+
+#include "ssltool/core/error.hpp"
+#include "proto/ssl_gc_referee_message.pb.h"
+#include "proto/ssl_vision_wrapper.pb.h"
+
+namespace ssl {
+namespace {
+
+CameraFrame sampleFrame() {
+  CameraFrame f;
+  f.camera_id = 3;
+  f.frame_number = 4242;
+  f.t_capture = 1700000000.125;
+  f.t_sent = 1700000000.129;
+  f.balls.push_back({Vec2(1.0, -0.5), 0.0, 0.9});
+  f.robots.push_back({TeamColor::kYellow, 7, Vec2(-2.0, 1.25), 3.0, 0.8});
+  f.robots.push_back({TeamColor::kBlue, 2, Vec2(0.5, 0.25), std::nullopt, 0.7});
+  return f;
+}
+
+TEST_CASE("a camera frame is sent in the league's millimetres and read back in metres") {
+  const std::string bytes = encodeVisionPacket(sampleFrame());
+  SSL_WrapperPacket wire;
+  REQUIRE(wire.ParseFromString(bytes));
+  REQUIRE(wire.has_detection());
+  const SSL_DetectionFrame& d = wire.detection();
+  CHECK(d.camera_id() == 3);
+  CHECK(d.frame_number() == 4242);
+  CHECK(d.t_capture() == 1700000000.125);
+  REQUIRE(d.balls_size() == 1);
+  CHECK(d.balls(0).x() == Approx(1000.0f));
+  CHECK(d.balls(0).y() == Approx(-500.0f));
+  REQUIRE(d.robots_yellow_size() == 1);
+  REQUIRE(d.robots_blue_size() == 1);
+  CHECK(d.robots_yellow(0).robot_id() == 7);
+  CHECK(d.robots_yellow(0).x() == Approx(-2000.0f));
+  CHECK_FALSE(d.robots_blue(0).has_orientation());
+
+  const auto back = decodeVisionPacket(bytes);
+  REQUIRE(back);
+  REQUIRE(back->detection);
+  CHECK_FALSE(back->geometry);
+  const CameraFrame& f = *back->detection;
+  CHECK(f.camera_id == 3);
+  CHECK(f.t_sent == 1700000000.129);
+  REQUIRE(f.balls.size() == 1);
+  CHECK(f.balls[0].pos.x() == Approx(1.0));
+  CHECK(f.balls[0].confidence == Approx(0.9));
+  REQUIRE(f.robots.size() == 2);
+  CHECK(f.robots[0].team == TeamColor::kYellow);
+  CHECK(f.robots[0].pos.y() == Approx(1.25));
+  REQUIRE(f.robots[0].orientation);
+  CHECK(*f.robots[0].orientation == Approx(3.0));
+  CHECK(f.robots[1].team == TeamColor::kBlue);
+  CHECK_FALSE(f.robots[1].orientation);
+}
+
+TEST_CASE("geometry and its ball model cross the boundary in SI units") {
+  VisionGeometry g;
+  g.field.length = 12.0;
+  g.field.width = 9.0;
+  g.field.goal_width = 1.8;
+  g.field.goal_depth = 0.18;
+  g.field.defense_depth = 1.8;
+  g.field.defense_width = 3.6;
+  g.field.boundary_width_touch = 0.3;
+  g.field.boundary_width_goal = 0.6;
+  g.field.center_circle_radius = 0.5;
+  g.field.ball_radius = 0.0215;
+  g.field.robot_radius = 0.09;
+  g.ball_model = BallParams{-3.0, -0.26, 0.64};
+  const std::string bytes = encodeVisionPacket(sampleFrame(), &g);
+  SSL_WrapperPacket wire;
+  REQUIRE(wire.ParseFromString(bytes));
+  CHECK(wire.geometry().field().field_length() == 12000);
+  CHECK(wire.geometry().field().boundary_width_goal_line() == 600);
+  CHECK(wire.geometry().models().straight_two_phase().acc_roll() == -0.26);
+  const auto back = decodeVisionPacket(bytes);
+  REQUIRE(back);
+  REQUIRE(back->geometry);
+  CHECK(back->geometry->field.width == Approx(9.0));
+  CHECK(back->geometry->field.boundary_width_goal == Approx(0.6));
+  CHECK(back->geometry->field.ball_radius == Approx(0.0215));
+  REQUIRE(back->geometry->ball_model);
+  CHECK(back->geometry->ball_model->k_switch == 0.64);
+}
+
+TEST_CASE("a packet is not trusted: garbage is refused and non-finite detections dropped") {
+  CHECK_FALSE(decodeVisionPacket("\x0a\x05garbage"));
+  CHECK_FALSE(decodeReferee("\xff\xff\xff"));
+  CameraFrame f = sampleFrame();
+  f.balls.push_back({Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0), 0.0, 1.0});
+  f.robots.push_back({TeamColor::kBlue, 3, Vec2(0.0, std::numeric_limits<double>::infinity()), 0.0, 1.0});
+  const auto back = decodeVisionPacket(encodeVisionPacket(f));
+  REQUIRE(back);
+  REQUIRE(back->detection);
+  CHECK(back->detection->balls.size() == 1);
+  CHECK(back->detection->robots.size() == 2);
+}
+
+TEST_CASE("a referee message round trips with its names and goalkeepers") {
+  RefereeMessage m;
+  m.info = {"NORMAL_SECOND_HALF", "DIRECT_FREE_BLUE", 1, 4};
+  m.command_counter = 17;
+  m.packet_timestamp_us = 1'700'000'000'000'000;
+  m.yellow_name = "Yellow FC";
+  m.blue_name = "Blue United";
+  m.blue_team_on_positive_half = true;
+  const std::string bytes = encodeReferee(m);
+  Referee wire;
+  REQUIRE(wire.ParseFromString(bytes));
+  CHECK(wire.stage() == Referee::NORMAL_SECOND_HALF);
+  CHECK(wire.command() == Referee::DIRECT_FREE_BLUE);
+  CHECK(wire.blue().goalkeeper() == 4);
+  const auto back = decodeReferee(bytes);
+  REQUIRE(back);
+  CHECK(back->info.stage == "NORMAL_SECOND_HALF");
+  CHECK(back->info.command == "DIRECT_FREE_BLUE");
+  CHECK(back->info.yellow_goalkeeper == 1);
+  CHECK(back->info.blue_goalkeeper == 4);
+  CHECK(back->command_counter == 17);
+  CHECK(back->yellow_name == "Yellow FC");
+  REQUIRE(back->blue_team_on_positive_half);
+  CHECK(*back->blue_team_on_positive_half);
+
+  m.info.stage = "HALF_TIME_SNACKS";
+  CHECK_THROWS_AS(encodeReferee(m), InputError);
+}
+
+}  // namespace
+}  // namespace ssl
