@@ -2,6 +2,7 @@ add_executable(ssltool
   main.cpp
   commands.cpp
   options.cpp
+  progress.cpp
   cmd_predict.cpp
   cmd_heatmap.cpp
   cmd_possession.cpp
@@ -9,7 +10,13 @@ add_executable(ssltool
   cmd_imu_calib.cpp
   cmd_run_ai.cpp
   cmd_flash.cpp
-  cmd_log.cpp)
+  log/log.cpp
+  log/info.cpp
+  log/cut.cpp
+  log/index.cpp
+  log/record.cpp
+  log/export.cpp
+  log/generate.cpp)
 target_include_directories(ssltool PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ssltool PRIVATE ssltool::ssltool CLI11::CLI11 ssl_warnings)
 set_target_properties(ssltool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin

@@ -6,9 +6,9 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/dribbler/sweep.hpp"
+#include "ssltool/formats/csv_writer.hpp"
 #include "ssltool/plot/figure.hpp"
 
 namespace ssl::cli {
@@ -228,14 +228,14 @@ void run(const Options& o, const Context& ctx) {
   const std::vector<DribblerRun> runs = runDribblerCases(cases, o.threads);
 
   if (!o.csv.empty()) {
-    std::string text = "t,M,x1,x2,v1,v2,contact\n";
+    CsvWriter csv(TextOutput::fileOrStdout(o.csv), {{"t", "{:.6f}"}, {"M"}, {"x1", "{:.9e}"}, {"x2", "{:.9e}"},
+                                                    {"v1", "{:.9e}"}, {"v2", "{:.9e}"}, {"contact"}});
     for (std::size_t k = 0; k < runs.size(); ++k) {
       for (const DribblerState& s : runs[k].states) {
-        text += fmt::format("{:.6f},{},{:.9e},{:.9e},{:.9e},{:.9e},{}\n", s.t, cases[k].model.M, s.x1, s.x2, s.v1, s.v2,
-                            s.contact ? 1 : 0);
+        csv.row(s.t, cases[k].model.M, s.x1, s.x2, s.v1, s.v2, s.contact ? 1 : 0);
       }
     }
-    writeOutput(o.csv, text);
+    csv.commit();
   }
   if (!o.plot.empty()) writePlot(o, axes, cases, runs);
 

@@ -10,10 +10,12 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/progress.hpp"
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/compute/heatmap.hpp"
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/formats/csv_writer.hpp"
 #include "ssltool/plot/figure.hpp"
 
 namespace ssl::cli {
@@ -99,39 +101,17 @@ GridSpec parseGrid(const Options& o, const Params& params) {
   return makeGrid((*v)[0], (*v)[1], (*v)[2], (*v)[3], o.res, "--grid");
 }
 
-std::string csvText(const GridSpec& grid, const std::vector<double>& time) {
-  std::string text = "x,y,time\n";
+// The cells row by row (y, then x), an empty time where the robot never gets the ball.
+void writeCsv(const std::string& path, const GridSpec& grid, const std::vector<double>& time) {
+  CsvWriter csv(TextOutput::file(path), {{"x", "{:.4f}"}, {"y", "{:.4f}"}, {"time", "{:.6f}"}});
   for (std::size_t j = 0; j < grid.ny; ++j) {
     for (std::size_t i = 0; i < grid.nx; ++i) {
       const Vec2 p = grid.cellCenter(i, j);
       const double t = time[j * grid.nx + i];
-      text += std::isnan(t) ? fmt::format("{:.4f},{:.4f},\n", p.x(), p.y()) : fmt::format("{:.4f},{:.4f},{:.6f}\n", p.x(), p.y(), t);
+      csv.row(p.x(), p.y(), std::isnan(t) ? std::nullopt : std::optional<double>(t));
     }
   }
-  return text;
-}
-
-// A progress line on stderr, only when stderr is a terminal and the map takes more than a second;
-// `printed` says whether it drew anything, so the caller clears the line only then.
-struct ProgressLine {
-  ProgressFn update;
-  std::shared_ptr<bool> printed = std::make_shared<bool>(false);
-};
-
-ProgressLine progressLine(std::string_view label) {
-  ProgressLine line;
-  if (::isatty(STDERR_FILENO) == 0) return line;
-  const auto start = std::chrono::steady_clock::now();
-  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
-  line.update = [start, last, printed = line.printed, label = std::string(label)](double fraction) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - start < std::chrono::seconds(1) || now - *last < std::chrono::milliseconds(200)) return;
-    *last = now;
-    *printed = true;
-    std::fprintf(stderr, "\r%s: %3.0f%%", label.c_str(), 100.0 * fraction);
-    std::fflush(stderr);
-  };
-  return line;
+  csv.commit();
 }
 
 void run(const Options& o, const Context& ctx) {
@@ -154,9 +134,16 @@ void run(const Options& o, const Context& ctx) {
   for (const Vec2& vel : velocities) {
     request.ball_vel = vel;
     const std::string name = fmt::format("{}_vx{:.2f}_vy{:.2f}", o.mode, vel.x(), vel.y());
-    const ProgressLine progress = progressLine(fmt::format("ssltool heatmap: {}", name));
-    const HeatmapResult result = computeHeatmap(ctx.params, request, backend, o.threads, progress.update);
-    if (*progress.printed) std::fprintf(stderr, "\r%*s\r", 72, "");
+    // Only for a map that takes more than a second, at most five times a second.
+    ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::seconds(1), std::chrono::milliseconds(200)});
+    ProgressFn update;
+    if (progress.enabled()) {
+      update = [&progress, &name](double fraction) {
+        if (progress.due()) progress.draw(fmt::format("ssltool heatmap: {}: {:3.0f}%", name, 100.0 * fraction));
+      };
+    }
+    const HeatmapResult result = computeHeatmap(ctx.params, request, backend, o.threads, update);
+    progress.finish();
 
     const std::string base = (std::filesystem::path(o.out) / name).string();
     HeatmapFigure fig;
@@ -177,7 +164,7 @@ void run(const Options& o, const Context& ctx) {
     fig.field_width = ctx.params.field.width;
     writeHeatmapFigure(fig, base + ".png");
     writeHeatmapFigure(fig, base + ".svg");
-    writeFileAtomic(base + ".csv", csvText(request.grid, result.time));
+    writeCsv(base + ".csv", request.grid, result.time);
 
     double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
     std::size_t with_time = 0;

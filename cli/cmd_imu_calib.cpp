@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
-#include "cli/options.hpp"
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/formats/text_input.hpp"
 #include "ssltool/synth/synthetic_imu_log.hpp"
 #include "ssltool/imu/trackline_sim.hpp"
 #include "ssltool/imu/yaw_calibration.hpp"
@@ -131,7 +131,7 @@ void runConvert(const Options& o) {
   if (!std::isfinite(o.convert_target)) throw InputError("--convert-target: expected a finite angle");
   json doc;
   try {
-    doc = json::parse(readInput("--calib", o.calib));
+    doc = json::parse(readTextInput("--calib", o.calib));
   } catch (const json::exception& e) {
     throw InputError(fmt::format("--calib {}: not valid JSON: {}", o.calib, e.what()));
   }
@@ -182,12 +182,7 @@ void runGenerateLog(const Options& o) {
   const std::vector<RobotTruth> robots = {randomRobot(0, 0.3, 0.001, rng), randomRobot(1, kPi - 0.02, 0.002, rng),
                                           randomRobot(2, -kPi + 0.05, -0.0015, rng)};
   const ImuLog log = generateImuLog(ImuLogConfig{}, robots, o.seed);
-  std::string text = "t,robot_id,imu_yaw,vision_yaw\n";
-  for (const YawSample& s : log.matched) {
-    text += fmt::format("{:.6f},{},{:.9f},{}\n", s.t_s, s.robot_id, s.imu_yaw_rad,
-                        s.vision_seen ? fmt::format("{:.9f}", s.vision_yaw_rad) : "");
-  }
-  writeFileAtomic(o.generate_log, text);
+  writeYawCsv(o.generate_log, log.matched);
   for (const RobotTruth& r : robots) {
     fmt::print("robot {}: true offset {:.5f} rad at t = 0, drift {} rad/s, {} corrupted vision samples\n", r.robot_id,
                wrapAngle(r.offset_rad), r.drift_rad_per_s, log.corrupted.at(r.robot_id));
@@ -215,15 +210,15 @@ void run(const Options& o, const Context& ctx) {
   options.keep_points = !o.plot.empty();
   std::vector<YawCalibration> calibrations;
   if (!streams) {
-    const std::vector<YawSample> samples = parseYawCsv(readInput("--input", o.input), "--input " + o.input);
+    const std::vector<YawSample> samples = parseYawCsv(readTextInput("--input", o.input), "--input " + o.input);
     calibrations = calibrateYaw(samples, options);
   } else {
     if (o.imu.empty() || o.vision.empty()) throw InputError("--imu and --vision go together");
     if (!std::isfinite(o.vision_latency) || o.vision_latency < 0) {
       throw InputError(fmt::format("--vision-latency: expected a number >= 0, got {}", o.vision_latency));
     }
-    const std::vector<ImuSample> imu = parseImuCsv(readInput("--imu", o.imu), "--imu " + o.imu);
-    const std::vector<VisionSample> vision = parseVisionCsv(readInput("--vision", o.vision), "--vision " + o.vision);
+    const std::vector<ImuSample> imu = parseImuCsv(readTextInput("--imu", o.imu), "--imu " + o.imu);
+    const std::vector<VisionSample> vision = parseVisionCsv(readTextInput("--vision", o.vision), "--vision " + o.vision);
     if (o.estimate_latency) {
       calibrations = calibrateYawStreams(imu, vision, options, o.max_latency, 0.001);
     } else {

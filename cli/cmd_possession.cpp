@@ -14,6 +14,8 @@
 #include "cli/command.hpp"
 #include "cli/options.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/formats/json_lines.hpp"
+#include "ssltool/formats/text_input.hpp"
 #include "ssltool/pipeline/log_world.hpp"
 #include "ssltool/predict/possession_figure.hpp"
 #include "ssltool/predict/possession_json.hpp"
@@ -179,7 +181,7 @@ Frames framesFromStates(std::vector<WorldState> states, const Options& o, const 
 Frames readState(const Options& o, const GoalieIds& goalies) {
   const std::string label = o.example ? "--example: " : fmt::format("--state {}: ", o.state);
   std::vector<WorldState> states;
-  states.push_back(parseWorldState(o.example ? std::string(kExampleState) : readInput("--state", o.state), label));
+  states.push_back(parseWorldState(o.example ? std::string(kExampleState) : readTextInput("--state", o.state), label));
   return framesFromStates(std::move(states), o, goalies, label, /*batch=*/false);
 }
 
@@ -188,18 +190,16 @@ Frames readState(const Options& o, const GoalieIds& goalies) {
 Frames readLines(const Options& o, const GoalieIds& goalies) {
   Frames f;
   f.batch = true;
-  const std::string text = readInput("--input", o.input);
-  forEachInputLine(text, [&](std::size_t line_no, std::string_view line) {
-    const std::string label = fmt::format("--input {}: line {}: ", o.input, line_no);
+  readJsonLines("--input", o.input, [&](const JsonLine& line) {
     try {
-      WorldState s = parseWorldState(line, label);
-      prepare(s, o, goalies, label);
+      WorldState s = parseWorldState(line.text, line.label);
+      prepare(s, o, goalies, line.label);
       f.order.push_back(static_cast<int>(f.states.size()));
       f.states.push_back(std::move(s));
     } catch (const InputError& e) {
       if (!o.keep_going) throw;
       f.order.push_back(-1 - static_cast<int>(f.errors.size()));
-      f.errors.emplace_back(line_no, e.what());
+      f.errors.emplace_back(line.number, e.what());
     }
   });
   return f;
@@ -297,18 +297,17 @@ void runFrames(const Options& o, const Context& ctx, const OpponentProfile& oppo
       printText(r, f.states.front(), opponent, o.all_robots);
     }
   } else {
-    std::string out;
+    JsonLinesWriter out(o.output);
     for (int k : f.order) {
       if (k >= 0) {
         const auto i = static_cast<std::size_t>(k);
-        out += toJson(results[i], f.states[i].t, o.all_robots).dump();
+        out.write(toJson(results[i], f.states[i].t, o.all_robots));
       } else {
         const auto& [line, message] = f.errors[static_cast<std::size_t>(-1 - k)];
-        out += json{{"line", line}, {"error", message}}.dump();
+        out.write(json{{"line", line}, {"error", message}});
       }
-      out += '\n';
     }
-    writeOutput(o.output, out);
+    out.commit();
   }
   if (!o.timeline.empty()) writeTimelineCsv(o.timeline, samples);
   if (!o.timeline_plot.empty()) writePossessionTimelineFigure(samples, o.timeline_plot);

@@ -5,6 +5,7 @@
 #include "cli/command.hpp"
 #include "cli/options.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/formats/json_lines.hpp"
 #include "ssltool/predict/scenario_json.hpp"
 #include "ssltool/predict/pursuit.hpp"
 
@@ -117,45 +118,42 @@ void runSingle(const Options& o, const Context& ctx) {
 // Batch: read every line first (so a bad line refuses the whole run before anything is written),
 // predict in parallel, write in input order.
 void runBatch(const Options& o, const Context& ctx) {
-  const std::string text = readInput("--input", o.input);
   std::vector<PursuitScenario> scenarios;
   std::vector<std::size_t> scenario_line;   // line number of each scenario
   std::vector<std::pair<std::size_t, std::string>> errors;  // (line number, message), --keep-going
   std::vector<int> kind;                    // per output line: index into scenarios or -1 - error index
-  forEachInputLine(text, [&](std::size_t line_no, std::string_view line) {
-    const std::string label = fmt::format("--input {}: line {}: ", o.input, line_no);
+  readJsonLines("--input", o.input, [&](const JsonLine& line) {
     try {
       json object;
       try {
-        object = json::parse(line);
+        object = json::parse(line.text);
       } catch (const json::exception& e) {
-        throw InputError(fmt::format("{}not valid JSON: {}", label, e.what()));
+        throw InputError(fmt::format("{}not valid JSON: {}", line.label, e.what()));
       }
-      PursuitScenario sc = scenarioFromJson(object, label);
-      validateScenario(sc, ctx.params.field, label);
+      PursuitScenario sc = scenarioFromJson(object, line.label);
+      validateScenario(sc, ctx.params.field, line.label);
       kind.push_back(static_cast<int>(scenarios.size()));
       scenarios.push_back(sc);
-      scenario_line.push_back(line_no);
+      scenario_line.push_back(line.number);
     } catch (const InputError& e) {
       if (!o.keep_going) throw;
       kind.push_back(-1 - static_cast<int>(errors.size()));
-      errors.emplace_back(line_no, e.what());
+      errors.emplace_back(line.number, e.what());
     }
   });
   const std::vector<PursuitResult> results =
       predictBatch(ctx.params, scenarios, parseMode(o.mode), parseMethod(o.method), o.threads);
-  std::string out;
+  JsonLinesWriter out(o.output);
   for (int k : kind) {
     if (k >= 0) {
       const auto i = static_cast<std::size_t>(k);
-      out += resultJson(ctx.params, scenarios[i], results[i], o.trajectory).dump();
+      out.write(resultJson(ctx.params, scenarios[i], results[i], o.trajectory));
     } else {
       const auto& [line, message] = errors[static_cast<std::size_t>(-1 - k)];
-      out += json{{"line", line}, {"error", message}}.dump();
+      out.write(json{{"line", line}, {"error", message}});
     }
-    out += '\n';
   }
-  writeOutput(o.output, out);
+  out.commit();
   if (!errors.empty()) {
     fmt::print(stderr, "ssltool {}: warning: {} of {} lines could not be read (see their \"error\")\n", ctx.name,
                errors.size(), kind.size());

@@ -29,17 +29,19 @@ ssl_module(core
   LINK Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX)
 target_include_directories(ssl_core PUBLIC $<BUILD_INTERFACE:${SSL_GENERATED_ROOT}>)
 
+# JSON Lines in and out, CSV out: the one reader and writer of each, for every subcommand.
+ssl_module(formats SOURCES text_input.cpp text_output.cpp json_lines.cpp csv_writer.cpp USES core)
 ssl_module(model SOURCES ball_model.cpp robot_motion_1d.cpp robot_motion_2d.cpp USES core)
 ssl_module(plot SOURCES figure.cpp USES core PRIVATE_LINK PkgConfig::CAIRO)
 ssl_module(predict
   SOURCES pursuit.cpp possession.cpp scenario_json.cpp possession_json.cpp possession_timeline.cpp
           possession_figure.cpp
-  USES model plot)
+  USES model plot formats)
 ssl_module(compute SOURCES backends.cpp grid.cpp heatmap.cpp USES predict)
 target_compile_definitions(ssl_compute PRIVATE SSL_VERSION="${PROJECT_VERSION}")  # build info of --version
 ssl_module(dribbler SOURCES contact_model.cpp sweep.cpp USES core)
 # The trackline experiment runs the firmware's own angle planner and velocity PID (host-built).
-ssl_module(imu SOURCES yaw_calibration.cpp trackline_sim.cpp imu_csv.cpp USES core PRIVATE_LINK ssl_firmware)
+ssl_module(imu SOURCES yaw_calibration.cpp trackline_sim.cpp imu_csv.cpp USES core formats PRIVATE_LINK ssl_firmware)
 ssl_module(protocol SOURCES league_packets.cpp USES core PRIVATE_LINK ssl_proto)
 ssl_module(net SOURCES udp.cpp USES core)
 # log record writes what net receives into a log file.

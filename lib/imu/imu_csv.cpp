@@ -5,12 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/formats/csv_writer.hpp"
 
 namespace ssl {
 
@@ -209,6 +211,15 @@ std::vector<VisionSample> parseVisionCsv(std::string_view text, std::string_view
     out.push_back({t_s, id, vision, !std::isnan(vision)});
   }
   return out;
+}
+
+void writeYawCsv(const std::string& path, std::span<const YawSample> samples) {
+  CsvWriter csv(TextOutput::file(path),
+                {{"t", "{:.6f}"}, {"robot_id"}, {"imu_yaw", "{:.9f}"}, {"vision_yaw", "{:.9f}"}});
+  for (const YawSample& s : samples) {
+    csv.row(s.t_s, s.robot_id, s.imu_yaw_rad, s.vision_seen ? std::optional<double>(s.vision_yaw_rad) : std::nullopt);
+  }
+  csv.commit();
 }
 
 }  // namespace ssl

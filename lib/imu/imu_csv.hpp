@@ -7,9 +7,12 @@
 //   IMU:      t,robot_id,imu_yaw
 //   vision:   t,robot_id,vision_yaw           (vision_yaw empty where vision did not see the robot)
 // Each robot's times must increase strictly down the file. Not handled: quoting, other
-// separators, units other than s and rad.
+// separators, units other than s and rad. Written (writeYawCsv, through formats/csv_writer.hpp) in
+// the matched format, the column order above, t with 6 decimals and yaws with 9.
 #pragma once
 
+#include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -29,5 +32,9 @@ std::vector<ImuSample> parseImuCsv(std::string_view text, std::string_view label
 /// Parses a vision stream; an empty vision_yaw gives vision_seen = false, vision_yaw_rad = NaN.
 /// @throws InputError as parseYawCsv().
 std::vector<VisionSample> parseVisionCsv(std::string_view text, std::string_view label);
+
+/// Writes `samples` to `path` atomically as a matched log that parseYawCsv reads back (times and
+/// yaws rounded to 6 and 9 decimals). @throws std::runtime_error naming the path on failure.
+void writeYawCsv(const std::string& path, std::span<const YawSample> samples);
 
 }  // namespace ssl

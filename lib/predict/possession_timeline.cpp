@@ -2,11 +2,12 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/formats/csv_writer.hpp"
 #include "ssltool/core/error.hpp"
 
 namespace ssl {
@@ -80,20 +81,33 @@ TimelineSummary summarizeTimeline(std::span<const TimelineSample> samples) {
   return out;
 }
 
-std::string timelineCsv(std::span<const TimelineSample> samples) {
-  std::string text = "t,verdict,our_id,our_time,their_id,their_time\n";
-  const auto best = [](int id, double time) {
-    return id < 0 ? std::string(",") : fmt::format("{},{:.4f}", id, time);
-  };
+namespace {
+// One row a sample; a team without a best robot gets two empty cells.
+void writeTimelineRows(CsvWriter& csv, std::span<const TimelineSample> samples) {
+  const auto id = [](int robot) { return robot < 0 ? std::nullopt : std::optional<int>(robot); };
+  const auto time = [](int robot, double t) { return robot < 0 ? std::nullopt : std::optional<double>(t); };
   for (const TimelineSample& s : samples) {
-    text += fmt::format("{:.4f},{},{},{}\n", s.t, toString(s.verdict), best(s.our_id, s.our_time),
-                        best(s.their_id, s.their_time));
+    csv.row(s.t, toString(s.verdict), id(s.our_id), time(s.our_id, s.our_time), id(s.their_id),
+            time(s.their_id, s.their_time));
   }
-  return text;
+}
+
+CsvWriter timelineCsvWriter(TextOutput out) {
+  return CsvWriter(std::move(out), {{"t", "{:.4f}"}, {"verdict"}, {"our_id"}, {"our_time", "{:.4f}"}, {"their_id"},
+                                    {"their_time", "{:.4f}"}});
+}
+}  // namespace
+
+std::string timelineCsv(std::span<const TimelineSample> samples) {
+  CsvWriter csv = timelineCsvWriter(TextOutput::memory());
+  writeTimelineRows(csv, samples);
+  return csv.output().text();
 }
 
 void writeTimelineCsv(const std::string& path, std::span<const TimelineSample> samples) {
-  writeFileAtomic(path, timelineCsv(samples));
+  CsvWriter csv = timelineCsvWriter(TextOutput::file(path));
+  writeTimelineRows(csv, samples);
+  csv.commit();
 }
 
 nlohmann::json toJson(const TimelineSummary& summary) {

@@ -1,0 +1,82 @@
+// ssltool log record: vision, referee and tracker multicast written into a log until Ctrl-C.
+#include <atomic>
+#include <csignal>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/log/verbs.hpp"
+#include "cli/progress.hpp"
+#include "ssltool/logfile/log_record.hpp"
+#include "ssltool/logfile/ssl_log.hpp"
+
+namespace ssl::cli {
+namespace {
+
+struct Options {
+  std::string file;
+  std::string vision = "224.5.23.2:10006";
+  std::string referee = "224.5.23.1:10003";
+  std::string tracker = "224.5.23.2:10010";
+  std::string interface_name;  ///< empty: each group's own @IFACE, else the system's choice
+  bool no_tracker = false;
+};
+
+// The one process-wide flag of ssltool: a signal handler can only reach a global. SIGINT/SIGTERM
+// set it; `log record` polls it.
+std::atomic<bool> g_stop_recording{false};
+extern "C" void onStopSignal(int) { g_stop_recording.store(true); }
+
+void run(const Options& o) {
+  std::vector<RecordSource> sources;
+  auto add = [&](LogMessageType type, const std::string& text, const UdpEndpoint& defaults, const char* option) {
+    UdpEndpoint endpoint = parseEndpoint(text, defaults, option);
+    if (!o.interface_name.empty() && endpoint.interface_address.empty()) endpoint.interface_address = o.interface_name;
+    sources.push_back({type, endpoint});
+  };
+  add(LogMessageType::kVision2014, o.vision, kVisionEndpoint, "--vision");
+  add(LogMessageType::kReferee, o.referee, kRefereeEndpoint, "--referee");
+  if (!o.no_tracker) add(LogMessageType::kTracker, o.tracker, kTrackerEndpoint, "--tracker");
+
+  LogWriter writer(o.file);
+  g_stop_recording.store(false);
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  ProgressLine progress(ProgressLine::Finish::kNewline);
+  fmt::print(stderr, "{}: recording", o.file);
+  for (const RecordSource& s : sources) fmt::print(stderr, " {} {}", logMessageTypeName(static_cast<std::int32_t>(s.type)), toString(s.endpoint));
+  fmt::print(stderr, " until Ctrl-C\n");
+  const RecordStats stats = recordLog(sources, writer, g_stop_recording, [&](const RecordStats& so_far) {
+    if (progress.enabled()) progress.draw(fmt::format("{} packets received, {} written", so_far.received, so_far.written));
+  });
+  writer.close();
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  progress.finish();
+  std::string by_source;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    by_source += fmt::format("{}{} {}", i == 0 ? "" : ", ", logMessageTypeName(static_cast<std::int32_t>(sources[i].type)),
+                             stats.received_by_source[i]);
+  }
+  fmt::print("{}: {} packets received, {} written ({})\n", o.file, stats.received, stats.written, by_source);
+}
+
+}  // namespace
+
+Runner attachLogRecord(CLI::App& verb) {
+  auto o = std::make_shared<Options>();
+  verb.add_option("FILE", o->file, "The log to write (gzip when it ends in .gz)")->required();
+  verb.add_option("--vision", o->vision, "Vision group ADDR:PORT[@IFACE]")->capture_default_str();
+  verb.add_option("--referee", o->referee, "Referee group ADDR:PORT[@IFACE]")->capture_default_str();
+  verb.add_option("--tracker", o->tracker, "Tracker group ADDR:PORT[@IFACE]")->capture_default_str();
+  verb.add_flag("--no-tracker", o->no_tracker, "Do not join the tracker group");
+  verb.add_option("--interface", o->interface_name, "Network interface (name or IPv4 address) for all groups");
+  return [o](const Context&) { run(*o); };
+}
+
+}  // namespace ssl::cli

@@ -1,0 +1,80 @@
+// CSV output: a header line naming the columns, then one row a record, cells separated by ',' and
+// rows ended by '\n' (no '\r', no quoting, no trailing separator). Every CSV file ssltool writes
+// goes through CsvWriter: the possession timeline, the heatmap cells, the dribbler states and the
+// IMU calibration logs.
+//
+// Each column keeps its own number formatting, a fmt format string of one argument ("{:.4f}",
+// "{:.9e}"; "{}" by default: the shortest text that reads back as the same number); a missing
+// value (std::nullopt) is an empty cell. Cells are numbers and plain words: a cell or a column
+// name holding ',', '"', '\r' or '\n' is a programmer error (SSL_DEMAND), since it would need
+// quoting that ssltool's readers (imu/imu_csv.hpp) do not do.
+#pragma once
+
+#include <initializer_list>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "ssltool/core/error.hpp"
+#include "ssltool/formats/text_output.hpp"
+
+namespace ssl {
+
+/// A column; its strings are viewed, not copied: literals, or strings that outlive the writer.
+struct CsvColumn {
+  std::string_view name;          ///< the header cell
+  std::string_view format = "{}";  ///< how the column's values are written (fmt syntax, one argument)
+};
+
+class CsvWriter {
+ public:
+  /// Writes the header line to `out`. @pre at least one column; names as the file comment says.
+  /// @throws std::runtime_error on a write error.
+  CsvWriter(TextOutput out, std::initializer_list<CsvColumn> columns);
+
+  /// Appends one row, cell k formatted by column k (an empty cell for std::nullopt).
+  /// @pre one cell a column; each value formattable by its column's format (fmt::format_error
+  /// otherwise). @throws std::runtime_error on a write error.
+  template <typename... Cells>
+  void row(const Cells&... cells) {
+    SSL_DEMAND(sizeof...(Cells) == columns_.size());
+    line_.clear();
+    std::size_t k = 0;
+    (appendCell(k++, cells), ...);
+    endRow();
+  }
+
+  /// @throws std::runtime_error as TextOutput::commit().
+  void commit() { out_.commit(); }
+  const TextOutput& output() const { return out_; }
+
+ private:
+  template <typename T>
+  void appendCell(std::size_t k, const std::optional<T>& cell) {
+    if (k > 0) line_ += ',';
+    if (cell) formatCell(k, *cell);
+  }
+  template <typename T>
+  void appendCell(std::size_t k, const T& cell) {
+    if (k > 0) line_ += ',';
+    formatCell(k, cell);
+  }
+  template <typename T>
+  void formatCell(std::size_t k, const T& value) {
+    const std::size_t start = line_.size();
+    fmt::vformat_to(std::back_inserter(line_), columns_[k].format, fmt::make_format_args(value));
+    SSL_DEMAND(isPlain(std::string_view(line_).substr(start)));
+  }
+  static bool isPlain(std::string_view text);
+  void endRow();
+
+  TextOutput out_;
+  std::vector<CsvColumn> columns_;
+  std::string line_;
+};
+
+}  // namespace ssl
