@@ -22,6 +22,8 @@ endfunction()
 
 ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp
              core/world_state_json_test.cpp)
+ssl_add_test(formats_test formats/text_input_test.cpp formats/text_output_test.cpp formats/json_lines_test.cpp
+             formats/csv_writer_test.cpp)
 ssl_add_test(model_test model/ball_model_test.cpp model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
 ssl_add_test(predict_test predict/pursuit_test.cpp)
 ssl_add_test(possession_test predict/possession_test.cpp predict/possession_timeline_test.cpp

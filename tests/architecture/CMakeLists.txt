@@ -16,6 +16,8 @@ endfunction()
 
 ssl_check_include(core ssltool/core/vec2.hpp compiles)
 ssl_check_include(core ssltool/model/ball_model.hpp fails)
+ssl_check_include(formats ssltool/formats/csv_writer.hpp compiles)
+ssl_check_include(formats ssltool/model/ball_model.hpp fails)
 ssl_check_include(model ssltool/model/ball_model.hpp compiles)
 ssl_check_include(model ssltool/predict/pursuit.hpp fails)
 ssl_check_include(predict ssltool/predict/pursuit.hpp compiles)

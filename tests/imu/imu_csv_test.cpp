@@ -1,11 +1,13 @@
 #include "ssltool/imu/imu_csv.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "support/files.hpp"
 
 namespace ssl {
 
@@ -96,6 +98,21 @@ TEST_CASE("parseImuCsv and parseVisionCsv read the two streams", "[imu][csv]") {
   CHECK_THROWS_MATCHES(parseVisionCsv("t,robot_id,vision_yaw\n1,4,0\n0.5,4,0\n", "v"), InputError,
                        Catch::Message("v: line 3: t: expected a time after 1 (the previous of robot 4, line 2), "
                                       "got '0.5'"));
+}
+
+TEST_CASE("writeYawCsv writes the matched log that parseYawCsv reads back", "[imu][csv]") {
+  const std::filesystem::path dir = test::freshTestDir("ssl_imu_test", "write_yaw_csv");
+  const std::filesystem::path path = dir / "log.csv";
+  const std::vector<YawSample> samples = {{0.0135, 3, 3.1, -3.1, true}, {0.02, 3, -0.25, 0.0, false}};
+  writeYawCsv(path.string(), samples);
+  // t with 6 decimals, yaws with 9, vision_yaw empty where vision did not see the robot.
+  const std::string text = test::readFile(path);
+  CHECK(text == "t,robot_id,imu_yaw,vision_yaw\n0.013500,3,3.100000000,-3.100000000\n0.020000,3,-0.250000000,\n");
+  const std::vector<YawSample> back = parseYawCsv(text, "log.csv");
+  REQUIRE(back.size() == 2);
+  CHECK(back[0].vision_yaw_rad == -3.1);
+  CHECK_FALSE(back[1].vision_seen);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace ssl
