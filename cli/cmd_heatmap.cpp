@@ -1,9 +1,8 @@
 // ssltool heatmap: pursuit-time maps over a grid (the paper's Fig. 6), on the serial, OpenMP or CUDA backend.
-#include <unistd.h>
-
 #include <chrono>
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -45,8 +45,8 @@ struct TimelineSummary {
 ///         ("timeline: sample 12: t = 3.2 s is before the previous 3.3 s").
 TimelineSummary summarizeTimeline(std::span<const TimelineSample> samples);
 
-/// CSV with the header `t,verdict,our_id,our_time,their_id,their_time`; an empty cell where a team
-/// has no best robot. Times with 4 decimals.
+/// CSV (formats/csv_writer.hpp) with the header `t,verdict,our_id,our_time,their_id,their_time`;
+/// empty id and time cells where a team has no best robot. Times with 4 decimals.
 std::string timelineCsv(std::span<const TimelineSample> samples);
 
 /// timelineCsv written atomically to `path`. @throws std::runtime_error naming the path.
