@@ -172,9 +172,7 @@ void run(const Options& o, const Context& ctx) {
     fig.has_arrow = true;
     fig.arrow_from = request.ball_pos;
     fig.arrow_vec = vel;
-    fig.has_field = o.full_field;
-    fig.field_length = ctx.params.field.length;
-    fig.field_width = ctx.params.field.width;
+    if (o.full_field) fig.field = ctx.params.field;
     writeHeatmapFigure(fig, base + ".png");
     writeHeatmapFigure(fig, base + ".svg");
     writeFileAtomic(base + ".csv", csvText(request.grid, result.time));

@@ -4,7 +4,6 @@
 // Every input becomes a list of Frames (world states with where each came from); runFrames does the
 // rest for all of them alike: goalies, validation, the parallel prediction, the outputs, the
 // timeline and the figures. The --log input only has to produce Frames from the tracker's states.
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -15,6 +14,7 @@
 #include "cli/options.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/pipeline/log_world.hpp"
+#include "ssltool/plot/figure.hpp"
 #include "ssltool/predict/possession_figure.hpp"
 #include "ssltool/predict/possession_json.hpp"
 #include "ssltool/predict/possession_timeline.hpp"
@@ -145,10 +145,11 @@ GoalieIds parseGoalies(const std::vector<std::string>& specs) {
     int id = -1;
     if (team) {
       const auto v = parseNumbers(std::string_view(spec).substr(colon + 1), ',', 1);
-      if (v && (*v)[0] >= 0 && (*v)[0] <= 15 && std::floor((*v)[0]) == (*v)[0]) id = static_cast<int>((*v)[0]);
+      if (v && (*v)[0] >= 0 && (*v)[0] <= kMaxRobotId && std::floor((*v)[0]) == (*v)[0]) id = static_cast<int>((*v)[0]);
     }
     if (!team || id < 0) {
-      throw InputError(fmt::format("--goalie: expected TEAM:ID with TEAM blue or yellow and ID 0..15, got '{}'", spec));
+      throw InputError(fmt::format("--goalie: expected TEAM:ID with TEAM blue or yellow and ID 0..{}, got '{}'",
+                                   kMaxRobotId, spec));
     }
     (*team == TeamColor::kBlue ? ids.blue : ids.yellow) = id;
   }
@@ -255,13 +256,9 @@ double parseTime(const std::string& text) {
   return (*v)[0];
 }
 
-// A figure file must end in .png or .svg (plot/figure.hpp); checked before anything is written.
+// A figure file must be one the figure writers take (plot/figure.hpp); checked before anything is written.
 void checkFigurePath(std::string_view option, const std::string& path) {
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".png" && ext != ".svg") {
-    throw InputError(fmt::format("{} {}: expected a .png or .svg file", option, path));
-  }
+  if (!figureFormatOf(path)) throw InputError(fmt::format("{} {}: expected a .png or .svg file", option, path));
 }
 
 // The frames, whichever input they came from: predict, then write what was asked for.

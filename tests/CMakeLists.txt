@@ -21,7 +21,7 @@ function(ssl_add_test name)
 endfunction()
 
 ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp
-             core/world_state_json_test.cpp)
+             core/world_state_json_test.cpp core/json_vec2_test.cpp core/parallel_for_test.cpp)
 ssl_add_test(model_test model/ball_model_test.cpp model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
 ssl_add_test(predict_test predict/pursuit_test.cpp)
 ssl_add_test(possession_test predict/possession_test.cpp predict/possession_timeline_test.cpp

@@ -2,7 +2,7 @@
 //
 // A grid of cell centres (x_min + i·res, y_min + j·res), i < nx, j < ny, in the field frame [m].
 // The backend only decides how cells are scheduled: serial, OpenMP threads (rows handed out
-// dynamically), or one CUDA device thread per cell. Every cell is computed by the same function
+// dynamically, core/parallel_for.hpp), or one CUDA device thread per cell. Every cell is computed by the same function
 // with the same inputs whatever the backend and thread count: serial and OpenMP give identical
 // results; CUDA runs the same SSL_HD source compiled by nvcc (compute/cuda_heatmap.cu), whose
 // device math may differ from the host's in the last bits. evaluateGrid below is the CPU half;
@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ssltool/core/host_device.hpp"
+#include "ssltool/core/parallel_for.hpp"
 #include "ssltool/core/vec2.hpp"
 
 namespace ssl {
@@ -57,22 +58,18 @@ template <class CellFn>
 std::vector<double> evaluateGrid(const GridSpec& grid, Backend backend, int threads, const CellFn& cell,
                                  const ProgressFn& progress = {}) {
   std::vector<double> values(grid.cells());
-  const long rows = static_cast<long>(grid.ny);
-  std::atomic<long> rows_done{0};
-  auto row = [&](long j) {
-    const auto jj = static_cast<std::size_t>(j);
-    for (std::size_t i = 0; i < grid.nx; ++i) values[jj * grid.nx + i] = cell(grid.cellCenter(i, jj));
-    const long done = rows_done.fetch_add(1, std::memory_order_relaxed) + 1;
+  std::atomic<std::size_t> rows_done{0};
+  auto row = [&](std::size_t j) {
+    for (std::size_t i = 0; i < grid.nx; ++i) values[j * grid.nx + i] = cell(grid.cellCenter(i, j));
+    const std::size_t done = rows_done.fetch_add(1, std::memory_order_relaxed) + 1;
     if (progress && (backend == Backend::kSerial || omp_get_thread_num() == 0)) {
-      progress(static_cast<double>(done) / static_cast<double>(rows));
+      progress(static_cast<double>(done) / static_cast<double>(grid.ny));
     }
   };
   if (backend == Backend::kSerial) {
-    for (long j = 0; j < rows; ++j) row(j);
+    for (std::size_t j = 0; j < grid.ny; ++j) row(j);
   } else {
-    const int team = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for num_threads(team) schedule(dynamic, 1)
-    for (long j = 0; j < rows; ++j) row(j);
+    parallelFor<1>(grid.ny, threads, row);
   }
   return values;
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "ssltool/core/parallel_for.hpp"
 #ifdef SSL_HAVE_CUDA
 #include "ssltool/compute/cuda_backend.hpp"
 #endif
@@ -28,7 +29,7 @@ HeatmapResult computeHeatmap(const Params& params, const HeatmapRequest& request
     throw std::runtime_error("this build has no CUDA backend (no nvcc at build time); use the omp backend");
 #endif
   }
-  result.threads = backend == Backend::kSerial ? 1 : (threads > 0 ? threads : omp_get_max_threads());
+  result.threads = backend == Backend::kSerial ? 1 : parallelThreads(threads);
   const auto start = std::chrono::steady_clock::now();
   result.time = evaluateGrid(
       request.grid, backend, result.threads,

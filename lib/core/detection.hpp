@@ -26,7 +26,7 @@ struct BallDetection {
 /// One robot of one camera frame, identified by its pattern (team colour and id).
 struct RobotDetection {
   TeamColor team = TeamColor::kYellow;
-  int id = 0;                         ///< robot id within its team, 0..15
+  int id = 0;                         ///< robot id within its team, 0..kMaxRobotId (core/world_state.hpp)
   Vec2 pos = Vec2::Zero();            ///< p_FR, the robot's centre [m]
   std::optional<double> orientation;  ///< theta_FR [rad]; none when the pattern gave no heading
   double confidence = 1;              ///< in [0, 1]
@@ -44,8 +44,6 @@ struct CameraFrame {
 
 /// The largest camera id a frame may carry (ssl-vision numbers its cameras from 0; 8 are usual).
 inline constexpr int kMaxCameraId = 31;
-/// The largest robot id (the league's patterns number 0..15).
-inline constexpr int kMaxRobotId = 15;
 
 /// A frame as a receiver got it: what a log stores and a live socket delivers, in arrival order.
 struct ReceivedFrame {

@@ -15,6 +15,9 @@
 
 namespace ssl {
 
+/// The largest robot id: ssl-vision's robot_id, 0..15 per team (the league's patterns; ssl-facts.md §1a).
+inline constexpr int kMaxRobotId = 15;
+
 /// The two teams, by the colour of their centre patch (the league's only team identity on the wire).
 enum class TeamColor { kYellow, kBlue };
 
@@ -32,7 +35,7 @@ struct BallState {
 
 struct RobotState {
   TeamColor team = TeamColor::kYellow;
-  int id = 0;                     ///< robot id within its team, 0..15
+  int id = 0;                     ///< robot id within its team, 0..kMaxRobotId
   Vec2 pos = Vec2::Zero();        ///< centre of the robot [m]
   Vec2 vel = Vec2::Zero();        ///< [m/s]
   double orientation = 0;         ///< heading of the robot's front (its dribbler) [rad]

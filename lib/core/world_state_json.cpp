@@ -7,14 +7,12 @@
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_vec2.hpp"
 
 namespace ssl {
 namespace {
 
 using nlohmann::json;
-
-// Robot ids of the league: ssl-vision's robot_id, 0..15 per team (ssl-facts.md §1a).
-constexpr int kMaxRobotId = 15;
 
 [[noreturn]] void fail(std::string_view label, std::string_view key, std::string_view message) {
   throw InputError(fmt::format("{}{}: {}", label, key, message));
@@ -30,13 +28,6 @@ double readNumber(const json& value, std::string_view label, std::string_view ke
   const double v = value.get<double>();
   if (!std::isfinite(v)) fail(label, key, fmt::format("expected a finite number, got {}", value.dump()));
   return v;
-}
-
-Vec2 readVec2(const json& value, std::string_view label, std::string_view key) {
-  if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) {
-    fail(label, key, fmt::format("expected [x, y], two numbers, got {}", value.dump()));
-  }
-  return {readNumber(value[0], label, key), readNumber(value[1], label, key)};
 }
 
 const json& required(const json& object, const char* key, std::string_view label, std::string_view name) {
@@ -61,8 +52,8 @@ int readInt(const json& value, std::string_view label, std::string_view key, int
 BallState readBall(const json& value, std::string_view label) {
   if (!value.is_object()) fail(label, "ball", fmt::format("expected an object or null, got {}", value.dump()));
   BallState ball;
-  ball.pos = readVec2(required(value, "pos", label, "ball.pos"), label, "ball.pos");
-  if (const json* vel = find(value, "vel")) ball.vel = readVec2(*vel, label, "ball.vel");
+  ball.pos = vec2FromJson(required(value, "pos", label, "ball.pos"), label, "ball.pos");
+  if (const json* vel = find(value, "vel")) ball.vel = vec2FromJson(*vel, label, "ball.vel");
   return ball;
 }
 
@@ -73,8 +64,8 @@ RobotState readRobot(const json& value, std::string_view label, std::size_t inde
   RobotState robot;
   robot.team = readTeam(required(value, "team", label, key("team")), label, key("team"));
   robot.id = readInt(required(value, "id", label, key("id")), label, key("id"), 0, kMaxRobotId);
-  robot.pos = readVec2(required(value, "pos", label, key("pos")), label, key("pos"));
-  robot.vel = readVec2(required(value, "vel", label, key("vel")), label, key("vel"));
+  robot.pos = vec2FromJson(required(value, "pos", label, key("pos")), label, key("pos"));
+  robot.vel = vec2FromJson(required(value, "vel", label, key("vel")), label, key("vel"));
   robot.orientation =
       wrapAngle(readNumber(required(value, "orientation", label, key("orientation")), label, key("orientation")));
   if (const json* w = find(value, "angular_velocity")) robot.angular_velocity = readNumber(*w, label, key("angular_velocity"));
@@ -104,8 +95,6 @@ RefereeInfo readReferee(const json& value, std::string_view label) {
   }
   return referee;
 }
-
-json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
 
 }  // namespace
 
@@ -161,13 +150,13 @@ json toJson(const WorldState& state) {
   json out = json::object();
   out["t"] = state.t;
   if (state.ours) out["ours"] = toString(*state.ours);
-  out["ball"] = state.ball ? json{{"pos", vec(state.ball->pos)}, {"vel", vec(state.ball->vel)}} : json(nullptr);
+  out["ball"] = state.ball ? json{{"pos", vec2ToJson(state.ball->pos)}, {"vel", vec2ToJson(state.ball->vel)}} : json(nullptr);
   json robots = json::array();
   for (const RobotState& r : state.robots) {
     robots.push_back(json{{"team", toString(r.team)},
                           {"id", r.id},
-                          {"pos", vec(r.pos)},
-                          {"vel", vec(r.vel)},
+                          {"pos", vec2ToJson(r.pos)},
+                          {"vel", vec2ToJson(r.vel)},
                           {"orientation", r.orientation},
                           {"angular_velocity", r.angular_velocity},
                           {"goalie", r.goalie}});

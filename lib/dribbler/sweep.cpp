@@ -1,7 +1,5 @@
 #include "ssltool/dribbler/sweep.hpp"
 
-#include <omp.h>
-
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/parallel_for.hpp"
 
 namespace ssl {
 namespace {
@@ -112,13 +111,8 @@ std::vector<DribblerCase> sweepCases(const DribblerModel& base, const DribblerRu
 
 std::vector<DribblerRun> runDribblerCases(const std::vector<DribblerCase>& cases, int threads) {
   std::vector<DribblerRun> runs(cases.size());
-  const long n = static_cast<long>(cases.size());
-  const int team = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
-  for (long i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    runs[k] = simulateDribbler(cases[k].model, cases[k].options);
-  }
+  parallelFor<4>(cases.size(), threads,
+                 [&](std::size_t k) { runs[k] = simulateDribbler(cases[k].model, cases[k].options); });
   return runs;
 }
 

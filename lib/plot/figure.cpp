@@ -27,19 +27,19 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Output: a cairo surface rendered in memory, then written atomically.
 
-enum class Format { kPng, kSvg };
-
-Format formatOf(const std::string& path) {
+/// The extension of `path`, lower-case ("" when it has none).
+std::string extensionOf(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".png") {
-    return Format::kPng;
-  }
-  if (ext == ".svg") {
-    return Format::kSvg;
-  }
-  throw InputError(fmt::format("{}: unknown figure format \"{}\": expected a .png or .svg file", path, ext));
+  return ext;
+}
+
+/// figureFormatOf(path), required: the writers' check.
+FigureFormat formatOf(const std::string& path) {
+  if (const std::optional<FigureFormat> format = figureFormatOf(path)) return *format;
+  throw InputError(
+      fmt::format("{}: unknown figure format \"{}\": expected a .png or .svg file", path, extensionOf(path)));
 }
 
 cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
@@ -67,8 +67,8 @@ std::runtime_error cairoError(const std::string& path, cairo_status_t status) {
 /// A figure being drawn: the surface of its format, a context on it, and the bytes (SVG).
 class Canvas {
  public:
-  Canvas(Format format, std::string path) : format_(format), path_(std::move(path)) {
-    if (format_ == Format::kSvg) {
+  Canvas(FigureFormat format, std::string path) : format_(format), path_(std::move(path)) {
+    if (format_ == FigureFormat::kSvg) {
       surface_.reset(cairo_svg_surface_create_for_stream(&appendToString, &data_, kFigureWidth, kFigureHeight));
 #if CAIRO_VERSION >= CAIRO_VERSION_ENCODE(1, 16, 0)
       cairo_svg_surface_set_document_unit(surface_.get(), CAIRO_SVG_UNIT_PT);
@@ -82,13 +82,13 @@ class Canvas {
   }
 
   cairo_t* cr() const { return context_.get(); }
-  Format format() const { return format_; }
+  FigureFormat format() const { return format_; }
 
   /// Finishes the drawing and writes the file atomically.
   void write() {
     check(cairo_status(context_.get()));
     context_.reset();
-    if (format_ == Format::kPng) {
+    if (format_ == FigureFormat::kPng) {
       cairo_surface_flush(surface_.get());
       check(cairo_surface_write_to_png_stream(surface_.get(), &appendToString, &data_));
     } else {
@@ -106,7 +106,7 @@ class Canvas {
     }
   }
 
-  Format format_;
+  FigureFormat format_;
   std::string path_;
   std::string data_;  // before the surface: the SVG surface writes into it until destroyed
   SurfacePtr surface_;
@@ -150,19 +150,13 @@ constexpr double kTickLength = 5.0;
 
 enum class VAlign { kTop, kMiddle, kBaseline, kBottom };
 
-/// Draws `text` anchored at (x, y): h_align 0 = left, 0.5 = centre, 1 = right of the anchor;
-/// `angle` rotates it about the anchor (radians, cairo's clockwise sense: −π/2 reads upwards).
-void drawText(cairo_t* cr, const std::string& text, double x, double y, double size, double h_align, VAlign v_align,
-              bool bold = false, double angle = 0.0) {
-  if (text.empty()) {
-    return;
-  }
-  cairo_save(cr);
+/// Selects the figures' font (sans-serif, `size`, bold or not) and returns where `text` starts from
+/// its anchor, in user space, for h_align and v_align (as drawText takes them).
+Vec2 selectFontAndAlign(cairo_t* cr, const std::string& text, double size, bool bold, double h_align,
+                        VAlign v_align) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
-  cairo_translate(cr, x, y);
-  cairo_rotate(cr, angle);
   cairo_text_extents_t te;
   cairo_text_extents(cr, text.c_str(), &te);
   cairo_font_extents_t fe;
@@ -174,7 +168,21 @@ void drawText(cairo_t* cr, const std::string& text, double x, double y, double s
     case VAlign::kBaseline: dy = 0.0; break;
     case VAlign::kBottom: dy = -fe.descent; break;
   }
-  cairo_move_to(cr, -h_align * te.x_advance, dy);
+  return {-h_align * te.x_advance, dy};
+}
+
+/// Draws `text` anchored at (x, y): h_align 0 = left, 0.5 = centre, 1 = right of the anchor;
+/// `angle` rotates it about the anchor (radians, cairo's clockwise sense: −π/2 reads upwards).
+void drawText(cairo_t* cr, const std::string& text, double x, double y, double size, double h_align, VAlign v_align,
+              bool bold = false, double angle = 0.0) {
+  if (text.empty()) {
+    return;
+  }
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, angle);
+  const Vec2 start = selectFontAndAlign(cr, text, size, bold, h_align, v_align);
+  cairo_move_to(cr, start.x(), start.y());
   cairo_show_text(cr, text.c_str());
   cairo_restore(cr);
 }
@@ -200,6 +208,82 @@ void paintBackground(cairo_t* cr) {
 void drawTitle(cairo_t* cr, const std::string& title, double baseline = 36.0) {
   setColor(cr, kBlack);
   drawText(cr, title, 0.5 * kFigureWidth, baseline, kTitleSize, 0.5, VAlign::kBaseline, true);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The field's markings, drawn alike wherever a figure shows the field.
+
+[[noreturn]] void failFigure(std::string_view what, std::string_view message) {
+  throw InputError(fmt::format("{}: {}", what, message));
+}
+
+/// A field a figure can draw: a positive finite length and width (the parameters validate the rest).
+void validateField(std::string_view what, const FieldGeometry& field) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(field.length) || !positive(field.width)) {
+    failFigure(what, fmt::format("expected a positive field length and width, got {} x {}", field.length,
+                                 field.width));
+  }
+}
+
+/// The colours of the markings: lines, and goals (drawn thicker).
+struct FieldInk {
+  Rgb line;
+  double line_alpha;
+  Rgb goal;
+};
+
+/// The markings of `field` [m] through the layout `l` (l.px, l.py; l.scale and l.scale_y figure units
+/// per metre along x and y): the field lines, the halfway and centre lines and the centre circle,
+/// 1.5 wide; both defense areas and both goals (each where its size is positive), goals 3 wide.
+template <class Layout>
+void drawFieldMarkings(cairo_t* cr, const FieldGeometry& field, const Layout& l, const FieldInk& ink) {
+  cairo_save(cr);
+  setColor(cr, ink.line, ink.line_alpha);
+  cairo_set_line_width(cr, 1.5);
+  const double hl = 0.5 * field.length, hw = 0.5 * field.width;
+  const auto rect = [&](double x0, double y0, double x1, double y1) {
+    cairo_rectangle(cr, l.px(std::min(x0, x1)), l.py(std::max(y0, y1)), std::abs(x1 - x0) * l.scale,
+                    std::abs(y1 - y0) * l.scale_y);
+  };
+  rect(-hl, -hw, hl, hw);
+  cairo_move_to(cr, l.px(0.0), l.py(hw));
+  cairo_line_to(cr, l.px(0.0), l.py(-hw));
+  cairo_move_to(cr, l.px(-hl), l.py(0.0));
+  cairo_line_to(cr, l.px(hl), l.py(0.0));
+  cairo_stroke(cr);
+  if (field.center_circle_radius > 0.0) {
+    cairo_new_sub_path(cr);
+    if (l.scale_y == l.scale) {
+      cairo_arc(cr, l.px(0.0), l.py(0.0), field.center_circle_radius * l.scale, 0.0, 2.0 * std::numbers::pi);
+    } else {  // an ellipse in the figure; the pen stays round (stroked after the restore)
+      cairo_save(cr);
+      cairo_translate(cr, l.px(0.0), l.py(0.0));
+      cairo_scale(cr, 1.0, l.scale_y / l.scale);
+      cairo_arc(cr, 0.0, 0.0, field.center_circle_radius * l.scale, 0.0, 2.0 * std::numbers::pi);
+      cairo_restore(cr);
+    }
+    cairo_stroke(cr);
+  }
+  for (const double side : {-1.0, 1.0}) {
+    if (field.defense_depth > 0.0 && field.defense_width > 0.0) {
+      rect(side * hl, -0.5 * field.defense_width, side * (hl - field.defense_depth), 0.5 * field.defense_width);
+      cairo_stroke(cr);
+    }
+    if (field.goal_width > 0.0 && field.goal_depth > 0.0) {
+      const double gx = side * hl, gd = side * (hl + field.goal_depth), gw = 0.5 * field.goal_width;
+      cairo_move_to(cr, l.px(gx), l.py(gw));
+      cairo_line_to(cr, l.px(gd), l.py(gw));
+      cairo_line_to(cr, l.px(gd), l.py(-gw));
+      cairo_line_to(cr, l.px(gx), l.py(-gw));
+      cairo_set_line_width(cr, 3.0);
+      setColor(cr, ink.goal);
+      cairo_stroke(cr);
+      cairo_set_line_width(cr, 1.5);
+      setColor(cr, ink.line, ink.line_alpha);
+    }
+  }
+  cairo_restore(cr);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -309,6 +393,7 @@ void validate(const HeatmapFigure& f) {
   if (f.values.size() != f.nx * f.ny) {
     throw InputError(fmt::format("heatmap figure: expected nx*ny = {} values, got {}", f.nx * f.ny, f.values.size()));
   }
+  if (f.field) validateField("heatmap figure: field", *f.field);
 }
 
 /// The cell size along y [m]: y_res when set, else res.
@@ -346,9 +431,14 @@ HeatmapLayout heatmapLayout(const HeatmapFigure& f) {
       oy_hi = std::max(oy_hi, p.y());
     }
   };
-  if (f.has_field && f.field_length > 0.0 && f.field_width > 0.0) {
-    include(Vec2(-0.5 * f.field_length, -0.5 * f.field_width));
-    include(Vec2(0.5 * f.field_length, 0.5 * f.field_width));
+  if (f.field) {
+    const double hl = 0.5 * f.field->length, hw = 0.5 * f.field->width;
+    include(Vec2(-hl, -hw));
+    include(Vec2(hl, hw));
+    if (f.field->goal_width > 0.0 && f.field->goal_depth > 0.0) {  // the goals' backs
+      include(Vec2(-hl - f.field->goal_depth, -0.5 * f.field->goal_width));
+      include(Vec2(hl + f.field->goal_depth, 0.5 * f.field->goal_width));
+    }
   }
   if (f.has_arrow) {
     include(f.arrow_from);
@@ -436,8 +526,8 @@ SurfacePtr cellImage(const HeatmapFigure& f, double c_lo, double c_hi, std::size
   return image;
 }
 
-void drawCells(cairo_t* cr, Format format, const HeatmapFigure& f, const HeatmapLayout& l, double c_lo, double c_hi,
-               const std::string& path) {
+void drawCells(cairo_t* cr, FigureFormat format, const HeatmapFigure& f, const HeatmapLayout& l, double c_lo,
+               double c_hi, const std::string& path) {
   const double gx0 = l.px(f.x_min - 0.5 * f.res);
   const double gx1 = l.px(f.x_min + (static_cast<double>(f.nx) - 0.5) * f.res);
   const double gy0 = l.py(f.y_min + (static_cast<double>(f.ny) - 0.5) * yRes(f));
@@ -448,7 +538,7 @@ void drawCells(cairo_t* cr, Format format, const HeatmapFigure& f, const Heatmap
   // viewers smooth embedded images (cairo writes no image-rendering hint), so there each cell is a
   // block of 8×8 pixels (fewer if the image would pass 4096 pixels): only its rim is blurred.
   std::size_t k = 1;
-  if (format == Format::kSvg) {
+  if (format == FigureFormat::kSvg) {
     k = std::clamp<std::size_t>(4096 / std::max(f.nx, f.ny), 1, 8);
   }
   const SurfacePtr image = cellImage(f, c_lo, c_hi, k, path);
@@ -464,18 +554,9 @@ void drawCells(cairo_t* cr, Format format, const HeatmapFigure& f, const Heatmap
   cairo_restore(cr);
 }
 
+/// The field's markings over the cells: dark lines, read on light and dark cells alike.
 void drawField(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
-  if (!f.has_field || !(f.field_length > 0.0) || !(f.field_width > 0.0)) {
-    return;
-  }
-  cairo_save(cr);
-  const double x0 = l.px(-0.5 * f.field_length), x1 = l.px(0.5 * f.field_length);
-  const double y0 = l.py(0.5 * f.field_width), y1 = l.py(-0.5 * f.field_width);
-  cairo_set_line_width(cr, 1.5);
-  cairo_set_source_rgba(cr, 0.15, 0.15, 0.15, 0.9);
-  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
-  cairo_stroke(cr);
-  cairo_restore(cr);
+  if (f.field) drawFieldMarkings(cr, *f.field, l, FieldInk{Rgb{0.15, 0.15, 0.15}, 0.9, hexRgb(0x1a1a1a)});
 }
 
 void drawArrow(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
@@ -611,6 +692,13 @@ void validate(const LinePlotFigure& f) {
 
 // ---------------------------------------------------------------------------------------------
 
+std::optional<FigureFormat> figureFormatOf(const std::string& path) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".png") return FigureFormat::kPng;
+  if (ext == ".svg") return FigureFormat::kSvg;
+  return std::nullopt;
+}
+
 Vec2 heatmapFigurePosition(const HeatmapFigure& figure, const Vec2& p_F) {
   validate(figure);
   const HeatmapLayout l = heatmapLayout(figure);
@@ -618,7 +706,7 @@ Vec2 heatmapFigurePosition(const HeatmapFigure& figure, const Vec2& p_F) {
 }
 
 void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path) {
-  const Format format = formatOf(path);
+  const FigureFormat format = formatOf(path);
   validate(figure);
   const HeatmapLayout l = heatmapLayout(figure);
   const auto [c_lo, c_hi] = colorRange(figure.values);
@@ -641,7 +729,7 @@ void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path) {
 }
 
 void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path) {
-  const Format format = formatOf(path);
+  const FigureFormat format = formatOf(path);
   validate(figure);
 
   constexpr double kLeft = 84.0, kRight = 30.0, kTop = 56.0, kBottom = 64.0;
@@ -751,28 +839,19 @@ void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path) 
 
 namespace {
 
-[[noreturn]] void failFigure(std::string_view what, std::string_view message) {
-  throw InputError(fmt::format("{}: {}", what, message));
-}
-
 void validate(const FieldFigure& f) {
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(f.field_length) || !positive(f.field_width)) {
-    failFigure("field figure", fmt::format("expected a positive field length and width, got {} x {}", f.field_length,
-                                           f.field_width));
-  }
-  const auto finite = [](const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
+  validateField("field figure", f.field);
   for (std::size_t i = 0; i < f.robots.size(); ++i) {
-    if (!finite(f.robots[i].pos) || !std::isfinite(f.robots[i].orientation)) {
+    if (!allFinite(f.robots[i].pos) || !std::isfinite(f.robots[i].orientation)) {
       failFigure("field figure", fmt::format("robots[{}]: expected a finite position and orientation", i));
     }
   }
   for (std::size_t i = 0; i < f.paths.size(); ++i) {
     for (const Vec2& p : f.paths[i].points) {
-      if (!finite(p)) failFigure("field figure", fmt::format("paths[{}]: expected finite points", i));
+      if (!allFinite(p)) failFigure("field figure", fmt::format("paths[{}]: expected finite points", i));
     }
   }
-  if (f.has_ball && !finite(f.ball)) failFigure("field figure", "ball: expected a finite position");
+  if (f.has_ball && !allFinite(f.ball)) failFigure("field figure", "ball: expected a finite position");
 }
 
 constexpr double kFieldLeft = 64.0, kFieldRight = 24.0, kFieldTop = 78.0, kFieldBottom = 56.0;
@@ -781,6 +860,7 @@ constexpr double kFieldLeft = 64.0, kFieldRight = 24.0, kFieldTop = 78.0, kField
 struct FieldLayout {
   double x_lo, x_hi, y_lo, y_hi;    // data extent [m]
   double scale;                     // figure units per metre
+  double scale_y;                   // the same along y (equal aspect)
   double left, top, width, height;  // plot area
   double px(double x) const { return left + (x - x_lo) * scale; }
   double py(double y) const { return top + (y_hi - y) * scale; }
@@ -788,15 +868,15 @@ struct FieldLayout {
 
 FieldLayout fieldLayout(const FieldFigure& f) {
   FieldLayout l{};
-  const double hx = 0.5 * f.field_length + std::max({f.boundary_goal, f.goal_depth, 0.0});
-  const double hy = 0.5 * f.field_width + std::max(f.boundary_touch, 0.0);
+  const double hx = 0.5 * f.field.length + std::max({f.field.boundary_width_goal, f.field.goal_depth, 0.0});
+  const double hy = 0.5 * f.field.width + std::max(f.field.boundary_width_touch, 0.0);
   l.x_lo = -hx;
   l.x_hi = hx;
   l.y_lo = -hy;
   l.y_hi = hy;
   const double avail_w = kFigureWidth - kFieldLeft - kFieldRight;
   const double avail_h = kFigureHeight - kFieldTop - kFieldBottom;
-  l.scale = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
+  l.scale = l.scale_y = std::min(avail_w / (l.x_hi - l.x_lo), avail_h / (l.y_hi - l.y_lo));
   l.width = (l.x_hi - l.x_lo) * l.scale;
   l.height = (l.y_hi - l.y_lo) * l.scale;
   l.left = kFieldLeft + 0.5 * (avail_w - l.width);
@@ -812,20 +892,8 @@ void drawHaloText(cairo_t* cr, const std::string& text, double x, double y, doub
                   VAlign v_align) {
   if (text.empty()) return;
   cairo_save(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t te;
-  cairo_text_extents(cr, text.c_str(), &te);
-  cairo_font_extents_t fe;
-  cairo_font_extents(cr, &fe);
-  double dy = 0.0;
-  switch (v_align) {
-    case VAlign::kTop: dy = fe.ascent; break;
-    case VAlign::kMiddle: dy = 0.5 * (fe.ascent - fe.descent); break;
-    case VAlign::kBaseline: dy = 0.0; break;
-    case VAlign::kBottom: dy = -fe.descent; break;
-  }
-  cairo_move_to(cr, x - h_align * te.x_advance, y + dy);
+  const Vec2 start = selectFontAndAlign(cr, text, size, true, h_align, v_align);
+  cairo_move_to(cr, x + start.x(), y + start.y());
   cairo_text_path(cr, text.c_str());
   cairo_set_line_width(cr, 3.0);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -836,46 +904,14 @@ void drawHaloText(cairo_t* cr, const std::string& text, double x, double y, doub
   cairo_restore(cr);
 }
 
+/// The carpet, then the markings in white (goals dark).
 void drawFieldLines(cairo_t* cr, const FieldFigure& f, const FieldLayout& l) {
   cairo_save(cr);
   setColor(cr, kCarpet);
   cairo_rectangle(cr, l.left, l.top, l.width, l.height);
   cairo_fill(cr);
-  setColor(cr, kWhite, 0.9);
-  cairo_set_line_width(cr, 1.5);
-  const double hl = 0.5 * f.field_length, hw = 0.5 * f.field_width;
-  const auto rect = [&](double x0, double y0, double x1, double y1) {
-    cairo_rectangle(cr, l.px(std::min(x0, x1)), l.py(std::max(y0, y1)), std::abs(x1 - x0) * l.scale,
-                    std::abs(y1 - y0) * l.scale);
-  };
-  rect(-hl, -hw, hl, hw);
-  cairo_move_to(cr, l.px(0.0), l.py(hw));
-  cairo_line_to(cr, l.px(0.0), l.py(-hw));
-  cairo_move_to(cr, l.px(-hl), l.py(0.0));
-  cairo_line_to(cr, l.px(hl), l.py(0.0));
-  cairo_stroke(cr);
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, l.px(0.0), l.py(0.0), f.center_circle_radius * l.scale, 0.0, 2.0 * std::numbers::pi);
-  cairo_stroke(cr);
-  for (const double side : {-1.0, 1.0}) {
-    if (f.defense_depth > 0.0 && f.defense_width > 0.0) {
-      rect(side * hl, -0.5 * f.defense_width, side * (hl - f.defense_depth), 0.5 * f.defense_width);
-      cairo_stroke(cr);
-    }
-    if (f.goal_width > 0.0 && f.goal_depth > 0.0) {
-      const double gx = side * hl, gd = side * (hl + f.goal_depth), gw = 0.5 * f.goal_width;
-      cairo_move_to(cr, l.px(gx), l.py(gw));
-      cairo_line_to(cr, l.px(gd), l.py(gw));
-      cairo_line_to(cr, l.px(gd), l.py(-gw));
-      cairo_line_to(cr, l.px(gx), l.py(-gw));
-      cairo_set_line_width(cr, 3.0);
-      setColor(cr, hexRgb(0x1a1a1a));
-      cairo_stroke(cr);
-      cairo_set_line_width(cr, 1.5);
-      setColor(cr, kWhite, 0.9);
-    }
-  }
   cairo_restore(cr);
+  drawFieldMarkings(cr, f.field, l, FieldInk{kWhite, 0.9, hexRgb(0x1a1a1a)});
 }
 
 void drawPath(cairo_t* cr, const FieldPath& p, const FieldLayout& l) {
@@ -1121,7 +1157,7 @@ Vec2 fieldFigurePosition(const FieldFigure& figure, const Vec2& p_F) {
 }
 
 void writeFieldFigure(const FieldFigure& figure, const std::string& path) {
-  const Format format = formatOf(path);
+  const FigureFormat format = formatOf(path);
   validate(figure);
   const FieldLayout l = fieldLayout(figure);
   Canvas canvas(format, path);
@@ -1137,11 +1173,11 @@ void writeFieldFigure(const FieldFigure& figure, const std::string& path) {
   cairo_rectangle(cr, l.left, l.top, l.width, l.height);
   cairo_clip(cr);
   for (const FieldPath& p : figure.paths) drawPath(cr, p, l);
-  for (const FieldRobot& r : figure.robots) drawRobot(cr, r, figure.robot_radius, l);
+  for (const FieldRobot& r : figure.robots) drawRobot(cr, r, figure.field.robot_radius, l);
   if (figure.has_ball) {
     const double bx = l.px(figure.ball.x()), by = l.py(figure.ball.y());
     cairo_new_sub_path(cr);
-    cairo_arc(cr, bx, by, std::max(figure.ball_radius * l.scale, 3.5), 0.0, 2.0 * std::numbers::pi);
+    cairo_arc(cr, bx, by, std::max(figure.field.ball_radius * l.scale, 3.5), 0.0, 2.0 * std::numbers::pi);
     setColor(cr, hexRgb(0xff7f0e));
     cairo_fill_preserve(cr);
     setColor(cr, hexRgb(0x111111));
@@ -1157,7 +1193,7 @@ void writeFieldFigure(const FieldFigure& figure, const std::string& path) {
 }
 
 void writeTimelineStripFigure(const TimelineStripFigure& figure, const std::string& path) {
-  const Format format = formatOf(path);
+  const FigureFormat format = formatOf(path);
   validate(figure);
   constexpr double kLeft = 84.0, kRight = 30.0;
   const double x0 = kLeft, x1 = kFigureWidth - kRight;

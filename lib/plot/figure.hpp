@@ -1,17 +1,21 @@
 // Figures: heatmaps over the field, line plots, field views with robots and timelines, written as
 // PNG or SVG (cairo).
 //
-// The format follows the file extension (.png or .svg, case-insensitive). A figure is
+// The format follows the file extension (.png or .svg, case-insensitive: figureFormatOf). A figure is
 // kFigureWidth × kFigureHeight (pixels for PNG, points for SVG) on a white background. Every file
 // is rendered in memory and written atomically (writeFileAtomic): a failure leaves no file behind.
-// Units are SI: positions in metres; the colour bar is in the unit its label names.
+// Units are SI: positions in metres; the colour bar is in the unit its label names. A figure that
+// shows the field draws it from the caller's FieldGeometry (core/field.hpp, the field parameters):
+// its lines, halfway and centre lines, centre circle, defense areas and goals.
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ssltool/core/field.hpp"
 #include "ssltool/core/vec2.hpp"
 
 namespace ssl {
@@ -19,6 +23,13 @@ namespace ssl {
 /// Size of every figure: pixels (PNG) or points (SVG).
 inline constexpr int kFigureWidth = 800;
 inline constexpr int kFigureHeight = 640;
+
+/// The file formats of a figure.
+enum class FigureFormat { kPng, kSvg };
+
+/// The format of the figure file `path` by its extension (.png or .svg, case-insensitive); none for
+/// another extension or none. The figure writers below take the same files and no others.
+std::optional<FigureFormat> figureFormatOf(const std::string& path);
 
 /// A scalar field over a regular grid, drawn as a heatmap with a sequential colour map.
 struct HeatmapFigure {
@@ -42,20 +53,21 @@ struct HeatmapFigure {
   bool has_arrow = false;
   Vec2 arrow_from = Vec2::Zero();
   Vec2 arrow_vec = Vec2::Zero();
-  /// The field lines rectangle |x| ≤ L/2, |y| ≤ W/2 [m].
-  bool has_field = false;
-  double field_length = 0, field_width = 0;
+  /// The field drawn over the cells (as the field figure draws its markings, in dark lines), the
+  /// view widened to hold it up to its goals; none: the cells alone.
+  std::optional<FieldGeometry> field;
 };
 
 /// Renders `figure` to `path` (.png or .svg).
 /// @throws InputError for another extension, or a figure whose grid is malformed (nx or ny zero,
-///         res not positive, values.size() ≠ nx·ny, non-finite x_min/y_min); std::runtime_error on
-///         a rendering or I/O failure (e.g. a missing directory). No file is left behind then.
+///         res not positive, values.size() ≠ nx·ny, non-finite x_min/y_min) or whose field has a
+///         non-positive length or width; std::runtime_error on a rendering or I/O failure (e.g. a
+///         missing directory). No file is left behind then.
 void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path);
 
 /// Where the field point `p_F` [m] lands in the rendered heatmap figure: pixels (PNG) or points
 /// (SVG) from the top-left corner of the figure, x right, y down. Same preconditions as
-/// writeHeatmapFigure (it throws InputError for a malformed grid).
+/// writeHeatmapFigure (it throws InputError for a malformed grid or field).
 Vec2 heatmapFigurePosition(const HeatmapFigure& figure, const Vec2& p_F);
 
 /// Line plot: several named series of (x, y) points, with axes, ticks and a legend.
@@ -73,9 +85,9 @@ struct LinePlotFigure {
 ///         std::runtime_error on a rendering or I/O failure. No file is left behind then.
 void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path);
 
-/// The field seen from above: its lines, robots as circles with their dribbler, the ball, and
-/// paths (polylines) with optional end markers. Equal aspect; the view is the field with its
-/// boundary. Colours are 0xRRGGBB.
+/// The field seen from above: its markings on the carpet, robots as circles with their dribbler, the
+/// ball, and paths (polylines) with optional end markers. Equal aspect; the view is the field with
+/// its boundary (and its goals, where they reach further). Colours are 0xRRGGBB.
 struct FieldRobot {
   Vec2 pos = Vec2::Zero();   ///< centre [m]
   double orientation = 0;    ///< heading of its front (the dribbler, drawn as a bar) [rad]
@@ -98,12 +110,9 @@ struct FieldPath {
 struct FieldFigure {
   std::string title;
   std::string subtitle;      ///< a smaller line under the title
-  double field_length = 12, field_width = 9;                 ///< between the lines [m]
-  double boundary_goal = 0.3, boundary_touch = 0.3;           ///< run-off beyond the lines [m]
-  double goal_width = 1.8, goal_depth = 0.18;                 ///< [m]
-  double defense_depth = 1.8, defense_width = 3.6;            ///< [m]
-  double center_circle_radius = 0.5;                          ///< [m]
-  double robot_radius = 0.09, ball_radius = 0.0215;           ///< [m]
+  /// The field of the caller's parameters: markings, boundary, and the robots' and ball's radii.
+  /// No defaults (all zero): a figure without a field (length or width not positive) is refused.
+  FieldGeometry field;
   std::vector<FieldRobot> robots;
   bool has_ball = false;
   Vec2 ball = Vec2::Zero();  ///< [m]

@@ -8,19 +8,17 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <omp.h>
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/embedded_params.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/parallel_for.hpp"
 
 namespace ssl {
 namespace {
 
 using nlohmann::json;
 
-// Robot ids of the league: ssl-vision's robot_id, 0..15 per team (ssl-facts.md §1a).
-constexpr int kMaxRobotId = 15;
 constexpr std::size_t kMaxRobotsPerTeam = kMaxRobotId + 1;
 // A robot is skipped only when its lower bound exceeds its team's best time by more than this [s],
 // so that rounding in the bound never drops a robot that ties.
@@ -509,13 +507,8 @@ std::vector<PossessionResult> predictPossessionBatch(const Params& params, const
                                                      std::span<const WorldState> states,
                                                      const PossessionOptions& options, int threads) {
   std::vector<PossessionResult> results(states.size());
-  const long n = static_cast<long>(states.size());
-  const int team = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for num_threads(team) schedule(dynamic, 16)
-  for (long i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    results[k] = predictPossession(params, opponent, states[k], options);
-  }
+  parallelFor<16>(states.size(), threads,
+                  [&](std::size_t k) { results[k] = predictPossession(params, opponent, states[k], options); });
   return results;
 }
 

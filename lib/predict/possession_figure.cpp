@@ -53,20 +53,9 @@ unsigned verdictColor(PossessionVerdict verdict) {
 FieldFigure possessionFrameFigure(const Params& params, const OpponentProfile& opponent, const WorldState& state,
                                   const PossessionResult& result) {
   SSL_DEMAND(state.ours.has_value());
-  const FieldGeometry& f = params.field;
   const TeamColor ours = *state.ours;
   FieldFigure fig;
-  fig.field_length = f.length;
-  fig.field_width = f.width;
-  fig.boundary_goal = f.boundary_width_goal;
-  fig.boundary_touch = f.boundary_width_touch;
-  fig.goal_width = f.goal_width;
-  fig.goal_depth = f.goal_depth;
-  fig.defense_depth = f.defense_depth;
-  fig.defense_width = f.defense_width;
-  fig.center_circle_radius = f.center_circle_radius;
-  fig.robot_radius = f.robot_radius;
-  fig.ball_radius = f.ball_radius;
+  fig.field = params.field;
   const bool ours_side = result.verdict == PossessionVerdict::kOurs || result.verdict == PossessionVerdict::kOursControlled;
   const bool their_side =
       result.verdict == PossessionVerdict::kTheirs || result.verdict == PossessionVerdict::kTheirsControlled;

@@ -1,10 +1,11 @@
 // Figures of ball possession (predict/possession.hpp): one frame like the paper's Fig. 7, and a
 // timeline strip of a log. PNG or SVG by the file extension (plot/figure.hpp), written atomically.
 //
-// The frame: the field, both teams' robots coloured by team (goalies labelled GK), the ball and its
-// path to where it stops or leaves the field, each team's best robot ringed with its planned path to
-// its catch point (predict/pursuit.hpp robotTrajectory; an opponent's first coasts through its
-// reaction delay), the verdict in the title and both best times under it.
+// The frame: the field of the parameters (params.field), both teams' robots coloured by team
+// (goalies labelled GK), the ball and its path to where it stops or leaves the field, each team's
+// best robot ringed with its planned path to its catch point (predict/pursuit.hpp robotTrajectory;
+// an opponent's first coasts through its reaction delay), the verdict in the title and both best
+// times under it.
 // The timeline: one strip coloured by verdict over the log's time, the share of each verdict in its
 // legend, and both best times below it.
 #pragma once

@@ -1,11 +1,11 @@
 #include "ssltool/predict/possession_json.hpp"
 
+#include "ssltool/core/json_vec2.hpp"
+
 namespace ssl {
 namespace {
 
 using nlohmann::json;
-
-json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
 
 json catchJson(const std::optional<RobotCatch>& c) {
   if (!c) return nullptr;
@@ -13,7 +13,7 @@ json catchJson(const std::optional<RobotCatch>& c) {
               {"id", c->id},
               {"time", c->time},
               {"method", toString(c->result.mode)},
-              {"point", vec(c->result.point)},
+              {"point", vec2ToJson(c->result.point)},
               {"reaction_delay", c->delay}};
 }
 
@@ -35,8 +35,8 @@ json toJson(const PossessionResult& r, double t, bool all_robots) {
     for (const RobotTimes& rt : r.robots) {
       robots.push_back(json{{"team", toString(rt.chosen.team)},
                             {"id", rt.chosen.id},
-                            {"pursuit", json{{"time", rt.pursuit_time}, {"point", vec(rt.pursuit_point)}}},
-                            {"intercept", json{{"time", rt.intercept_time}, {"point", vec(rt.intercept_point)}}},
+                            {"pursuit", json{{"time", rt.pursuit_time}, {"point", vec2ToJson(rt.pursuit_point)}}},
+                            {"intercept", json{{"time", rt.intercept_time}, {"point", vec2ToJson(rt.intercept_point)}}},
                             {"time", rt.chosen.time},
                             {"method", toString(rt.chosen.result.mode)}});
     }

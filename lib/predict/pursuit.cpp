@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <omp.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/parallel_for.hpp"
 #include "ssltool/model/robot_motion_2d.hpp"
 
 // The prediction itself is in predict/pursuit_impl.hpp (SSL_HD, shared with the CUDA backend); here
@@ -51,13 +51,8 @@ std::vector<PursuitResult> predictBatch(const Params& params, std::span<const Pu
                                         PredictMode mode, SearchMethod method, int threads) {
   std::vector<PursuitResult> results(scenarios.size());
   const PredictParams predict_params = predictParams(params);
-  const long n = static_cast<long>(scenarios.size());
-  const int team = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for num_threads(team) schedule(dynamic, 64)
-  for (long i = 0; i < n; ++i) {
-    results[static_cast<std::size_t>(i)] =
-        predict(predict_params, scenarios[static_cast<std::size_t>(i)], mode, method);
-  }
+  parallelFor<64>(scenarios.size(), threads,
+                  [&](std::size_t k) { results[k] = predict(predict_params, scenarios[k], mode, method); });
   return results;
 }
 

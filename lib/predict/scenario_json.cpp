@@ -5,23 +5,19 @@
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_vec2.hpp"
 
 namespace ssl {
 namespace {
 using nlohmann::json;
 
-Vec2 readVec2(const json& object, const char* key, std::string_view label) {
+// The member `key` of `object`, [x, y].
+Vec2 requiredVec2(const json& object, const char* key, std::string_view label) {
   if (!object.contains(key)) {
     throw InputError(fmt::format("{}{}: missing key", label, key));
   }
-  const json& v = object.at(key);
-  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-    throw InputError(fmt::format("{}{}: expected [x, y], two numbers, got {}", label, key, v.dump()));
-  }
-  return {v[0].get<double>(), v[1].get<double>()};
+  return vec2FromJson(object.at(key), label, key);
 }
-
-json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
 }  // namespace
 
 PursuitScenario scenarioFromJson(const json& object, std::string_view label) {
@@ -29,18 +25,18 @@ PursuitScenario scenarioFromJson(const json& object, std::string_view label) {
     throw InputError(fmt::format("{}expected a JSON object, got {}", label, object.dump()));
   }
   PursuitScenario sc;
-  sc.ball_pos = readVec2(object, "ball_pos", label);
-  sc.ball_vel = readVec2(object, "ball_vel", label);
-  sc.robot_pos = readVec2(object, "robot_pos", label);
-  sc.robot_vel = readVec2(object, "robot_vel", label);
+  sc.ball_pos = requiredVec2(object, "ball_pos", label);
+  sc.ball_vel = requiredVec2(object, "ball_vel", label);
+  sc.robot_pos = requiredVec2(object, "robot_pos", label);
+  sc.robot_vel = requiredVec2(object, "robot_vel", label);
   return sc;
 }
 
 json toJson(const PursuitResult& r) {
   return json{{"time", r.time},
-              {"point", vec(r.point)},
-              {"ball_velocity", vec(r.ball_velocity)},
-              {"robot_velocity", vec(r.robot_velocity)},
+              {"point", vec2ToJson(r.point)},
+              {"ball_velocity", vec2ToJson(r.ball_velocity)},
+              {"robot_velocity", vec2ToJson(r.robot_velocity)},
               {"detour_cost", r.detour_cost},
               {"robot_motion_time", r.robot_motion_time},
               {"mode", toString(r.mode)},

@@ -12,8 +12,6 @@
 namespace ssl {
 namespace {
 
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
 [[noreturn]] void fail(const std::string& field, std::string_view rule, const std::string& value) {
   throw InputError(fmt::format("camera model: {}: expected {}, got {}", field, rule, value));
 }
@@ -30,7 +28,7 @@ void validateCameraModel(const CameraModelConfig& c) {
       if (c.cameras[j].id == v.id)
         fail(at + ".id", fmt::format("unique (cameras[{}] has it)", j), std::to_string(v.id));
     }
-    if (!(finite(v.min) && finite(v.max) && v.min.x() < v.max.x() && v.min.y() < v.max.y())) {
+    if (!(allFinite(v.min) && allFinite(v.max) && v.min.x() < v.max.x() && v.min.y() < v.max.y())) {
       fail(at + ".max", "finite corners with max > min on both axes",
            fmt::format("min ({}, {}), max ({}, {})", v.min.x(), v.min.y(), v.max.x(), v.max.y()));
     }
@@ -38,7 +36,7 @@ void validateCameraModel(const CameraModelConfig& c) {
       fail(at + ".frame_rate", "a positive number", fmt::format("{}", v.frame_rate));
     if (!std::isfinite(v.first_capture))
       fail(at + ".first_capture", "a finite number", fmt::format("{}", v.first_capture));
-    if (!finite(v.offset)) fail(at + ".offset", "finite", fmt::format("({}, {})", v.offset.x(), v.offset.y()));
+    if (!allFinite(v.offset)) fail(at + ".offset", "finite", fmt::format("({}, {})", v.offset.x(), v.offset.y()));
   }
   const std::pair<const char*, double> non_negative[] = {
       {"position_noise", c.position_noise},   {"orientation_noise", c.orientation_noise},

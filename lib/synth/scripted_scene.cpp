@@ -13,8 +13,6 @@
 namespace ssl {
 namespace {
 
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
 [[noreturn]] void fail(const std::string& field, std::string_view rule, const std::string& value) {
   throw InputError(fmt::format("scene: {}: expected {}, got {}", field, rule, value));
 }
@@ -43,7 +41,7 @@ void validateScene(const SceneScript& script) {
   for (std::size_t i = 0; i < script.robots.size(); ++i) {
     const RobotScript& r = script.robots[i];
     const std::string at = fmt::format("robots[{}]", i);
-    if (r.id < 0 || r.id > 15) fail(at + ".id", "0..15", std::to_string(r.id));
+    if (r.id < 0 || r.id > kMaxRobotId) fail(at + ".id", fmt::format("0..{}", kMaxRobotId), std::to_string(r.id));
     for (std::size_t j = 0; j < i; ++j) {
       if (script.robots[j].team == r.team && script.robots[j].id == r.id) {
         fail(at + ".id", fmt::format("unique in its team (robots[{}] has it)", j), std::to_string(r.id));
@@ -52,7 +50,7 @@ void validateScene(const SceneScript& script) {
     const std::pair<const char*, Vec2> vectors[] = {
         {"center", r.center}, {"drift", r.drift}, {"amplitude", r.amplitude}, {"omega", r.omega}, {"phase", r.phase}};
     for (const auto& [name, v] : vectors) {
-      if (!finite(v)) fail(fmt::format("{}.{}", at, name), "finite", show(v));
+      if (!allFinite(v)) fail(fmt::format("{}.{}", at, name), "finite", show(v));
     }
     const std::pair<const char*, double> scalars[] = {
         {"theta0", r.theta0}, {"spin", r.spin}, {"wobble", r.wobble}, {"wobble_omega", r.wobble_omega}};
@@ -61,7 +59,7 @@ void validateScene(const SceneScript& script) {
     }
     checkIntervals(r.absent, at + ".absent");
   }
-  if (!finite(script.ball.start)) fail("ball.start", "finite", show(script.ball.start));
+  if (!allFinite(script.ball.start)) fail("ball.start", "finite", show(script.ball.start));
   for (std::size_t i = 0; i < script.ball.kicks.size(); ++i) {
     const BallKick& k = script.ball.kicks[i];
     const std::string at = fmt::format("ball.kicks[{}]", i);
@@ -69,7 +67,7 @@ void validateScene(const SceneScript& script) {
     if (!(std::isfinite(k.t) && k.t >= t_min && k.t <= script.duration)) {
       fail(at + ".t", fmt::format("a time in [{}, duration {}]", t_min, script.duration), fmt::format("{}", k.t));
     }
-    if (!finite(k.vel)) fail(at + ".vel", "finite", show(k.vel));
+    if (!allFinite(k.vel)) fail(at + ".vel", "finite", show(k.vel));
   }
   checkIntervals(script.ball.hidden, "ball.hidden");
 }

@@ -17,8 +17,6 @@ TeamColor slotTeam(int slot) { return slot <= kMaxRobotId ? TeamColor::kYellow :
 
 int slotId(int slot) { return slot % (kMaxRobotId + 1); }
 
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
 }  // namespace
 
 void validateFrame(const CameraFrame& frame) {
@@ -36,7 +34,7 @@ void validateFrame(const CameraFrame& frame) {
   };
   for (std::size_t i = 0; i < frame.balls.size(); ++i) {
     const BallDetection& b = frame.balls[i];
-    if (!finite(b.pos)) fail(fmt::format("balls[{}].pos", i), "finite", fmt::format("({}, {})", b.pos.x(), b.pos.y()));
+    if (!allFinite(b.pos)) fail(fmt::format("balls[{}].pos", i), "finite", fmt::format("({}, {})", b.pos.x(), b.pos.y()));
     if (!std::isfinite(b.z)) fail(fmt::format("balls[{}].z", i), "finite", fmt::format("{}", b.z));
     checkConfidence(fmt::format("balls[{}].confidence", i), b.confidence);
   }
@@ -44,7 +42,7 @@ void validateFrame(const CameraFrame& frame) {
     const RobotDetection& r = frame.robots[i];
     if (r.id < 0 || r.id > kMaxRobotId)
       fail(fmt::format("robots[{}].id", i), fmt::format("0..{}", kMaxRobotId), std::to_string(r.id));
-    if (!finite(r.pos)) fail(fmt::format("robots[{}].pos", i), "finite", fmt::format("({}, {})", r.pos.x(), r.pos.y()));
+    if (!allFinite(r.pos)) fail(fmt::format("robots[{}].pos", i), "finite", fmt::format("({}, {})", r.pos.x(), r.pos.y()));
     if (r.orientation && !std::isfinite(*r.orientation)) {
       fail(fmt::format("robots[{}].orientation", i), "finite", fmt::format("{}", *r.orientation));
     }

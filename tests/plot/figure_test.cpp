@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/params.hpp"
 
 namespace ssl {
 namespace {
@@ -44,6 +45,16 @@ std::uint32_t bigEndian32(const std::string& data, std::size_t at) {
 constexpr std::size_t kNx = 20, kNy = 10;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+/// A 2 m × 1 m field whose lines run along the test heatmap's outer cell edges.
+FieldGeometry smallField() {
+  return FieldGeometry{.length = 2.0, .width = 1.0, .goal_width = 0.3, .goal_depth = 0.1, .defense_depth = 0.25,
+                       .defense_width = 0.5, .boundary_width_touch = 0.0, .boundary_width_goal = 0.0,
+                       .center_circle_radius = 0.15, .ball_radius = 0.0215, .robot_radius = 0.09};
+}
+
+/// The field of a division's parameter file (data/params/field-a.json, field-b.json).
+FieldGeometry divisionField(const std::string& division) { return loadParams(ParamsSource{division, ""}).field; }
+
 /// 20×10 cells of 0.1 m from (−1, −0.5): value = i + 2j (gradient), a NaN block at i = 15..17, j = 2..4.
 HeatmapFigure testHeatmap() {
   HeatmapFigure f;
@@ -67,9 +78,7 @@ HeatmapFigure testHeatmap() {
   f.has_arrow = true;
   f.arrow_from = Vec2(-0.5, 0.0);
   f.arrow_vec = Vec2(1.5, 0.5);
-  f.has_field = true;
-  f.field_length = 2.0;
-  f.field_width = 1.0;
+  f.field = smallField();
   return f;
 }
 
@@ -252,6 +261,143 @@ TEST_CASE("writeHeatmapFigure draws a figure whose values are all equal or all N
   CHECK(flat.pixel(p) != 0xffffffffU);  // a mid-range colour
   CHECK(nan.pixel(p) == 0xffffffffU);
   fs::remove_all(dir);
+}
+
+/// An empty heatmap (every cell NaN, so unpainted) over `field` with its boundary, at 0.1 m cells,
+/// as `ssltool heatmap --full-field` lays it out.
+HeatmapFigure emptyFieldHeatmap(const FieldGeometry& field) {
+  HeatmapFigure f;
+  const double hx = 0.5 * field.length + field.boundary_width_goal, hy = 0.5 * field.width + field.boundary_width_touch;
+  f.res = 0.1;
+  f.x_min = -hx;
+  f.y_min = -hy;
+  f.nx = static_cast<std::size_t>(std::lround(2.0 * hx / f.res)) + 1;
+  f.ny = static_cast<std::size_t>(std::lround(2.0 * hy / f.res)) + 1;
+  f.values.assign(f.nx * f.ny, kNaN);
+  f.field = field;
+  return f;
+}
+
+bool dark(std::uint32_t argb) {
+  const unsigned r = (argb >> 16) & 0xffU, g = (argb >> 8) & 0xffU, b = argb & 0xffU;
+  return r + g + b < 3 * 180;
+}
+
+TEST_CASE("a heatmap draws the field of its parameters: lines, defense areas, goals, centre circle",
+          "[io][figure]") {
+  const fs::path dir = freshDir("heat_field");
+  for (const std::string division : {"A", "B"}) {
+    CAPTURE(division);
+    const FieldGeometry field = divisionField(division);
+    const HeatmapFigure f = emptyFieldHeatmap(field);
+    const fs::path path = dir / ("field_" + division + ".png");
+    writeHeatmapFigure(f, path.string());
+    const Png png(path);
+    REQUIRE(png.ok());
+    const double hl = 0.5 * field.length, hw = 0.5 * field.width, c45 = std::sqrt(0.5);
+    // Lines (1.5 wide, dark grey) where the field parameters put them, on the white of NaN cells.
+    // y = hw/2 and the like keep each sample off the centre line (y = 0) and off corners.
+    const Vec2 on_lines[] = {
+        {hl - field.defense_depth, 0.25 * field.defense_width},   // the defense area's front, right
+        {-hl + field.defense_depth, -0.25 * field.defense_width}, // and left
+        {hl - 0.5 * field.defense_depth, 0.5 * field.defense_width},  // its side
+        {0.5 * hl, hw},                                           // a touch line
+        {-hl, 0.5 * (0.5 * field.defense_width + hw)},            // a goal line beside the defense area
+        {0.0, 0.5 * hw},                                          // the halfway line
+        {0.5 * hl, 0.0},                                          // the centre line
+        {c45 * field.center_circle_radius, c45 * field.center_circle_radius},  // the centre circle
+        {-c45 * field.center_circle_radius, -c45 * field.center_circle_radius}};
+    for (const Vec2& p : on_lines) {
+      CAPTURE(p.transpose());
+      CHECK(dark(png.pixel(heatmapFigurePosition(f, p))));
+    }
+    // The goals' backs (3 wide, near black) behind both goal lines.
+    for (const double side : {-1.0, 1.0}) {
+      const std::uint32_t goal = png.pixel(heatmapFigurePosition(f, {side * (hl + field.goal_depth), 0.25 * field.goal_width}));
+      CAPTURE(side, goal);
+      CHECK(((goal >> 16) & 0xffU) < 80);
+    }
+    // Between the lines: white (unpainted cells). Inside the defense area, and just in front of it.
+    for (const Vec2& p : {Vec2(hl - 0.5 * field.defense_depth, 0.25 * field.defense_width),
+                          Vec2(hl - field.defense_depth - 0.2, 0.25 * field.defense_width),
+                          Vec2(0.5 * (field.center_circle_radius + hl - field.defense_depth), 0.5 * hw)}) {
+      CAPTURE(p.transpose());
+      CHECK(png.pixel(heatmapFigurePosition(f, p)) == 0xffffffffU);
+    }
+  }
+  // Division B's defense area is 1 m deep: its front line at x = 3.5 m, where Division A has none.
+  const HeatmapFigure a = emptyFieldHeatmap(divisionField("A"));
+  const Png png_a(dir / "field_A.png");
+  REQUIRE(png_a.ok());
+  CHECK(png_a.pixel(heatmapFigurePosition(a, {3.5, 0.5})) == 0xffffffffU);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a heatmap without a field draws no lines; a field without a size is refused", "[io][figure]") {
+  const fs::path dir = freshDir("heat_no_field");
+  HeatmapFigure f = emptyFieldHeatmap(divisionField("B"));
+  f.field.reset();
+  writeHeatmapFigure(f, (dir / "none.png").string());
+  const Png png(dir / "none.png");
+  REQUIRE(png.ok());
+  CHECK(png.pixel(heatmapFigurePosition(f, {3.5, 0.5})) == 0xffffffffU);  // B's defense area front
+  CHECK(png.pixel(heatmapFigurePosition(f, {0.0, 1.5})) == 0xffffffffU);  // the halfway line
+  f.field = FieldGeometry{};
+  CHECK_THROWS_WITH(writeHeatmapFigure(f, (dir / "bad.png").string()),
+                    "heatmap figure: field: expected a positive field length and width, got 0 x 0");
+  CHECK_FALSE(fs::exists(dir / "bad.png"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a field figure draws the field of its parameters, Division A and B", "[io][figure]") {
+  const fs::path dir = freshDir("field");
+  for (const std::string division : {"A", "B"}) {
+    CAPTURE(division);
+    FieldFigure f;
+    f.field = divisionField(division);
+    const FieldGeometry& field = f.field;
+    const fs::path path = dir / ("field_" + division + ".png");
+    writeFieldFigure(f, path.string());
+    const Png png(path);
+    REQUIRE(png.ok());
+    const double hl = 0.5 * field.length, hw = 0.5 * field.width;
+    // Equal aspect over the field with its boundary.
+    const Vec2 corner = fieldFigurePosition(f, {hl + field.boundary_width_goal, hw + field.boundary_width_touch});
+    const Vec2 far_corner = fieldFigurePosition(f, {-hl - field.boundary_width_goal, -hw - field.boundary_width_touch});
+    CHECK((corner.x() - far_corner.x()) / (far_corner.y() - corner.y()) ==
+          Approx((field.length + 2 * field.boundary_width_goal) / (field.width + 2 * field.boundary_width_touch))
+              .epsilon(1e-12));
+    const auto white = [](std::uint32_t argb) {  // a line (white at 0.9, antialiased) over the carpet
+      return ((argb >> 16) & 0xffU) > 120 && (argb & 0xffU) > 120;
+    };
+    const auto carpet = [](std::uint32_t argb) {
+      return ((argb >> 8) & 0xffU) > ((argb >> 16) & 0xffU) + 40;  // green 0x3f8f46
+    };
+    for (const Vec2& p : {Vec2(hl - field.defense_depth, 0.25 * field.defense_width),
+                          Vec2(-hl + 0.5 * field.defense_depth, 0.5 * field.defense_width), Vec2(0.5 * hl, -hw)}) {
+      CAPTURE(p.transpose());
+      CHECK(white(png.pixel(fieldFigurePosition(f, p))));
+    }
+    const std::uint32_t goal = png.pixel(fieldFigurePosition(f, {-hl - field.goal_depth, -0.25 * field.goal_width}));
+    CHECK(((goal >> 8) & 0xffU) < 60);  // 0x1a1a1a on the carpet
+    CHECK(carpet(png.pixel(fieldFigurePosition(f, {hl - 0.5 * field.defense_depth, 0.25 * field.defense_width}))));
+    CHECK(carpet(png.pixel(fieldFigurePosition(f, {hl - field.defense_depth - 0.2, 0.25 * field.defense_width}))));
+  }
+  FieldFigure no_field;
+  CHECK_THROWS_WITH(writeFieldFigure(no_field, (dir / "bad.png").string()),
+                    "field figure: expected a positive field length and width, got 0 x 0");
+  CHECK_FALSE(fs::exists(dir / "bad.png"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("figureFormatOf: .png and .svg in any case, nothing else", "[io][figure]") {
+  CHECK(figureFormatOf("a/b.png") == FigureFormat::kPng);
+  CHECK(figureFormatOf("B.PNG") == FigureFormat::kPng);
+  CHECK(figureFormatOf("x.Svg") == FigureFormat::kSvg);
+  CHECK_FALSE(figureFormatOf("x.jpg"));
+  CHECK_FALSE(figureFormatOf("png"));
+  CHECK_FALSE(figureFormatOf("dir.png/x"));
+  CHECK_FALSE(figureFormatOf(""));
 }
 
 TEST_CASE("writeLinePlotFigure writes a valid PNG and SVG", "[io][figure]") {

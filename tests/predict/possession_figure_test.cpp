@@ -158,6 +158,47 @@ TEST_CASE("the frame PNG has the teams' colours where the robots are and the bal
   CHECK(svg.find("<svg") != std::string::npos);
 }
 
+TEST_CASE("the frame draws the field of the parameters: a Division B field", "[io][possession_figure]") {
+  const fs::path dir = freshDir("frame_b");
+  const Params params = loadParams(ParamsSource{"B", ""});
+  const OpponentProfile opponent = loadOpponentProfile("default");
+  WorldState s;
+  s.ours = TeamColor::kBlue;
+  s.ball = BallState{{0.5, -1.0}, {1.0, 1.2}};
+  s.robots = {robot(TeamColor::kBlue, 1, {-1, -2}), robot(TeamColor::kYellow, 2, {2, -1.5})};
+  const PossessionResult r = predictPossession(params, opponent, s);
+  const FieldFigure f = possessionFrameFigure(params, opponent, s, r);
+  // The figure's field is the parameters' field, every value of it.
+  const FieldGeometry& g = params.field;
+  CHECK(f.field.length == g.length);
+  CHECK(f.field.width == g.width);
+  CHECK(f.field.goal_width == g.goal_width);
+  CHECK(f.field.goal_depth == g.goal_depth);
+  CHECK(f.field.defense_depth == g.defense_depth);
+  CHECK(f.field.defense_width == g.defense_width);
+  CHECK(f.field.boundary_width_goal == g.boundary_width_goal);
+  CHECK(f.field.boundary_width_touch == g.boundary_width_touch);
+  CHECK(f.field.center_circle_radius == g.center_circle_radius);
+  CHECK(f.field.robot_radius == g.robot_radius);
+  CHECK(f.field.ball_radius == g.ball_radius);
+  writePossessionFrameFigure(params, opponent, s, r, (dir / "frame.png").string());
+  const Png png(dir / "frame.png");
+  REQUIRE(png.ok());
+  // Division B (data/params/field-b.json): 9 m × 6 m, defense areas 1 m deep and 2 m wide, goals
+  // 1 m wide. The right defense area's front line at x = 3.5 m is a white line on the carpet; its
+  // inside is carpet; the right goal's back at x = 4.68 m is dark.
+  const std::uint32_t line = png.pixel(fieldFigurePosition(f, {3.5, 0.5}));
+  CAPTURE(line);
+  CHECK(red(line) > 120);
+  CHECK(blue(line) > 120);
+  const std::uint32_t inside = png.pixel(fieldFigurePosition(f, {4.0, 0.5}));
+  CHECK(green(inside) > red(inside) + 40);
+  const std::uint32_t goal = png.pixel(fieldFigurePosition(f, {4.68, 0.25}));
+  CAPTURE(goal);
+  CHECK(green(goal) < 60);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("figure errors from a wrong extension or a missing directory leave no file", "[io][possession_figure]") {
   const fs::path dir = freshDir("errors");
   const Params params = Params::defaults();
@@ -169,9 +210,12 @@ TEST_CASE("figure errors from a wrong extension or a missing directory leave no 
                   std::runtime_error);
   CHECK(fs::is_empty(dir));
   FieldFigure bad;
-  bad.field_length = 0;
-  CHECK_THROWS_AS(writeFieldFigure(bad, (dir / "bad.png").string()), InputError);
+  bad.field = params.field;
+  bad.field.length = 0;
+  CHECK_THROWS_WITH(writeFieldFigure(bad, (dir / "bad.png").string()),
+                    "field figure: expected a positive field length and width, got 0 x 9");
   FieldFigure nan_robot;
+  nan_robot.field = params.field;
   nan_robot.robots.push_back(FieldRobot{{std::nan(""), 0}, 0, 0, "", false, false});
   CHECK_THROWS_WITH(writeFieldFigure(nan_robot, (dir / "bad.png").string()),
                     "field figure: robots[0]: expected a finite position and orientation");

@@ -1,0 +1,37 @@
+// A 2D vector in JSON: [x, y], an array of two finite numbers (metres or m/s in the field frame F,
+// as the schema that holds it says). The one reader and writer of that pair for every JSON schema of
+// the library (predict's scenarios and possession results, core's world states); whether a key must
+// be there is the caller's.
+#pragma once
+
+#include <cmath>
+#include <string_view>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "ssltool/core/error.hpp"
+#include "ssltool/core/vec2.hpp"
+
+namespace ssl {
+
+/// `value` as a Vec2. `label` (e.g. "line 3: ") and `key` (e.g. "robots[0].pos") name it in errors.
+/// @throws InputError "{label}{key}: expected [x, y], two numbers, got {value}" when `value` is not
+///         an array of two numbers, "{label}{key}: expected a finite number, got {number}" when one is
+///         not finite (JSON text cannot hold one; a json built in code can).
+inline Vec2 vec2FromJson(const nlohmann::json& value, std::string_view label, std::string_view key) {
+  if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) {
+    throw InputError(fmt::format("{}{}: expected [x, y], two numbers, got {}", label, key, value.dump()));
+  }
+  for (const nlohmann::json& number : value) {
+    if (!std::isfinite(number.get<double>())) {
+      throw InputError(fmt::format("{}{}: expected a finite number, got {}", label, key, number.dump()));
+    }
+  }
+  return {value[0].get<double>(), value[1].get<double>()};
+}
+
+/// `v` as [x, y].
+inline nlohmann::json vec2ToJson(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
+
+}  // namespace ssl
