@@ -679,6 +679,80 @@ std::pair<AxisMap, Ticks> niceAxis(double lo, double hi, double pixel_lo, double
   return {AxisMap{nice_lo, nice_hi, pixel_lo, pixel_hi}, niceTicks(nice_lo, nice_hi, target)};
 }
 
+/// The series as lines (a lone finite point as a dot), clipped to the plot area, and their legend.
+void drawSeries(cairo_t* cr, const std::vector<LineSeries>& series, const AxisMap& mx, const AxisMap& my, double x0,
+                double y0, double x1, double y1) {
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, 2.0);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t n = 0; n < series.size(); ++n) {
+    const LineSeries& s = series[n];
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    std::size_t run = 0;
+    double last_x = 0.0, last_y = 0.0;
+    const auto endRun = [&]() {
+      cairo_stroke(cr);
+      if (run == 1) {
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, last_x, last_y, 2.5, 0.0, 2.0 * std::numbers::pi);
+        cairo_fill(cr);
+      }
+      run = 0;
+    };
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+        endRun();
+        continue;
+      }
+      last_x = mx(s.x[k]);
+      last_y = my(s.y[k]);
+      if (run == 0) {
+        cairo_move_to(cr, last_x, last_y);
+      } else {
+        cairo_line_to(cr, last_x, last_y);
+      }
+      ++run;
+    }
+    endRun();
+  }
+  cairo_restore(cr);
+  double legend_width = 0.0;
+  std::size_t rows = 0;
+  for (const LineSeries& s : series) {
+    if (!s.name.empty()) {
+      legend_width = std::max(legend_width, textWidth(cr, s.name, kTickSize));
+      ++rows;
+    }
+  }
+  if (rows == 0) return;
+  constexpr double kRow = 18.0, kPad = 8.0, kSample = 24.0;
+  const double w = legend_width + kSample + 3.0 * kPad, h = static_cast<double>(rows) * kRow + kPad;
+  const double lx = x1 - 10.0 - w, ly = y0 + 10.0;
+  cairo_save(cr);
+  cairo_rectangle(cr, lx, ly, w, h);
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 1.0);
+  setColor(cr, hexRgb(0x999999));
+  cairo_stroke(cr);
+  std::size_t row = 0;
+  for (std::size_t n = 0; n < series.size(); ++n) {
+    if (series[n].name.empty()) continue;
+    const double y = ly + 0.5 * kPad + (static_cast<double>(row) + 0.5) * kRow;
+    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
+    cairo_set_line_width(cr, 2.0);
+    cairo_move_to(cr, lx + kPad, y);
+    cairo_line_to(cr, lx + kPad + kSample, y);
+    cairo_stroke(cr);
+    setColor(cr, kBlack);
+    drawText(cr, series[n].name, lx + 2.0 * kPad + kSample, y, kTickSize, 0.0, VAlign::kMiddle);
+    ++row;
+  }
+  cairo_restore(cr);
+}
+
 void validate(const LinePlotFigure& f) {
   for (const LineSeries& s : f.series) {
     if (s.x.size() != s.y.size()) {
@@ -753,82 +827,7 @@ void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path) 
   paintBackground(cr);
   drawAxes(cr, x0, y0, x1, y1, mx, tx, my, ty, figure.x_label, figure.y_label, true);
 
-  cairo_save(cr);
-  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
-  cairo_clip(cr);
-  cairo_set_line_width(cr, 2.0);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (std::size_t n = 0; n < figure.series.size(); ++n) {
-    const LineSeries& s = figure.series[n];
-    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
-    std::size_t run = 0;  // points in the current unbroken run
-    double last_x = 0.0, last_y = 0.0;
-    const auto endRun = [&]() {
-      if (run == 1) {  // a lone point: a dot
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, last_x, last_y, 2.5, 0.0, 2.0 * std::numbers::pi);
-        cairo_fill(cr);
-      }
-      run = 0;
-    };
-    for (std::size_t k = 0; k < s.x.size(); ++k) {
-      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
-        cairo_stroke(cr);
-        endRun();
-        continue;
-      }
-      last_x = mx(s.x[k]);
-      last_y = my(s.y[k]);
-      if (run == 0) {
-        cairo_move_to(cr, last_x, last_y);
-      } else {
-        cairo_line_to(cr, last_x, last_y);
-      }
-      ++run;
-    }
-    cairo_stroke(cr);
-    endRun();
-  }
-  cairo_restore(cr);
-
-  // Legend: top right inside the plot area, one row per named series.
-  double legend_width = 0.0;
-  std::size_t rows = 0;
-  for (const LineSeries& s : figure.series) {
-    if (!s.name.empty()) {
-      legend_width = std::max(legend_width, textWidth(cr, s.name, kTickSize));
-      ++rows;
-    }
-  }
-  if (rows > 0) {
-    constexpr double kRow = 18.0, kPad = 8.0, kSample = 24.0;
-    const double w = legend_width + kSample + 3.0 * kPad;
-    const double h = static_cast<double>(rows) * kRow + kPad;
-    const double lx = x1 - 10.0 - w, ly = y0 + 10.0;
-    cairo_save(cr);
-    cairo_rectangle(cr, lx, ly, w, h);
-    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
-    cairo_fill_preserve(cr);
-    cairo_set_line_width(cr, 1.0);
-    setColor(cr, hexRgb(0x999999));
-    cairo_stroke(cr);
-    std::size_t row = 0;
-    for (std::size_t n = 0; n < figure.series.size(); ++n) {
-      if (figure.series[n].name.empty()) {
-        continue;
-      }
-      const double y = ly + 0.5 * kPad + (static_cast<double>(row) + 0.5) * kRow;
-      setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
-      cairo_set_line_width(cr, 2.0);
-      cairo_move_to(cr, lx + kPad, y);
-      cairo_line_to(cr, lx + kPad + kSample, y);
-      cairo_stroke(cr);
-      setColor(cr, kBlack);
-      drawText(cr, figure.series[n].name, lx + 2.0 * kPad + kSample, y, kTickSize, 0.0, VAlign::kMiddle);
-      ++row;
-    }
-    cairo_restore(cr);
-  }
+  drawSeries(cr, figure.series, mx, my, x0, y0, x1, y1);
   drawTitle(cr, figure.title);
   canvas.write();
 }
@@ -1072,80 +1071,6 @@ void validate(const TimelineStripFigure& f) {
                                                 s.x.size(), s.y.size()));
     }
   }
-}
-
-/// The series as lines (a lone finite point as a dot), clipped to the plot area, and their legend.
-void drawSeries(cairo_t* cr, const std::vector<LineSeries>& series, const AxisMap& mx, const AxisMap& my, double x0,
-                double y0, double x1, double y1) {
-  cairo_save(cr);
-  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
-  cairo_clip(cr);
-  cairo_set_line_width(cr, 2.0);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (std::size_t n = 0; n < series.size(); ++n) {
-    const LineSeries& s = series[n];
-    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
-    std::size_t run = 0;
-    double last_x = 0.0, last_y = 0.0;
-    const auto endRun = [&]() {
-      cairo_stroke(cr);
-      if (run == 1) {
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, last_x, last_y, 2.5, 0.0, 2.0 * std::numbers::pi);
-        cairo_fill(cr);
-      }
-      run = 0;
-    };
-    for (std::size_t k = 0; k < s.x.size(); ++k) {
-      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
-        endRun();
-        continue;
-      }
-      last_x = mx(s.x[k]);
-      last_y = my(s.y[k]);
-      if (run == 0) {
-        cairo_move_to(cr, last_x, last_y);
-      } else {
-        cairo_line_to(cr, last_x, last_y);
-      }
-      ++run;
-    }
-    endRun();
-  }
-  cairo_restore(cr);
-  double legend_width = 0.0;
-  std::size_t rows = 0;
-  for (const LineSeries& s : series) {
-    if (!s.name.empty()) {
-      legend_width = std::max(legend_width, textWidth(cr, s.name, kTickSize));
-      ++rows;
-    }
-  }
-  if (rows == 0) return;
-  constexpr double kRow = 18.0, kPad = 8.0, kSample = 24.0;
-  const double w = legend_width + kSample + 3.0 * kPad, h = static_cast<double>(rows) * kRow + kPad;
-  const double lx = x1 - 10.0 - w, ly = y0 + 10.0;
-  cairo_save(cr);
-  cairo_rectangle(cr, lx, ly, w, h);
-  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
-  cairo_fill_preserve(cr);
-  cairo_set_line_width(cr, 1.0);
-  setColor(cr, hexRgb(0x999999));
-  cairo_stroke(cr);
-  std::size_t row = 0;
-  for (std::size_t n = 0; n < series.size(); ++n) {
-    if (series[n].name.empty()) continue;
-    const double y = ly + 0.5 * kPad + (static_cast<double>(row) + 0.5) * kRow;
-    setColor(cr, hexRgb(kSeriesColors[n % kSeriesColors.size()]));
-    cairo_set_line_width(cr, 2.0);
-    cairo_move_to(cr, lx + kPad, y);
-    cairo_line_to(cr, lx + kPad + kSample, y);
-    cairo_stroke(cr);
-    setColor(cr, kBlack);
-    drawText(cr, series[n].name, lx + 2.0 * kPad + kSample, y, kTickSize, 0.0, VAlign::kMiddle);
-    ++row;
-  }
-  cairo_restore(cr);
 }
 
 }  // namespace

@@ -313,7 +313,8 @@ TEST_CASE("a heatmap draws the field of its parameters: lines, defense areas, go
     }
     // The goals' backs (3 wide, near black) behind both goal lines.
     for (const double side : {-1.0, 1.0}) {
-      const std::uint32_t goal = png.pixel(heatmapFigurePosition(f, {side * (hl + field.goal_depth), 0.25 * field.goal_width}));
+      const Vec2 back(side * (hl + field.goal_depth), 0.25 * field.goal_width);
+      const std::uint32_t goal = png.pixel(heatmapFigurePosition(f, back));
       CAPTURE(side, goal);
       CHECK(((goal >> 16) & 0xffU) < 80);
     }
