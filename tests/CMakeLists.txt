@@ -10,6 +10,19 @@ if(SSL_SANITIZE STREQUAL "address")
   set(SSL_TEST_ENVIRONMENT ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
 
+# Every test runs in a private temporary directory, as TMPDIR and as its working directory (an
+# ssltool child inherits both); support/temp_dir.hpp makes each test's own folder there. A fixture
+# empties it before the first test, and its check fails after the last when anything is left.
+set(SSL_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${SSL_TEST_TMPDIR})  # catch_discover_tests lists the tests in it at build time
+foreach(mode setup check)
+  add_test(NAME tmpdir:${mode} COMMAND ${CMAKE_COMMAND} -DDIR=${SSL_TEST_TMPDIR} -DMODE=${mode}
+                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/test_tmpdir.cmake)
+endforeach()
+set_tests_properties(tmpdir:setup PROPERTIES FIXTURES_SETUP ssl_tmpdir)
+set_tests_properties(tmpdir:check PROPERTIES FIXTURES_CLEANUP ssl_tmpdir)
+set(SSL_TEST_PROPERTIES ENVIRONMENT_MODIFICATION TMPDIR=set:${SSL_TEST_TMPDIR} FIXTURES_REQUIRED ssl_tmpdir)
+
 # One executable per library module, one ctest test per TEST_CASE (catch_discover_tests).
 function(ssl_add_test name)
   add_executable(${name} ${ARGN})
@@ -17,7 +30,8 @@ function(ssl_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>"
                                              SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 120 ${SSL_TEST_ENVIRONMENT})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" WORKING_DIRECTORY ${SSL_TEST_TMPDIR}
+                       PROPERTIES TIMEOUT 120 ${SSL_TEST_PROPERTIES} ${SSL_TEST_ENVIRONMENT})
 endfunction()
 
 ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp
@@ -35,7 +49,7 @@ ssl_add_test(net_test net/udp_test.cpp)
 # The wire tests write league packets with protoc's classes: the only tests that see *.pb.h.
 ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.cpp)
 target_link_libraries(protocol_test PRIVATE ssl_proto)
-ssl_add_test(logfile_test logfile/ssl_log_test.cpp support/run_ssltool.cpp)
+ssl_add_test(logfile_test logfile/ssl_log_test.cpp)
 target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
 ssl_add_test(compute_test compute/heatmap_test.cpp)
 ssl_add_test(dribbler_test dribbler/contact_model_test.cpp)
@@ -48,14 +62,14 @@ ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp cli/heatmap_
 add_dependencies(cli_test ssltool)
 ssl_add_test(log_cli_test cli/log_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_cli_test ssltool)
-ssl_add_test(pipeline_test pipeline/log_world_test.cpp support/run_ssltool.cpp)
-add_dependencies(pipeline_test ssltool)
+ssl_add_test(pipeline_test pipeline/log_world_test.cpp)
 ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_export_cli_test ssltool)
 
 add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_planner_test.cpp firmware/velocity_pid_test.cpp)
 target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)
-catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:")
+catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:" WORKING_DIRECTORY ${SSL_TEST_TMPDIR}
+                     PROPERTIES ${SSL_TEST_PROPERTIES})
 
 add_subdirectory(architecture)
 add_subdirectory(bench)

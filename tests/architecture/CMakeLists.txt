@@ -11,7 +11,9 @@ function(ssl_check_include module header expect)
     COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
             "-DINCLUDES=${includes}"
             -DHEADER=${header} -DEXPECT=${expect} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${name}
-            -P ${PROJECT_SOURCE_DIR}/cmake/check_include.cmake)
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_include.cmake
+    WORKING_DIRECTORY ${SSL_TEST_TMPDIR})
+  set_tests_properties(architecture:${module}_${expect}_${name} PROPERTIES ${SSL_TEST_PROPERTIES})
 endfunction()
 
 ssl_check_include(core ssltool/core/vec2.hpp compiles)

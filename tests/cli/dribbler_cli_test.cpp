@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl::test {
 
@@ -27,7 +28,8 @@ TEST_CASE("dribbler-sim --json gives one run per default M with every parameter"
 }
 
 TEST_CASE("dribbler-sim writes its CSV and Fig. 2", "[cli][dribbler]") {
-  const std::string dir = freshTempDir("dribbler");
+  const TempDir tmp("dribbler");
+  const std::string& dir = tmp.string();
   const RunResult r = runSsltool("dribbler-sim --t-end 0.1 --M 0.05,0.1 --csv " + dir + "/run.csv --plot " + dir + "/fig2.png");
   REQUIRE(r.exit_code == 0);
   std::ifstream in(dir + "/run.csv");
@@ -38,11 +40,11 @@ TEST_CASE("dribbler-sim writes its CSV and Fig. 2", "[cli][dribbler]") {
   for (std::string line; std::getline(in, line);) ++lines;
   CHECK(lines >= 2 * 1001);  // two runs of 1000 steps plus their switches
   CHECK(std::filesystem::file_size(dir + "/fig2.png") > 1000);
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("dribbler-sim sweeps in two dimensions and plots a heatmap", "[cli][dribbler]") {
-  const std::string dir = freshTempDir("dribbler_sweep");
+  const TempDir tmp("dribbler_sweep");
+  const std::string& dir = tmp.string();
   const RunResult r = runSsltool("dribbler-sim --json --t-end 0.5 --sweep M=0.05:0.25:3 --sweep c2=10:30:2 --plot " +
                                  dir + "/sweep.svg");
   REQUIRE(r.exit_code == 0);
@@ -51,7 +53,6 @@ TEST_CASE("dribbler-sim sweeps in two dimensions and plots a heatmap", "[cli][dr
   CHECK(j["runs"][5]["M"] == 0.25);
   CHECK(j["runs"][5]["c2"] == 30.0);
   CHECK(std::filesystem::exists(dir + "/sweep.svg"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("dribbler-sim --pivot reduces the bar and runs it", "[cli][dribbler]") {

@@ -10,6 +10,7 @@
 
 #include "ssltool/compute/backends.hpp"
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl::test {
 namespace {
@@ -22,7 +23,8 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 TEST_CASE("heatmap writes PNG and SVG and CSV and a JSON sidecar per map", "[cli][heatmap]") {
-  const std::string dir = freshTempDir("heatmap");
+  const TempDir tmp("heatmap");
+  const std::string& dir = tmp.string();
   const RunResult r = runSsltool("heatmap --grid -1:1:-1:1 --res 0.1 --ball-vel 0,1 --ball-vel 1,0 --out " + dir);
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.empty());
@@ -51,11 +53,11 @@ TEST_CASE("heatmap writes PNG and SVG and CSV and a JSON sidecar per map", "[cli
     CHECK(lines == 21 * 21);
     CHECK(empty == 5);  // the ball's cell and its 4 neighbours 0.1 m away: within 0.09 + 0.0215 m
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("heatmap --json prints the sidecars", "[cli][heatmap]") {
-  const std::string dir = freshTempDir("heatmap_json");
+  const TempDir tmp("heatmap_json");
+  const std::string& dir = tmp.string();
   const RunResult r = runSsltool("heatmap --json --grid 0:1:0:1 --res 0.5 --backend serial --out " + dir);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -63,11 +65,11 @@ TEST_CASE("heatmap --json prints the sidecars", "[cli][heatmap]") {
   CHECK(j["maps"][0]["ball_vel"][1] == 0.5);
   CHECK(j["maps"][1]["ball_vel"][1] == 1.5);
   CHECK(j["maps"][0]["backend"] == "serial");
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("heatmap refuses bad grids and an absent CUDA device", "[cli][heatmap]") {
-  const std::string dir = freshTempDir("heatmap_bad");
+  const TempDir tmp("heatmap_bad");
+  const std::string& dir = tmp.string();
   const RunResult grid = runSsltool("heatmap --grid 1:0:0:1 --out " + dir);
   CHECK(grid.exit_code == 2);
   CHECK_THAT(grid.err, Catch::StartsWith("ssltool heatmap: error: --grid: "));
@@ -83,7 +85,6 @@ TEST_CASE("heatmap refuses bad grids and an absent CUDA device", "[cli][heatmap]
     CHECK_THAT(cuda.err, Catch::StartsWith("ssltool heatmap: error: --backend cuda: "));
   }
   CHECK(std::filesystem::is_empty(dir));  // nothing written by the refused runs
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("heatmap --backend cuda runs where a device answers", "[cli][heatmap][cuda]") {
@@ -93,7 +94,8 @@ TEST_CASE("heatmap --backend cuda runs where a device answers", "[cli][heatmap][
                                             : std::string("this build has no CUDA backend")));
     return;
   }
-  const std::string dir = freshTempDir("heatmap_cuda");
+  const TempDir tmp("heatmap_cuda");
+  const std::string& dir = tmp.string();
   const RunResult r = runSsltool("heatmap --json --grid 0:1:0:1 --res 0.5 --backend cuda --out " + dir);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -101,7 +103,6 @@ TEST_CASE("heatmap --backend cuda runs where a device answers", "[cli][heatmap][
   CHECK(j["maps"][0]["backend"] == "cuda");
   CHECK(j["maps"][0]["threads"] == 9);  // one device thread per cell
   CHECK(j["maps"][0]["cells_with_time"] == 8);  // all but the ball's cell
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace ssl::test
@@ -109,7 +110,8 @@ TEST_CASE("heatmap --backend cuda runs where a device answers", "[cli][heatmap][
 namespace ssl::test {
 
 TEST_CASE("heatmap shows a progress line on a terminal only", "[cli][heatmap]") {
-  const std::string dir = freshTempDir("heatmap_progress");
+  const TempDir tmp("heatmap_progress");
+  const std::string& dir = tmp.string();
   // A map that takes more than a second on two cores: the whole field at 1.5 cm.
   const std::string args = "heatmap --backend omp --full-field --res 0.015 --ball-vel 1,1 --out " + dir;
   // `script` gives the command a terminal; its output is what the terminal showed.
@@ -126,7 +128,6 @@ TEST_CASE("heatmap shows a progress line on a terminal only", "[cli][heatmap]") 
   const RunResult piped = runSsltool(args);
   CHECK(piped.exit_code == 0);
   CHECK(piped.err.empty());
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace ssl::test

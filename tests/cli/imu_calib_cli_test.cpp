@@ -12,11 +12,13 @@
 
 #include "ssltool/synth/synthetic_imu_log.hpp"
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl::test {
 
 TEST_CASE("imu-calib calibrates each robot of a generated log", "[cli][imu]") {
-  const std::string dir = freshTempDir("imu_cli");
+  const TempDir tmp("imu_cli");
+  const std::string& dir = tmp.string();
   std::mt19937_64 rng(3);
   // Robot 1 near +π so that wrapping matters; robot 4 ordinary.
   const std::vector<RobotTruth> robots = {randomRobot(1, kPi - 0.01, 0.002, rng), randomRobot(4, 0.7, -0.001, rng)};
@@ -54,11 +56,11 @@ TEST_CASE("imu-calib calibrates each robot of a generated log", "[cli][imu]") {
   REQUIRE(conv.exit_code == 0);
   const double expected = wrapAngle(3.0 + j["robots"][0]["offset_end_rad"].get<double>());
   CHECK(nlohmann::json::parse(conv.out)["theta_imu"].get<double>() == Approx(expected).margin(1e-12));
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("imu-calib refuses bad input with one line and no file", "[cli][imu]") {
-  const std::string dir = freshTempDir("imu_bad");
+  const TempDir tmp("imu_bad");
+  const std::string& dir = tmp.string();
   {
     std::ofstream csv(dir + "/bad.csv");
     csv << "t,robot_id,imu_yaw,vision_yaw\n0.0,1,0.5,0.4\n0.1,1,abc,0.4\n";
@@ -72,7 +74,6 @@ TEST_CASE("imu-calib refuses bad input with one line and no file", "[cli][imu]")
   CHECK_THAT(none.err, Catch::Contains("expected either --input FILE or both --imu FILE and --vision FILE"));
   const RunResult conv = runSsltool("imu-calib --convert-target 1 --robot 9 --calib " + dir + "/absent.json");
   CHECK(conv.exit_code == 2);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace ssl::test
@@ -80,18 +81,19 @@ TEST_CASE("imu-calib refuses bad input with one line and no file", "[cli][imu]")
 namespace ssl::test {
 
 TEST_CASE("imu-calib --trackline-sim reports both cases and plots the paths", "[cli][imu]") {
-  const std::string dir = freshTempDir("imu_trackline");
+  const TempDir tmp("imu_trackline");
+  const std::string& dir = tmp.string();
   const RunResult r = runSsltool("imu-calib --trackline-sim --json --plot " + dir + "/trackline.svg");
   REQUIRE(r.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   // The paper's observation: planning the angle on the robot from the IMU keeps closer to the line.
   CHECK(j["imu"]["max_offset_m"].get<double>() < j["vision"]["max_offset_m"].get<double>());
   CHECK(std::filesystem::exists(dir + "/trackline.svg"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("imu-calib --generate-log writes a log that calibrates back to its truth", "[cli][imu]") {
-  const std::string dir = freshTempDir("imu_generate");
+  const TempDir tmp("imu_generate");
+  const std::string& dir = tmp.string();
   const RunResult gen = runSsltool("imu-calib --generate-log " + dir + "/log.csv --seed 5");
   REQUIRE(gen.exit_code == 0);
   CHECK_THAT(gen.out, Catch::StartsWith("robot 0: true offset 0.30000 rad"));
@@ -105,7 +107,6 @@ TEST_CASE("imu-calib --generate-log writes a log that calibrates back to its tru
     CAPTURE(k);
     CHECK(std::abs(wrapAngle(j["robots"][k]["offset_rad"].get<double>() - truth[k])) < 0.2 * kDeg);
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace ssl::test

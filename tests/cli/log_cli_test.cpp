@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 #include "ssltool/protocol/league_packets.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
@@ -83,7 +84,8 @@ std::uint64_t countMessages(const std::string& path) {
 }
 
 TEST_CASE("log info reports messages, cameras, robots, referee and geometry") {
-  const std::string dir = test::freshTempDir("log_info");
+  const test::TempDir tmp("log_info");
+  const std::string& dir = tmp.string();
   const std::string log = writeSampleLog(dir);
   const test::RunResult r = test::runSsltool("log info --json " + log);
   REQUIRE(r.exit_code == 0);
@@ -114,7 +116,8 @@ TEST_CASE("log info reports messages, cameras, robots, referee and geometry") {
 }
 
 TEST_CASE("log info exits 1 on damage after a valid start and 2 on a file that is not a log") {
-  const std::string dir = test::freshTempDir("log_info_damage");
+  const test::TempDir tmp("log_info_damage");
+  const std::string& dir = tmp.string();
   const std::string log = writeSampleLog(dir);
   const auto size = std::filesystem::file_size(log);
   std::filesystem::copy_file(log, dir + "/cut.log");
@@ -137,7 +140,8 @@ TEST_CASE("log info exits 1 on damage after a valid start and 2 on a file that i
 }
 
 TEST_CASE("log info counts a payload that is not the type it claims as skipped") {
-  const std::string dir = test::freshTempDir("log_info_skipped");
+  const test::TempDir tmp("log_info_skipped");
+  const std::string& dir = tmp.string();
   {
     LogWriter writer(dir + "/mixed.log");
     writer.write({kT0_ns, static_cast<std::int32_t>(LogMessageType::kVision2014), std::string("\x0a\x03") + "abc", 0});
@@ -156,7 +160,8 @@ TEST_CASE("log info counts a payload that is not the type it claims as skipped")
 }
 
 TEST_CASE("log cut keeps the messages of the range and refuses a bad one without writing") {
-  const std::string dir = test::freshTempDir("log_cut");
+  const test::TempDir tmp("log_cut");
+  const std::string& dir = tmp.string();
   const std::string log = writeSampleLog(dir);
   const test::RunResult r = test::runSsltool("log cut " + log + " " + dir + "/part.log.gz --from 0.5 --to 1.0");
   REQUIRE(r.exit_code == 0);
@@ -181,7 +186,8 @@ TEST_CASE("log cut keeps the messages of the range and refuses a bad one without
 }
 
 TEST_CASE("log index writes the trailing index that info then reports") {
-  const std::string dir = test::freshTempDir("log_index");
+  const test::TempDir tmp("log_index");
+  const std::string& dir = tmp.string();
   const std::string log = writeSampleLog(dir);
   REQUIRE(test::runSsltool("log index " + log + " --output " + dir + "/indexed.log").exit_code == 0);
   LogReader reader(dir + "/indexed.log");
@@ -193,7 +199,8 @@ TEST_CASE("log index writes the trailing index that info then reports") {
 }
 
 TEST_CASE("log record writes every packet it received until SIGINT") {
-  const std::string dir = test::freshTempDir("log_record");
+  const test::TempDir tmp("log_record");
+  const std::string& dir = tmp.string();
   const std::string log = dir + "/recorded.log";
   // Random high ports on loopback, so parallel test runs do not hear each other.
   const auto port = static_cast<std::uint16_t>(40000 + (::getpid() % 10000));

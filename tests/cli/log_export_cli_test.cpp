@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 #include "ssltool/core/params.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
@@ -96,7 +97,8 @@ TEST_CASE("log export --every --from and --to select lines of the full export") 
 }
 
 TEST_CASE("log export output feeds possession --input line for line") {
-  const std::string dir = test::freshTempDir("log_export_possession");
+  const test::TempDir tmp("log_export_possession");
+  const std::string& dir = tmp.string();
   REQUIRE(test::runSsltool("log export '" + kSample + "' --jsonl --from 4 --to 4.5 --output " + dir + "/w.jsonl").exit_code == 0);
   const std::vector<std::string> states = linesOf(slurp(dir + "/w.jsonl"));
   REQUIRE(states.size() > 100);
@@ -156,7 +158,8 @@ TEST_CASE("log export --raw writes each detection frame in metres") {
 }
 
 TEST_CASE("log export --output writes the file atomically and exits 2 for a file that is not a log") {
-  const std::string dir = test::freshTempDir("log_export_output");
+  const test::TempDir tmp("log_export_output");
+  const std::string& dir = tmp.string();
   const test::RunResult r = test::runSsltool("log export '" + kSample + "' --jsonl --every 50 --output '" + dir + "/states.jsonl'");
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.empty());
@@ -174,7 +177,8 @@ TEST_CASE("log export --output writes the file atomically and exits 2 for a file
 }
 
 TEST_CASE("log export of a cut log writes the states before the damage and exits 1") {
-  const std::string dir = test::freshTempDir("log_export_damage");
+  const test::TempDir tmp("log_export_damage");
+  const std::string& dir = tmp.string();
   const std::string whole = dir + "/whole.log";
   REQUIRE(test::runSsltool("log generate '" + whole + "' --duration 3").exit_code == 0);
   const std::string bytes = slurp(whole);
@@ -197,7 +201,8 @@ TEST_CASE("log export of a cut log writes the states before the damage and exits
 }
 
 TEST_CASE("log generate is deterministic and makes the committed sample log") {
-  const std::string dir = test::freshTempDir("log_generate");
+  const test::TempDir tmp("log_generate");
+  const std::string& dir = tmp.string();
   REQUIRE(test::runSsltool("log generate '" + dir + "/a.log.gz' --duration 2 --seed 7").exit_code == 0);
   REQUIRE(test::runSsltool("log generate '" + dir + "/b.log.gz' --duration 2 --seed 7").exit_code == 0);
   REQUIRE(test::runSsltool("log generate '" + dir + "/c.log.gz' --duration 2 --seed 8").exit_code == 0);
@@ -237,7 +242,8 @@ TEST_CASE("log generate is deterministic and makes the committed sample log") {
 }
 
 TEST_CASE("log export shows a progress line on a terminal only") {
-  const std::string dir = test::freshTempDir("log_export_progress");
+  const test::TempDir tmp("log_export_progress");
+  const std::string& dir = tmp.string();
   const std::string args = "log export '" + kSample + "' --jsonl --output " + dir + "/states.jsonl";
   // `script` gives the command a terminal; its output is what the terminal showed.
   const std::string log = dir + "/tty.log";

@@ -12,6 +12,7 @@
 
 #include "support/files.hpp"
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl::test {
 namespace {
@@ -73,7 +74,8 @@ std::string passSequence() {
 }  // namespace
 
 TEST_CASE("possession --state prints the verdict and both best robots", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_state");
+  const TempDir tmp("possession_state");
+  const std::string& dir = tmp.string();
   writeFile(dir + "/s.json", nearState());
   const RunResult r = runSsltool("possession --state " + dir + "/s.json");
   CHECK(r.exit_code == 0);
@@ -83,11 +85,11 @@ TEST_CASE("possession --state prints the verdict and both best robots", "[cli][p
   CHECK_THAT(r.out, Catch::Contains("their best  yellow 5: 1.857 s"));
   CHECK_THAT(r.out, Catch::Contains("margin      0.100 s"));
   CHECK(r.err.empty());
-  fs::remove_all(dir);
 }
 
 TEST_CASE("possession --json has the documented fields", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_json");
+  const TempDir tmp("possession_json");
+  const std::string& dir = tmp.string();
   writeFile(dir + "/s.json", nearState());
   const RunResult r = runSsltool("possession --json --all-robots --state " + dir + "/s.json");
   REQUIRE(r.exit_code == 0);
@@ -111,11 +113,11 @@ TEST_CASE("possession --json has the documented fields", "[cli][possession]") {
   CHECK(j["robots"][1]["intercept"].contains("time"));
   // Without --all-robots there is no robots list.
   CHECK_FALSE(json::parse(runSsltool("possession --json --state " + dir + "/s.json").out).contains("robots"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("possession --team and --goalie and --opponent change what counts", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_options");
+  const TempDir tmp("possession_options");
+  const std::string& dir = tmp.string();
   writeFile(dir + "/s.json", nearState());
   // --team yellow: the same state seen from the other side.
   const json other = json::parse(runSsltool("possession --json --team yellow --state " + dir + "/s.json").out);
@@ -134,11 +136,11 @@ TEST_CASE("possession --team and --goalie and --opponent change what counts", "[
   const json file = json::parse(runSsltool("possession --json --opponent " + dir + "/p.json --state " + dir + "/s.json").out);
   CHECK(file["opponent"] == "p");
   CHECK(file["their_best"]["method"] == "pursuit");
-  fs::remove_all(dir);
 }
 
 TEST_CASE("possession refuses bad states with one line and exit 2", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_bad");
+  const TempDir tmp("possession_bad");
+  const std::string& dir = tmp.string();
   const auto run = [&](const std::string& state) {
     writeFile(dir + "/s.json", state);
     return runSsltool("possession --state " + dir + "/s.json");
@@ -173,11 +175,11 @@ TEST_CASE("possession refuses bad states with one line and exit 2", "[cli][posse
   const RunResult timeline = runSsltool("possession --timeline " + dir + "/t.csv --state " + dir + "/s.json");
   CHECK(timeline.exit_code == 2);
   CHECK_FALSE(fs::exists(dir + "/t.csv"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("possession --input runs a batch in order and the same on 1 and 2 threads", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_batch");
+  const TempDir tmp("possession_batch");
+  const std::string& dir = tmp.string();
   writeFile(dir + "/in.jsonl", nearState() + "\n\n" + nearState("\"yellow\"") + "\n" + passSequence());
   const RunResult one = runSsltool("possession --input " + dir + "/in.jsonl --output " + dir + "/one.jsonl --threads 1");
   const RunResult two = runSsltool("possession --input " + dir + "/in.jsonl --output " + dir + "/two.jsonl --threads 2");
@@ -196,12 +198,12 @@ TEST_CASE("possession --input runs a batch in order and the same on 1 and 2 thre
   CHECK(lines[21]["t"].get<double>() == Approx(1.9));
   // stdout when --output is left out.
   CHECK(runSsltool("possession --input " + dir + "/in.jsonl").out == a);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("a bad line refuses the batch with its line number and writes no file but --keep-going goes on",
           "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_keep");
+  const TempDir tmp("possession_keep");
+  const std::string& dir = tmp.string();
   writeFile(dir + "/in.jsonl", nearState() + "\n" + R"({"ours": "blue", "robots": [{"team": "red"}]})" + "\n" +
                                    nearState() + "\n" + "{oops\n");
   const std::string out = dir + "/out.jsonl";
@@ -223,11 +225,11 @@ TEST_CASE("a bad line refuses the batch with its line number and writes no file 
   CHECK(lines[2]["possession"] == "ours");
   CHECK(lines[3]["line"] == 4);
   CHECK_THAT(lines[3]["error"].get<std::string>(), Catch::Contains("not valid JSON"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("a pass from us to them gives a timeline with one possession change", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_timeline");
+  const TempDir tmp("possession_timeline");
+  const std::string& dir = tmp.string();
   writeFile(dir + "/pass.jsonl", passSequence());
   const RunResult r = runSsltool("possession --input " + dir + "/pass.jsonl --output " + dir + "/v.jsonl --timeline " +
                                  dir + "/t.csv --timeline-plot " + dir + "/t.png --frame-plot 1.0 " + dir + "/f.svg --json");
@@ -251,11 +253,11 @@ TEST_CASE("a pass from us to them gives a timeline with one possession change", 
   CHECK(jsonLines(text.out).size() == 20);
   CHECK_THAT(text.err, Catch::StartsWith("20 frames over 2.00 s\n"));
   CHECK_THAT(text.err, Catch::Contains("possession changes 1"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("possession --frame-plot writes the figure and a bad extension leaves nothing", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_plot");
+  const TempDir tmp("possession_plot");
+  const std::string& dir = tmp.string();
   const RunResult r = runSsltool("possession --example --frame-plot 0 " + dir + "/frame.png");
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::StartsWith("possession: "));
@@ -270,12 +272,12 @@ TEST_CASE("possession --frame-plot writes the figure and a bad extension leaves 
   const RunResult t = runSsltool("possession --example --frame-plot soon " + dir + "/f.png");
   CHECK(t.exit_code == 2);
   CHECK_THAT(t.err, Catch::Contains("--frame-plot: expected a time T [s]"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("a generated log through log export and possession --input gives a verdict per state",
           "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_log");
+  const TempDir tmp("possession_log");
+  const std::string& dir = tmp.string();
   REQUIRE(runSsltool("log generate --duration 4 " + dir + "/g.log.gz").exit_code == 0);
   REQUIRE(runSsltool("log export --jsonl " + dir + "/g.log.gz --output " + dir + "/states.jsonl").exit_code == 0);
   const std::size_t states = jsonLines(readFile(dir + "/states.jsonl")).size();
@@ -296,11 +298,11 @@ TEST_CASE("a generated log through log export and possession --input gives a ver
   for (const json& v : verdicts) {
     if (!v["our_best"].is_null() && v["t"].get<double>() > 0.5) CHECK(v["our_best"]["id"] != 2);
   }
-  fs::remove_all(dir);
 }
 
 TEST_CASE("possession --log tracks the log and gives the verdicts of its exported states", "[cli][possession]") {
-  const std::string dir = freshTempDir("possession_log_direct");
+  const TempDir tmp("possession_log_direct");
+  const std::string& dir = tmp.string();
   REQUIRE(runSsltool("log generate --duration 3 " + dir + "/g.log.gz").exit_code == 0);
   REQUIRE(runSsltool("log export --jsonl " + dir + "/g.log.gz --output " + dir + "/states.jsonl").exit_code == 0);
   REQUIRE(runSsltool("possession --json --team yellow --input " + dir + "/states.jsonl --output " + dir +
@@ -331,7 +333,6 @@ TEST_CASE("possession --log tracks the log and gives the verdicts of its exporte
   const std::vector<json> before = jsonLines(readFile(dir + "/cut.jsonl"));
   CHECK(before.size() > 10);
   CHECK(before.size() < jsonLines(via_log).size());
-  fs::remove_all(dir);
 }
 
 }  // namespace ssl::test

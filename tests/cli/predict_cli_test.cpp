@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl::test {
 namespace {
@@ -76,7 +77,8 @@ TEST_CASE("predict refuses bad numbers with one line and exit 2", "[cli][predict
 }
 
 TEST_CASE("predict --input runs a batch in order, the same on 1 and 2 threads", "[cli][predict]") {
-  const std::string dir = freshTempDir("predict_batch");
+  const TempDir tmp("predict_batch");
+  const std::string& dir = tmp.string();
   const std::string in = dir + "/in.jsonl";
   {
     std::ofstream f(in);
@@ -102,11 +104,11 @@ TEST_CASE("predict --input runs a batch in order, the same on 1 and 2 threads", 
   // stdout when --output is left out.
   const RunResult out = runSsltool("predict --input " + in);
   CHECK(out.out == sa.str());
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("a bad input line refuses the batch and writes no file", "[cli][predict]") {
-  const std::string dir = freshTempDir("predict_bad");
+  const TempDir tmp("predict_bad");
+  const std::string& dir = tmp.string();
   const std::string in = dir + "/in.jsonl";
   {
     std::ofstream f(in);
@@ -135,7 +137,6 @@ TEST_CASE("a bad input line refuses the batch and writes no file", "[cli][predic
   CHECK(lines[2].contains("time"));
   CHECK(lines[3]["line"] == 4);
   CHECK_THAT(lines[3]["error"].get<std::string>(), Catch::Contains("not valid JSON"));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace ssl::test

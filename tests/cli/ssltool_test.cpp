@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl::test {
 namespace {
@@ -64,7 +65,8 @@ TEST_CASE("usage errors exit 2 with one line on stderr", "[cli]") {
 }
 
 TEST_CASE("a bad --params file is refused the same way by every subcommand", "[cli][params]") {
-  const std::string dir = freshTempDir("cli_params");
+  const TempDir tmp("cli_params");
+  const std::string& dir = tmp.string();
   const std::string file = dir + "/p.json";
   std::ofstream(file) << R"({"robot": {"v_max": "fast"}})";
   for (const char* name : kSubcommands) {

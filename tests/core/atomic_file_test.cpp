@@ -8,23 +8,14 @@
 #include <catch2/catch.hpp>
 
 #include "support/files.hpp"
-#include <unistd.h>
+#include "support/temp_dir.hpp"
 
 namespace ssl {
-namespace {
 namespace fs = std::filesystem;
 
-fs::path freshDir() {
-  const fs::path dir = fs::temp_directory_path() / ("ssl_atomic_test_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-}  // namespace
-
 TEST_CASE("AtomicFile appears whole on commit", "[core][atomic_file]") {
-  const fs::path dir = freshDir();
+  const test::TempDir tmp("atomic_file");
+  const fs::path& dir = tmp.path();
   const fs::path target = dir / "out.csv";
   {
     AtomicFile file(target.string());
@@ -35,11 +26,11 @@ TEST_CASE("AtomicFile appears whole on commit", "[core][atomic_file]") {
   }
   CHECK(test::readFile(target) == "x,y\n1,2\n");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);  // no temporary left
-  fs::remove_all(dir);
 }
 
 TEST_CASE("a failed run leaves no file and keeps the old one", "[core][atomic_file]") {
-  const fs::path dir = freshDir();
+  const test::TempDir tmp("atomic_file");
+  const fs::path& dir = tmp.path();
   const fs::path target = dir / "report.json";
   try {
     AtomicFile file(target.string());
@@ -57,7 +48,6 @@ TEST_CASE("a failed run leaves no file and keeps the old one", "[core][atomic_fi
   }
   CHECK(test::readFile(target) == "old");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("AtomicFile reports a missing directory", "[core][atomic_file]") {

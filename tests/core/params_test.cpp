@@ -10,20 +10,20 @@
 #include <nlohmann/json.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
 
 using nlohmann::json;
 
-// A JSON file in the test's temporary directory, removed at the end of the scope.
+// A JSON file in a folder of its own, removed with it at the end of the scope.
 struct TempFile {
+  test::TempDir dir{"params"};
   std::filesystem::path path;
-  explicit TempFile(const std::string& text, const std::string& name = "params.json") {
-    path = std::filesystem::temp_directory_path() / ("ssl_params_test_" + std::to_string(::getpid()) + "_" + name);
+  explicit TempFile(const std::string& text, const std::string& name = "params.json") : path(dir.path() / name) {
     std::ofstream(path) << text;
   }
-  ~TempFile() { std::filesystem::remove(path); }
 };
 
 std::string overlayError(const json& overlay) {

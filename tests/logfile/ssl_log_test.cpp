@@ -17,7 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
-#include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
@@ -186,7 +186,8 @@ TEST_CASE("log message type names follow the format") {
 }
 
 TEST_CASE("the byte layout is big-endian as the format says: hand-built bytes read and writer output match") {
-  const std::string dir = test::freshTempDir("log_layout");
+  const test::TempDir tmp("log_layout");
+  const std::string& dir = tmp.string();
   const std::string bytes = fileHeader() + messageBytes(0x0102030405060708, 4, "abc") +
                             messageBytes(-1, 3, std::string("\0x", 2)) + messageBytes(7, 0x01020304, "");
   REQUIRE(bytes.substr(16, 16) == std::string("\x01\x02\x03\x04\x05\x06\x07\x08\x00\x00\x00\x04\x00\x00\x00\x03", 16));
@@ -214,7 +215,8 @@ TEST_CASE("the byte layout is big-endian as the format says: hand-built bytes re
 }
 
 TEST_CASE("a plain log round-trips timestamps types payloads and offsets") {
-  const std::string dir = test::freshTempDir("log_plain");
+  const test::TempDir tmp("log_plain");
+  const std::string& dir = tmp.string();
   std::vector<LogMessage> ms = sampleMessages();
   std::mt19937 rng(3);
   ms.push_back(msg(1'600'000'000'050'000'000, 4, randomBytes(rng, 3 * 1024 * 1024 + 5)));  // > the 1 MiB buffer
@@ -234,7 +236,8 @@ TEST_CASE("a plain log round-trips timestamps types payloads and offsets") {
 }
 
 TEST_CASE("a gzip log round-trips and is detected by its magic bytes not its name") {
-  const std::string dir = test::freshTempDir("log_gzip");
+  const test::TempDir tmp("log_gzip");
+  const std::string& dir = tmp.string();
   std::vector<LogMessage> ms = sampleMessages();
   std::mt19937 rng(4);
   ms.push_back(msg(1'600'000'000'050'000'000, 4, randomBytes(rng, 2 * 1024 * 1024 + 1)));
@@ -280,7 +283,8 @@ TEST_CASE("a gzip log round-trips and is detected by its magic bytes not its nam
 TEST_CASE("messages larger than the read buffer round-trip and are cut short in pieces") {
   // A small gzip file gets a small buffer (the uncompressed size is guessed from the file's): these
   // messages of 300 kB of zeros are read in pieces.
-  const std::string dir = test::freshTempDir("log_big_gzip");
+  const test::TempDir tmp("log_big_gzip");
+  const std::string& dir = tmp.string();
   std::vector<LogMessage> ms;
   for (int i = 0; i < 3; ++i) ms.push_back(msg(i, 4, std::string(300'000, static_cast<char>(i))));
   writeLog(dir + "/big.log.gz", ms);
@@ -312,7 +316,8 @@ TEST_CASE("messages larger than the read buffer round-trip and are cut short in 
 }
 
 TEST_CASE("a plain log cut at every byte yields the complete messages before the cut then damage at its offset") {
-  const std::string dir = test::freshTempDir("log_cut_plain");
+  const test::TempDir tmp("log_cut_plain");
+  const std::string& dir = tmp.string();
   const std::vector<LogMessage> ms = {msg(100, 4, "hello"), msg(200, 3, ""), msg(300, 5, std::string(20, 'x')),
                                       msg(400, 4, "z")};
   writeLog(dir + "/full.log", ms);
@@ -353,7 +358,8 @@ TEST_CASE("a plain log cut at every byte yields the complete messages before the
 }
 
 TEST_CASE("a gzip log cut at every byte yields a prefix of the messages then damage at the next offset") {
-  const std::string dir = test::freshTempDir("log_cut_gzip");
+  const test::TempDir tmp("log_cut_gzip");
+  const std::string& dir = tmp.string();
   std::mt19937 rng(11);
   std::vector<LogMessage> ms;
   for (int i = 0; i < 12; ++i) ms.push_back(msg(1000 * i, 4, randomBytes(rng, static_cast<std::size_t>(40 + 13 * i))));
@@ -396,7 +402,8 @@ TEST_CASE("a gzip log cut at every byte yields a prefix of the messages then dam
 }
 
 TEST_CASE("a corrupt gzip stream is damage not a crash") {
-  const std::string dir = test::freshTempDir("log_gzip_corrupt");
+  const test::TempDir tmp("log_gzip_corrupt");
+  const std::string& dir = tmp.string();
   std::mt19937 rng(5);
   std::vector<LogMessage> ms;
   for (int i = 0; i < 200; ++i) ms.push_back(msg(i, 4, std::string(100, 'a') + randomBytes(rng, 50)));
@@ -415,7 +422,8 @@ TEST_CASE("a corrupt gzip stream is damage not a crash") {
 }
 
 TEST_CASE("what is not a version 1 log is an input error naming the file") {
-  const std::string dir = test::freshTempDir("log_header");
+  const test::TempDir tmp("log_header");
+  const std::string& dir = tmp.string();
   const std::string p = dir + "/x.log";
   writeBytes(p, "");
   CHECK(inputErrorOf(p) == p + ": empty file, not an SSL log file");
@@ -447,7 +455,8 @@ TEST_CASE("what is not a version 1 log is an input error naming the file") {
 }
 
 TEST_CASE("a negative or huge size field is damage at that message") {
-  const std::string dir = test::freshTempDir("log_size");
+  const test::TempDir tmp("log_size");
+  const std::string& dir = tmp.string();
   const std::string p = dir + "/x.log";
   const std::string good = messageBytes(5, 4, "good");
   const std::uint64_t bad_at = 16 + good.size();
@@ -477,7 +486,8 @@ TEST_CASE("a negative or huge size field is damage at that message") {
 }
 
 TEST_CASE("writeIndexedLog writes the index byte-exact and the reader uses it") {
-  const std::string dir = test::freshTempDir("log_index");
+  const test::TempDir tmp("log_index");
+  const std::string& dir = tmp.string();
   const std::vector<LogMessage> ms = sampleMessages();
   const std::uint64_t n = ms.size();
   writeLog(dir + "/a.log", ms);
@@ -530,7 +540,8 @@ TEST_CASE("writeIndexedLog writes the index byte-exact and the reader uses it") 
 }
 
 TEST_CASE("a broken index is ignored and the file reads as unindexed") {
-  const std::string dir = test::freshTempDir("log_bad_index");
+  const test::TempDir tmp("log_bad_index");
+  const std::string& dir = tmp.string();
   const std::vector<LogMessage> ms = sampleMessages();
   writeLog(dir + "/a.log", ms);
   writeIndexedLog(dir + "/a.log", dir + "/i.log");
@@ -599,7 +610,8 @@ TEST_CASE("a broken index is ignored and the file reads as unindexed") {
 }
 
 TEST_CASE("seekToTime lands on the first message at or after the time with and without an index") {
-  const std::string dir = test::freshTempDir("log_seek");
+  const test::TempDir tmp("log_seek");
+  const std::string& dir = tmp.string();
   std::vector<LogMessage> ms;
   for (int i = 0; i < 50; ++i) ms.push_back(msg(1000 + 100 * i, i % 2 == 0 ? 4 : 3, std::string(static_cast<std::size_t>(i), 'p')));
   writeLog(dir + "/plain.log", ms);
@@ -657,7 +669,8 @@ TEST_CASE("seekToTime lands on the first message at or after the time with and w
 }
 
 TEST_CASE("a seek scan that meets damage throws it") {
-  const std::string dir = test::freshTempDir("log_seek_damage");
+  const test::TempDir tmp("log_seek_damage");
+  const std::string& dir = tmp.string();
   writeBytes(dir + "/x.log", fileHeader() + messageBytes(10, 4, "a") + messageBytes(20, 4, "bb").substr(0, 10));
   LogReader reader(dir + "/x.log");
   CHECK_THROWS_AS(reader.seekToTime(15), LogDamageError);
@@ -670,7 +683,8 @@ TEST_CASE("a seek scan that meets damage throws it") {
 }
 
 TEST_CASE("a flushed writer leaves a readable file while it stays open") {
-  const std::string dir = test::freshTempDir("log_flush");
+  const test::TempDir tmp("log_flush");
+  const std::string& dir = tmp.string();
   const std::vector<LogMessage> ms = {msg(1, 4, "one"), msg(2, 4, "two"), msg(3, 3, "three")};
   for (const std::string name : {"rec.log", "rec.log.gz"}) {
     INFO(name);
@@ -694,7 +708,8 @@ TEST_CASE("a flushed writer leaves a readable file while it stays open") {
 }
 
 TEST_CASE("writer modes: a direct file that cannot be created throws and an atomic one appears only on close") {
-  const std::string dir = test::freshTempDir("log_writer");
+  const test::TempDir tmp("log_writer");
+  const std::string& dir = tmp.string();
   try {
     LogWriter w(dir + "/no/such/dir/x.log");
     FAIL("no exception");

@@ -18,7 +18,7 @@
 #include "ssltool/logfile/ssl_log.hpp"
 #include "ssltool/core/world_state_json.hpp"
 #include "ssltool/synth/sample_log.hpp"
-#include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
@@ -28,11 +28,11 @@ const Params& defaults() {
   return p;
 }
 
-// The 15 s sample log, plain, made once per test process.
+// The 15 s sample log, plain, made once per test process; its folder goes when the process exits.
 const std::string& sampleLog() {
+  static const test::TempDir dir("log_world");
   static const std::string path = [] {
-    const std::string dir = test::freshTempDir("log_world");
-    const std::string p = dir + "/sample.log";
+    const std::string p = dir.string() + "/sample.log";
     writeSampleLog(p, defaults(), SampleLogOptions{});
     return p;
   }();
@@ -208,7 +208,8 @@ TEST_CASE("forEachWorldState honours every from and to without changing the stat
 }
 
 TEST_CASE("forEachWorldState on a damaged log gives the states before the damage and says where") {
-  const std::string dir = test::freshTempDir("log_world_damage");
+  const test::TempDir tmp("log_world_damage");
+  const std::string& dir = tmp.string();
   const std::string cut = dir + "/cut.log";
   const auto size = std::filesystem::file_size(sampleLog());
   {
@@ -271,7 +272,8 @@ TEST_CASE("forEachRawFrame gives the camera model's frames as recorded") {
 }
 
 TEST_CASE("writeSampleLog is deterministic and refuses a bad duration") {
-  const std::string dir = test::freshTempDir("sample_log");
+  const test::TempDir tmp("sample_log");
+  const std::string& dir = tmp.string();
   SampleLogOptions options;
   options.duration = 2;
   writeSampleLog(dir + "/a.log.gz", defaults(), options);

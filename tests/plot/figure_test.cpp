@@ -15,15 +15,13 @@
 #include <catch2/catch.hpp>
 
 #include "support/files.hpp"
-#include <unistd.h>
+#include "support/temp_dir.hpp"
 
 #include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {
 namespace fs = std::filesystem;
-
-fs::path freshDir(const std::string& name) { return test::freshTestDir("ssl_figure_test", name); }
 
 std::size_t entries(const fs::path& dir) {
   std::size_t n = 0;
@@ -114,7 +112,8 @@ class Png {
 }  // namespace
 
 TEST_CASE("writeHeatmapFigure writes a PNG of the figure size and no temporary", "[io][figure]") {
-  const fs::path dir = freshDir("png");
+  const test::TempDir tmp("figure_png");
+  const fs::path& dir = tmp.path();
   const fs::path path = dir / "heat.png";
   writeHeatmapFigure(testHeatmap(), path.string());
   REQUIRE(fs::exists(path));
@@ -125,11 +124,11 @@ TEST_CASE("writeHeatmapFigure writes a PNG of the figure size and no temporary",
   CHECK(data.substr(12, 4) == "IHDR");
   CHECK(bigEndian32(data, 16) == static_cast<std::uint32_t>(kFigureWidth));
   CHECK(bigEndian32(data, 20) == static_cast<std::uint32_t>(kFigureHeight));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("writeHeatmapFigure writes an SVG document", "[io][figure]") {
-  const fs::path dir = freshDir("svg");
+  const test::TempDir tmp("figure_svg");
+  const fs::path& dir = tmp.path();
   const fs::path path = dir / "heat.svg";
   writeHeatmapFigure(testHeatmap(), path.string());
   REQUIRE(fs::exists(path));
@@ -139,11 +138,11 @@ TEST_CASE("writeHeatmapFigure writes an SVG document", "[io][figure]") {
   CHECK(data.find("<svg") != std::string::npos);
   CHECK(data.find("800pt") != std::string::npos);  // figure size in points
   CHECK(data.find("</svg>") != std::string::npos);  // finished, not truncated
-  fs::remove_all(dir);
 }
 
 TEST_CASE("heatmap PNG pixels follow the colour map and leave NaN cells unpainted", "[io][figure]") {
-  const fs::path dir = freshDir("pixels");
+  const test::TempDir tmp("figure_pixels");
+  const fs::path& dir = tmp.path();
   const fs::path path = dir / "heat.png";
   HeatmapFigure f = testHeatmap();
   f.has_arrow = false;  // keep the overlays off the sampled cells
@@ -175,7 +174,6 @@ TEST_CASE("heatmap PNG pixels follow the colour map and leave NaN cells unpainte
   const Png reversed(path);
   REQUIRE(reversed.ok());
   CHECK(reversed.brightness(smallest) < reversed.brightness(largest));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("heatmapFigurePosition keeps an equal aspect ratio", "[io][figure]") {
@@ -199,7 +197,8 @@ TEST_CASE("heatmapFigurePosition keeps an equal aspect ratio", "[io][figure]") {
 }
 
 TEST_CASE("writeHeatmapFigure rejects an unknown extension and writes nothing", "[io][figure]") {
-  const fs::path dir = freshDir("ext");
+  const test::TempDir tmp("figure_ext");
+  const fs::path& dir = tmp.path();
   const fs::path path = dir / "heat.jpg";
   CHECK_THROWS_AS(writeHeatmapFigure(testHeatmap(), path.string()), InputError);
   CHECK_THROWS_WITH(writeHeatmapFigure(testHeatmap(), path.string()),
@@ -208,21 +207,21 @@ TEST_CASE("writeHeatmapFigure rejects an unknown extension and writes nothing", 
   CHECK_THROWS_AS(writeLinePlotFigure(LinePlotFigure{}, path.string()), InputError);
   CHECK_FALSE(fs::exists(path));
   CHECK(entries(dir) == 0);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("writeHeatmapFigure into a missing directory throws and leaves nothing", "[io][figure]") {
-  const fs::path dir = freshDir("missing");
+  const test::TempDir tmp("figure_missing");
+  const fs::path& dir = tmp.path();
   const fs::path missing = dir / "no_such_dir";
   CHECK_THROWS_AS(writeHeatmapFigure(testHeatmap(), (missing / "heat.png").string()), std::runtime_error);
   CHECK_THROWS_AS(writeHeatmapFigure(testHeatmap(), (missing / "heat.svg").string()), std::runtime_error);
   CHECK_FALSE(fs::exists(missing));
   CHECK(entries(dir) == 0);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("writeHeatmapFigure rejects a malformed grid and writes nothing", "[io][figure]") {
-  const fs::path dir = freshDir("grid");
+  const test::TempDir tmp("figure_grid");
+  const fs::path& dir = tmp.path();
   HeatmapFigure f = testHeatmap();
   f.values.pop_back();
   CHECK_THROWS_AS(writeHeatmapFigure(f, (dir / "a.png").string()), InputError);
@@ -234,11 +233,11 @@ TEST_CASE("writeHeatmapFigure rejects a malformed grid and writes nothing", "[io
   f.values.clear();
   CHECK_THROWS_AS(writeHeatmapFigure(f, (dir / "c.svg").string()), InputError);
   CHECK(entries(dir) == 0);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("writeHeatmapFigure draws a figure whose values are all equal or all NaN", "[io][figure]") {
-  const fs::path dir = freshDir("flat");
+  const test::TempDir tmp("figure_flat");
+  const fs::path& dir = tmp.path();
   HeatmapFigure f = testHeatmap();
   std::fill(f.values.begin(), f.values.end(), 3.0);
   writeHeatmapFigure(f, (dir / "flat.png").string());
@@ -251,11 +250,11 @@ TEST_CASE("writeHeatmapFigure draws a figure whose values are all equal or all N
   const Vec2 p = heatmapFigurePosition(f, cellCentre(f, 3, 3));
   CHECK(flat.pixel(p) != 0xffffffffU);  // a mid-range colour
   CHECK(nan.pixel(p) == 0xffffffffU);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("writeLinePlotFigure writes a valid PNG and SVG", "[io][figure]") {
-  const fs::path dir = freshDir("line");
+  const test::TempDir tmp("figure_line");
+  const fs::path& dir = tmp.path();
   LinePlotFigure f;
   f.title = "Ball speed";
   f.x_label = "time [s]";
@@ -302,7 +301,6 @@ TEST_CASE("writeLinePlotFigure writes a valid PNG and SVG", "[io][figure]") {
   CHECK_THROWS_AS(writeLinePlotFigure(bad, (dir / "bad.png").string()), InputError);
   CHECK_FALSE(fs::exists(dir / "bad.png"));
   CHECK_NOTHROW(writeLinePlotFigure(LinePlotFigure{}, (dir / "empty.png").string()));
-  fs::remove_all(dir);
 }
 
 }  // namespace ssl

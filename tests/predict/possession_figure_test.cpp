@@ -2,8 +2,6 @@
 // plot/figure.hpp they draw with.
 #include "ssltool/predict/possession_figure.hpp"
 
-#include <unistd.h>
-
 #include <cairo.h>
 
 #include <cmath>
@@ -16,6 +14,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
@@ -23,8 +22,6 @@
 namespace ssl {
 namespace {
 namespace fs = std::filesystem;
-
-fs::path freshDir(const std::string& name) { return test::freshTestDir("ssl_possession_figure_test", name); }
 
 /// A PNG read back with cairo; pixels as 0xAARRGGBB.
 class Png {
@@ -120,7 +117,8 @@ TEST_CASE("the frame figure shows every robot and the ball path and both bests' 
 
 TEST_CASE("the frame PNG has the teams' colours where the robots are and the ball's where it is",
           "[io][possession_figure]") {
-  const fs::path dir = freshDir("frame");
+  const test::TempDir tmp("possession_figure_frame");
+  const fs::path& dir = tmp.path();
   const Params params = Params::defaults();
   const OpponentProfile opponent = loadOpponentProfile("default");
   const WorldState s = figureState();
@@ -159,7 +157,8 @@ TEST_CASE("the frame PNG has the teams' colours where the robots are and the bal
 }
 
 TEST_CASE("figure errors from a wrong extension or a missing directory leave no file", "[io][possession_figure]") {
-  const fs::path dir = freshDir("errors");
+  const test::TempDir tmp("possession_figure_errors");
+  const fs::path& dir = tmp.path();
   const Params params = Params::defaults();
   const OpponentProfile opponent = loadOpponentProfile("default");
   const WorldState s = figureState();
@@ -208,7 +207,9 @@ TEST_CASE("the timeline figure merges equal neighbours and gives each verdict's 
   REQUIRE(f.series.size() == 2);
   CHECK(std::isnan(f.series[1].y[0]));  // no best robot of theirs in the first frame
 
-  const fs::path dir = freshDir("timeline");
+  const test::TempDir tmp("possession_figure_timeline");
+
+  const fs::path& dir = tmp.path();
   writePossessionTimelineFigure(samples, (dir / "timeline.png").string());
   const Png png(dir / "timeline.png");
   REQUIRE(png.ok());

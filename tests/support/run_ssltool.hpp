@@ -14,7 +14,4 @@ struct RunResult {
 /// Runs `ssltool <args>` (args are passed to /bin/sh as written) with stdin from /dev/null.
 RunResult runSsltool(const std::string& args);
 
-/// A fresh, empty temporary directory for one test.
-std::string freshTempDir(const std::string& name);
-
 }  // namespace ssl::test
