@@ -1,100 +1,120 @@
-// Benchmark of the heatmap engine: the paper's two Fig. 6 maps, and the whole field with its
-// boundary at 1 cm (about 1.27 million cells in Division A), per backend and thread count.
-// Prints seconds (mean, stddev, worst of the repetitions) and the two-thread speed-up; the CUDA
-// backend too where a device answers (after one untimed warm-up map), with its largest difference
-// from the serial times, else why it was skipped.
-// Usage: build/bench/heatmap_bench [repetitions=3] [full-field resolution, m = 0.01]
-#include <omp.h>
-
+// Benchmark of the heatmap engine: the paper's two Fig. 6 maps (201 × 226 cells each at 2 cm), and
+// the whole field with its boundary at 1 cm (1321 × 961 = 1,269,481 cells in Division A), per
+// backend and thread count.
+// Each iteration computes all of its maps; the time is the engine's own (compute_seconds, summed over
+// the maps: Google Benchmark's manual time), so building the requests is not in it. Counters:
+// grid_cells (of all its maps) and cells/s. The two-thread speed-up is the ratio of the full
+// field's times on 1 thread and on 2.
+// The CUDA backend runs where a device answers, after an untimed warm-up of both Fig. 6 maps that
+// also gives its largest difference from the serial times (max_abs_diff_s [s]); elsewhere it is
+// skipped with the reason.
+// Usage: build/bench/heatmap_bench [Google Benchmark flags]   (3 repetitions unless told)
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <cstddef>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <vector>
 
+#include "bench_main.hpp"
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/compute/heatmap.hpp"
-#include "bench_stats.hpp"
 
+namespace ssl {
 namespace {
 
-using namespace ssl;
-
-using bench::Stats;
-
-Stats stats(const std::vector<double>& seconds) { return bench::summarize(seconds, bench::Worst::kLargest); }
-
-Stats timeMaps(const Params& params, const std::vector<HeatmapRequest>& maps, Backend backend, int threads, int reps) {
-  std::vector<double> seconds;
-  for (int r = 0; r < reps; ++r) {
-    double total = 0;
-    for (const HeatmapRequest& m : maps) total += computeHeatmap(params, m, backend, threads).compute_seconds;
-    seconds.push_back(total);
+std::vector<HeatmapRequest> fig6Maps() {
+  std::vector<HeatmapRequest> maps(2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    maps[k].grid = makeGrid(-2.0, 2.0, -1.5, 3.0, 0.02, "bench");
+    maps[k].ball_vel = {0.0, k == 0 ? 0.5 : 1.5};
   }
-  return stats(seconds);
+  return maps;
 }
+
+/// The field with its boundary at `res` [m], the ball at (0, 0) moving (1, 1) m/s.
+std::vector<HeatmapRequest> fullField(const FieldGeometry& f, double res) {
+  HeatmapRequest full;
+  const double hx = 0.5 * f.length + f.boundary_width_goal, hy = 0.5 * f.width + f.boundary_width_touch;
+  full.grid = makeGrid(-hx, hx, -hy, hy, res, "bench");
+  full.ball_vel = {1.0, 1.0};
+  return {full};
+}
+
+/// Why CUDA cannot run here, or "" when a device answers.
+std::string cudaMissing() {
+  const BackendInfo info = backendInfo();
+  if (info.cuda_devices > 0) return "";
+  return info.cuda_compiled ? "no CUDA device answers (" + info.cuda_status + ")"
+                            : "this build has no CUDA backend (no nvcc at build time)";
+}
+
+/// The largest |cuda - serial| of the maps' times [s]; infinite where one has a time and the other not.
+double largestCudaDifference(const Params& params, const std::vector<HeatmapRequest>& maps) {
+  double worst = 0;
+  for (const HeatmapRequest& m : maps) {
+    const std::vector<double> s = computeHeatmap(params, m, Backend::kSerial, 1).time;
+    const std::vector<double> c = computeHeatmap(params, m, Backend::kCuda, 0).time;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (std::isnan(s[k]) != std::isnan(c[k])) worst = std::numeric_limits<double>::infinity();
+      if (!std::isnan(s[k]) && !std::isnan(c[k])) worst = std::max(worst, std::abs(s[k] - c[k]));
+    }
+  }
+  return worst;
+}
+
+void timeMaps(benchmark::State& state, const Params& params, const std::vector<HeatmapRequest>& maps, Backend backend,
+              int threads) {
+  if (backend == Backend::kCuda) {
+    if (const std::string missing = cudaMissing(); !missing.empty()) {
+      state.SkipWithError(missing.c_str());
+      return;
+    }
+    // Also the warm-up: the first kernel loads the module.
+    state.counters["max_abs_diff_s"] = largestCudaDifference(params, fig6Maps());
+  }
+  double cells = 0;
+  for (const HeatmapRequest& m : maps) cells += static_cast<double>(m.grid.cells());
+  for (auto _ : state) {
+    double seconds = 0;
+    for (const HeatmapRequest& m : maps) seconds += computeHeatmap(params, m, backend, threads).compute_seconds;
+    state.SetIterationTime(seconds);
+  }
+  state.counters["grid_cells"] = cells;
+  state.counters["cells"] = benchmark::Counter(cells, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+/// Args: threads (serial and omp; CUDA takes none).
+void BM_HeatmapFig6(benchmark::State& state, Backend backend) {
+  timeMaps(state, Params::defaults(), fig6Maps(), backend, backend == Backend::kCuda ? 0 : static_cast<int>(state.range(0)));
+}
+
+/// Args: the resolution [mm], threads (omp; CUDA takes the resolution alone).
+void BM_HeatmapFullField(benchmark::State& state, Backend backend) {
+  const Params params = Params::defaults();
+  timeMaps(state, params, fullField(params.field, 1e-3 * static_cast<double>(state.range(0))), backend,
+           backend == Backend::kCuda ? 0 : static_cast<int>(state.range(1)));
+}
+
+void allThreads(benchmark::internal::Benchmark* b) { b->Arg(bench::threadCounts().back())->ArgName("threads"); }
+
+void centimetreOnThreads(benchmark::internal::Benchmark* b) {
+  for (int threads : bench::threadCounts()) b->Args({10, threads});
+  b->ArgNames({"res_mm", "threads"});
+}
+
+void timed(benchmark::internal::Benchmark* b) {
+  bench::withWorst(b);
+  b->UseManualTime()->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK_CAPTURE(BM_HeatmapFig6, serial, Backend::kSerial)->Arg(1)->ArgName("threads")->Apply(timed);
+BENCHMARK_CAPTURE(BM_HeatmapFig6, omp, Backend::kOmp)->Apply(allThreads)->Apply(timed);
+BENCHMARK_CAPTURE(BM_HeatmapFig6, cuda, Backend::kCuda)->Apply(timed);
+BENCHMARK_CAPTURE(BM_HeatmapFullField, omp, Backend::kOmp)->Apply(centimetreOnThreads)->Apply(timed);
+BENCHMARK_CAPTURE(BM_HeatmapFullField, cuda, Backend::kCuda)->Arg(10)->ArgName("res_mm")->Apply(timed);
 
 }  // namespace
+}  // namespace ssl
 
-int main(int argc, char** argv) {
-  const int reps = argc > 1 ? std::atoi(argv[1]) : 3;
-  const double full_res = argc > 2 ? std::atof(argv[2]) : 0.01;
-  const Params params = Params::defaults();
-  const int all = omp_get_max_threads();
-  const BackendInfo info = backendInfo();
-  const bool cuda = info.cuda_devices > 0;
-
-  std::vector<HeatmapRequest> paper(2);
-  for (int k = 0; k < 2; ++k) {
-    paper[k].grid = makeGrid(-2.0, 2.0, -1.5, 3.0, 0.02, "bench");
-    paper[k].ball_vel = {0.0, k == 0 ? 0.5 : 1.5};
-  }
-  HeatmapRequest full;
-  const FieldGeometry& f = params.field;
-  const double hx = 0.5 * f.length + f.boundary_width_goal, hy = 0.5 * f.width + f.boundary_width_touch;
-  full.grid = makeGrid(-hx, hx, -hy, hy, full_res, "bench");
-  full.ball_vel = {1.0, 1.0};
-
-  std::printf("heatmap benchmark (pursuit, fast search), %d repetitions; seconds: mean / stddev / worst\n", reps);
-  std::printf("paper's two Fig. 6 maps, %zu x %zu cells each at 0.02 m:\n", paper[0].grid.nx, paper[0].grid.ny);
-  const Stats p_serial = timeMaps(params, paper, Backend::kSerial, 1, reps);
-  const Stats p_omp = timeMaps(params, paper, Backend::kOmp, all, reps);
-  std::printf("  serial        %8.3f %8.3f %8.3f\n", p_serial.mean, p_serial.stddev, p_serial.worst);
-  std::printf("  omp %d thread%s %8.3f %8.3f %8.3f\n", all, all == 1 ? " " : "s", p_omp.mean, p_omp.stddev, p_omp.worst);
-  if (cuda) {
-    double worst_diff = 0;
-    for (const HeatmapRequest& m : paper) {  // also the warm-up: the first kernel loads the module
-      const std::vector<double> s = computeHeatmap(params, m, Backend::kSerial, 1).time;
-      const std::vector<double> c = computeHeatmap(params, m, Backend::kCuda, 0).time;
-      for (std::size_t k = 0; k < s.size(); ++k) {
-        if (std::isnan(s[k]) != std::isnan(c[k])) worst_diff = std::numeric_limits<double>::infinity();
-        if (!std::isnan(s[k]) && !std::isnan(c[k])) worst_diff = std::max(worst_diff, std::abs(s[k] - c[k]));
-      }
-    }
-    const Stats p_cuda = timeMaps(params, paper, Backend::kCuda, 0, reps);
-    std::printf("  cuda          %8.3f %8.3f %8.3f   (largest |cuda - serial| %.3g s)\n", p_cuda.mean, p_cuda.stddev,
-                p_cuda.worst, worst_diff);
-  }
-  std::printf("full field with boundary, %zu x %zu = %zu cells at %.3f m, ball at (0, 0) moving (1, 1) m/s:\n",
-              full.grid.nx, full.grid.ny, full.grid.cells(), full_res);
-  const std::vector<HeatmapRequest> one = {full};
-  const Stats f_one = timeMaps(params, one, Backend::kOmp, 1, reps);
-  std::printf("  omp 1 thread  %8.3f %8.3f %8.3f\n", f_one.mean, f_one.stddev, f_one.worst);
-  if (all > 1) {
-    const Stats f_all = timeMaps(params, one, Backend::kOmp, all, reps);
-    std::printf("  omp %d threads %8.3f %8.3f %8.3f\n", all, f_all.mean, f_all.stddev, f_all.worst);
-    std::printf("  speed-up %d threads / 1: %.2fx\n", all, f_one.mean / f_all.mean);
-  }
-  if (cuda) {
-    const Stats f_cuda = timeMaps(params, one, Backend::kCuda, 0, reps);
-    std::printf("  cuda          %8.3f %8.3f %8.3f\n", f_cuda.mean, f_cuda.stddev, f_cuda.worst);
-  } else {
-    std::printf("cuda: skipped, %s\n",
-                info.cuda_compiled ? ("no CUDA device answers (" + info.cuda_status + ")").c_str()
-                                   : "this build has no CUDA backend (no nvcc at build time)");
-  }
-  return 0;
-}
+int main(int argc, char** argv) { return ssl::bench::run(argc, argv, 3); }

@@ -1,59 +1,34 @@
 // Benchmark of SSL log reading and writing (logfile/ssl_log.hpp): a synthetic log of four cameras at
 // 60, 65, 70 and 75 Hz (vision-sized SSL_WrapperPacket payloads, hand-encoded in the protobuf wire
-// format: frame fields, a ball and 5-12 robots a camera, about 290-520 bytes), written plain and gzip to
-// a temporary directory, then read back `repetitions` times each on one thread. Prints seconds
-// (mean, stddev, worst), messages/s and MB/s (uncompressed bytes, 10^6), the time to index the
-// plain file and the time of a seekToTime with the index and without (scan). The files are freshly
-// written, so reading runs from the page cache: it measures the reader, not the disk.
-// Usage: build/bench/log_bench [repetitions=5] [minutes=10]
-#include <unistd.h>
-
-#include <time.h>
-
+// format: frame fields, a ball and 5-12 robots a camera, about 290-520 bytes), 10 minutes long,
+// written plain and gzip to a temporary folder (removed at exit), on one thread.
+// BM_LogWrite, BM_LogRead, BM_LogReadDecode ("read + decode": every payload through
+// decodeVisionPacket to the tracker's CameraFrame in SI units, as `log export` and `possession --log`
+// do) and BM_LogIndex (writeIndexedLog of the plain file): each iteration is the whole log. Counters:
+// log_messages, messages/s and MB/s (uncompressed bytes, 10^6); the write benchmarks also give the
+// file's size (file_MB). Time is wall clock, the CPU column this thread's CPU time. BM_LogSeek: one
+// iteration is a seekToTime to a random time and a next(), with the index and without (a scan).
+// The files are freshly written, so reading runs from the page cache: it measures the reader, not the disk.
+// Usage: build/bench/log_bench [Google Benchmark flags]   (5 repetitions unless told)
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
 #include <random>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
-#include "bench_stats.hpp"
-#include "ssltool/protocol/league_packets.hpp"
+#include "bench_main.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
+#include "ssltool/protocol/league_packets.hpp"
+#include "support/temp_dir.hpp"
 
+namespace ssl {
 namespace {
-
-using namespace ssl;
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-/// CPU seconds of this thread: on a loaded machine, closer to what the code costs than wall time.
-double cpuNow() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-/// Wall and CPU seconds of the repetitions of one thing.
-struct Times {
-  std::vector<double> wall, cpu;
-  template <class F>
-  void time(F&& f) {
-    const auto t = Clock::now();
-    const double c = cpuNow();
-    f();
-    cpu.push_back(cpuNow() - c);
-    wall.push_back(since(t));
-  }
-};
 
 // A minimal protobuf wire-format encoder: enough for a detection frame.
 struct Pb {
@@ -167,43 +142,36 @@ Run readAndDecodeAll(const std::string& path) {
   return r;
 }
 
-void row(const char* what, const Times& t, std::uint64_t messages, std::uint64_t bytes) {
-  const bench::Stats st = bench::summarize(t.wall, bench::Worst::kLargest);
-  const bench::Stats cpu = bench::summarize(t.cpu, bench::Worst::kLargest);
-  std::printf("%-24s %9.4f %9.4f %9.4f %13.0f %9.1f %9.4f %13.0f %9.1f\n", what, st.mean, st.stddev, st.worst,
-              static_cast<double>(messages) / st.mean, static_cast<double>(bytes) / st.mean * 1e-6, cpu.mean,
-              static_cast<double>(messages) / cpu.mean, static_cast<double>(bytes) / cpu.mean * 1e-6);
+constexpr std::int64_t kT0_ns = 1'700'000'000'000'000'000;
+
+/// The synthetic log of `minutes`, in memory and as plain, gzip and indexed files.
+struct LogFiles {
+  std::vector<LogMessage> messages;
+  std::uint64_t bytes = 0;  ///< the log uncompressed: file header, message headers, payloads
+  double duration_s = 0;
+  test::TempDir dir{"log_bench"};
+  std::string plain = dir.string() + "/bench.log";
+  std::string gz = dir.string() + "/bench.log.gz";
+  std::string indexed = dir.string() + "/bench.indexed.log";
+};
+
+void writeLog(const std::string& path, const std::vector<LogMessage>& messages) {
+  LogWriter w(path);
+  for (const LogMessage& m : messages) w.write(m);
+  w.close();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
-  const double minutes = argc > 2 ? std::atof(argv[2]) : 10.0;
-  const fs::path dir = fs::temp_directory_path() / ("ssl_log_bench_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  struct RemoveDir {
-    fs::path dir;
-    ~RemoveDir() {
-      std::error_code ignored;
-      fs::remove_all(dir, ignored);
-    }
-  } remove_dir{dir};
-  const std::string plain = (dir / "bench.log").string();
-  const std::string gz = (dir / "bench.log.gz").string();
-  const std::string indexed = (dir / "bench.indexed.log").string();
-
+std::unique_ptr<LogFiles> makeLog(double minutes) {
+  auto log = std::make_unique<LogFiles>();
   // The frames in time order: each camera at its rate, with a little jitter.
   std::mt19937 rng(2024);
   const double rates[4] = {60.0, 65.0, 70.0, 75.0};
-  const double duration_s = minutes * 60.0;
-  const std::int64_t t0_ns = 1'700'000'000'000'000'000;
+  log->duration_s = minutes * 60.0;
   std::vector<std::pair<std::int64_t, std::uint32_t>> events;  // (timestamp, camera)
   std::uniform_real_distribution<double> jitter(-0.0005, 0.0005);
   for (std::uint32_t cam = 0; cam < 4; ++cam) {
-    for (double t = 0.001 * cam; t < duration_s; t += 1.0 / rates[cam]) {
-      events.emplace_back(t0_ns + static_cast<std::int64_t>((t + jitter(rng) + 0.001) * 1e9), cam);
+    for (double t = 0.001 * cam; t < log->duration_s; t += 1.0 / rates[cam]) {
+      events.emplace_back(kT0_ns + static_cast<std::int64_t>((t + jitter(rng) + 0.001) * 1e9), cam);
     }
   }
   std::sort(events.begin(), events.end());
@@ -212,96 +180,120 @@ int main(int argc, char** argv) {
   for (Robot& r : yellow) r = {field_x(rng), field_y(rng), 0.0f};
   for (Robot& r : blue) r = {field_x(rng), field_y(rng), 1.0f};
   std::uniform_int_distribution<int> seen(5, 12);
-  std::vector<LogMessage> messages(events.size());
+  log->messages.resize(events.size());
   std::uint32_t frames[4] = {0, 0, 0, 0};
-  std::uint64_t payload_bytes = 0;
-  std::size_t smallest = SIZE_MAX, largest = 0;
+  log->bytes = 16;
   for (std::size_t i = 0; i < events.size(); ++i) {
     for (Robot& r : yellow) r.x += 0.5f, r.phi += 0.01f;
     for (Robot& r : blue) r.y -= 0.5f, r.phi -= 0.01f;
     const int robots = seen(rng);
     const int per_team = robots / 2 + (robots % 2);
-    LogMessage& m = messages[i];
+    LogMessage& m = log->messages[i];
     m.timestamp_ns = events[i].first;
     m.type = static_cast<std::int32_t>(LogMessageType::kVision2014);
     const std::uint32_t cam = events[i].second;
     m.payload = visionFrame(rng, frames[cam]++, cam, static_cast<double>(m.timestamp_ns) * 1e-9, yellow, blue, per_team);
-    payload_bytes += m.payload.size();
-    smallest = std::min(smallest, m.payload.size());
-    largest = std::max(largest, m.payload.size());
+    log->bytes += 16 + m.payload.size();
   }
-  const std::uint64_t n = messages.size();
-  const std::uint64_t log_bytes = 16 + 16 * n + payload_bytes;
-
-  Times write_plain, write_gz;
-  for (int r = 0; r < std::min(reps, 3); ++r) {
-    for (const auto& [path, times] : {std::pair{plain, &write_plain}, std::pair{gz, &write_gz}}) {
-      times->time([&, p = path] {
-        LogWriter w(p);
-        for (const LogMessage& m : messages) w.write(m);
-        w.close();
-      });
-    }
-  }
-  std::printf("log benchmark: %.1f min, 4 cameras at 60/65/70/75 Hz: %llu vision messages, payload %zu-%zu bytes "
-              "(mean %.0f); plain %.1f MB, gzip %.1f MB (%.2fx); %d repetitions, one thread\n",
-              minutes, static_cast<unsigned long long>(n), smallest, largest,
-              static_cast<double>(payload_bytes) / static_cast<double>(n), static_cast<double>(log_bytes) * 1e-6,
-              static_cast<double>(fs::file_size(gz)) * 1e-6,
-              static_cast<double>(log_bytes) / static_cast<double>(fs::file_size(gz)), reps);
-  messages.clear();
-  messages.shrink_to_fit();
-  std::printf("%-24s %9s %9s %9s %13s %9s %9s %13s %9s\n", "", "wall [s]", "stddev", "worst", "messages/s", "MB/s",
-              "cpu [s]", "msg/cpu-s", "MB/cpu-s");
-  row("write plain", write_plain, n, log_bytes);
-  row("write gzip", write_gz, n, log_bytes);
-
-  std::uint64_t check = 0;
-  using Reader = Run (*)(const std::string&);
-  for (const auto& [name, path, read] : {std::tuple<const char*, std::string, Reader>{"read plain", plain, readAll},
-                                         std::tuple<const char*, std::string, Reader>{"read gzip", gz, readAll},
-                                         std::tuple<const char*, std::string, Reader>{"read + decode plain", plain,
-                                                                                      readAndDecodeAll}}) {
-    Times times;
-    for (int r = 0; r < reps; ++r) {
-      Run run;
-      times.time([&, p = path, f = read] { run = f(p); });
-      if (run.messages != n || run.bytes != log_bytes) {
-        std::fprintf(stderr, "%s: read %llu messages, expected %llu\n", path.c_str(),
-                     static_cast<unsigned long long>(run.messages), static_cast<unsigned long long>(n));
-        return 1;
-      }
-      check += run.check;
-    }
-    row(name, times, n, log_bytes);
-  }
-
-  {
-    Times times;
-    for (int r = 0; r < std::min(reps, 3); ++r) times.time([&] { writeIndexedLog(plain, indexed); });
-    row("index (writeIndexedLog)", times, n, log_bytes);
-  }
-
-  // Seeks to random times: bisection over the index, and scans (plain unindexed, gzip).
-  std::uniform_int_distribution<std::int64_t> when(t0_ns, t0_ns + static_cast<std::int64_t>(duration_s * 1e9));
-  std::printf("%-24s %12s %12s %8s\n", "seekToTime + next()", "wall [us]", "cpu [us]", "seeks");
-  for (const auto& [name, path, seeks] : {std::tuple{"indexed", indexed, 2000}, std::tuple{"plain (scan)", plain, 20},
-                                          std::tuple{"gzip (scan)", gz, 5}}) {
-    LogReader reader(path);
-    LogMessage m;
-    const auto t = Clock::now();
-    const double c = cpuNow();
-    for (int i = 0; i < seeks; ++i) {
-      const std::int64_t target = when(rng);
-      reader.seekToTime(target);
-      if (!reader.next(m) || m.timestamp_ns < target) {
-        std::fprintf(stderr, "%s: seek to %lld landed wrong\n", path.c_str(), static_cast<long long>(target));
-        return 1;
-      }
-    }
-    const double cpu = cpuNow() - c;
-    std::printf("%-24s %12.1f %12.1f %8d\n", name, since(t) / seeks * 1e6, cpu / seeks * 1e6, seeks);
-  }
-  std::printf("(checksum %llu)\n", static_cast<unsigned long long>(check));
-  return 0;
+  writeLog(log->plain, log->messages);
+  writeLog(log->gz, log->messages);
+  writeIndexedLog(log->plain, log->indexed);
+  return log;
 }
+
+/// The log of `minutes` minutes, made on first use; its folder goes when the process exits.
+const LogFiles& logOf(double minutes) {
+  static std::map<double, std::unique_ptr<LogFiles>> logs;
+  std::unique_ptr<LogFiles>& log = logs[minutes];
+  if (!log) log = makeLog(minutes);
+  return *log;
+}
+
+void countMessages(benchmark::State& state, const LogFiles& log) {
+  const auto n = static_cast<double>(log.messages.size());
+  state.counters["log_messages"] = n;
+  state.counters["messages"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["MB"] = benchmark::Counter(static_cast<double>(log.bytes) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+double minutesOf(const benchmark::State& state) { return static_cast<double>(state.range(0)); }
+
+/// Args: minutes. Writes to a file of its own, beside the log's.
+void BM_LogWrite(benchmark::State& state, bool gzip) {
+  const LogFiles& log = logOf(minutesOf(state));
+  const std::string path = log.dir.string() + (gzip ? "/write.log.gz" : "/write.log");
+  for (auto _ : state) writeLog(path, log.messages);
+  countMessages(state, log);
+  state.counters["file_MB"] = static_cast<double>(std::filesystem::file_size(path)) * 1e-6;
+}
+
+enum class File { kPlain, kGzip, kIndexed };
+
+const std::string& pathOf(const LogFiles& log, File file) {
+  return file == File::kPlain ? log.plain : file == File::kGzip ? log.gz : log.indexed;
+}
+
+void timeReading(benchmark::State& state, File file, Run (*read)(const std::string&)) {
+  const LogFiles& log = logOf(minutesOf(state));
+  for (auto _ : state) {
+    const Run run = read(pathOf(log, file));
+    benchmark::DoNotOptimize(run.check);
+    if (run.messages != log.messages.size() || run.bytes != log.bytes) {
+      state.SkipWithError("the log read back is not the one written");
+      break;
+    }
+  }
+  countMessages(state, log);
+}
+
+/// Args: minutes.
+void BM_LogRead(benchmark::State& state, File file) { timeReading(state, file, readAll); }
+
+/// Args: minutes.
+void BM_LogReadDecode(benchmark::State& state, File file) { timeReading(state, file, readAndDecodeAll); }
+
+/// Args: minutes.
+void BM_LogIndex(benchmark::State& state) {
+  const LogFiles& log = logOf(minutesOf(state));
+  const std::string path = log.dir.string() + "/index.indexed.log";
+  for (auto _ : state) writeIndexedLog(log.plain, path);
+  countMessages(state, log);
+}
+
+/// Args: minutes. Each iteration seeks to a random time of the log and reads the message there.
+void BM_LogSeek(benchmark::State& state, File file) {
+  const LogFiles& log = logOf(minutesOf(state));
+  LogReader reader(pathOf(log, file));
+  LogMessage m;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::int64_t> when(kT0_ns, kT0_ns + static_cast<std::int64_t>(log.duration_s * 1e9));
+  for (auto _ : state) {
+    const std::int64_t target = when(rng);
+    reader.seekToTime(target);
+    if (!reader.next(m) || m.timestamp_ns < target) {
+      state.SkipWithError("a seek landed wrong");
+      break;
+    }
+  }
+}
+
+void tenMinutes(benchmark::internal::Benchmark* b) {
+  b->Arg(10)->ArgName("minutes");
+  bench::withWorst(b);
+  b->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK_CAPTURE(BM_LogWrite, plain, false)->Apply(tenMinutes);
+BENCHMARK_CAPTURE(BM_LogWrite, gzip, true)->Apply(tenMinutes);
+BENCHMARK_CAPTURE(BM_LogRead, plain, File::kPlain)->Apply(tenMinutes);
+BENCHMARK_CAPTURE(BM_LogRead, gzip, File::kGzip)->Apply(tenMinutes);
+BENCHMARK_CAPTURE(BM_LogReadDecode, plain, File::kPlain)->Apply(tenMinutes);
+BENCHMARK(BM_LogIndex)->Apply(tenMinutes);
+BENCHMARK_CAPTURE(BM_LogSeek, indexed, File::kIndexed)->Apply(tenMinutes)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LogSeek, plain_scan, File::kPlain)->Apply(tenMinutes)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LogSeek, gzip_scan, File::kGzip)->Apply(tenMinutes)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace ssl
+
+int main(int argc, char** argv) { return ssl::bench::run(argc, argv, 5); }

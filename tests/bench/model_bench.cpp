@@ -2,16 +2,16 @@
 // and the 2D robot arrival time.
 //
 // Each benchmark cycles through kQueries pre-generated, seeded random queries (SSL ranges: positions
-// ±6 m, speeds ±3 m/s, kicks up to 6.5 m/s), so the figure is not that of one cached case. Run with
-// repetitions; the console shows mean, median, stddev, cv and max of the per-query time [ns].
+// ±6 m, speeds ±3 m/s, kicks up to 6.5 m/s), so the figure is not that of one cached case. Five
+// repetitions unless told; the console shows mean, median, stddev, cv, max and min of the per-query
+// time [ns] and of items_per_second (bench_main.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <random>
 #include <vector>
 
-#include <benchmark/benchmark.h>
-
+#include "bench_main.hpp"
 #include "ssltool/core/params.hpp"
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/model/ball_model.hpp"
@@ -88,8 +88,6 @@ std::vector<Robot2DQuery> robot2DQueries() {
   return q;
 }
 
-double maxOf(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
-
 void BM_PredictBallPosition(benchmark::State& state) {
   const BallParams params = Params::defaults().ball;
   const std::vector<BallQuery> q = ballQueries();
@@ -138,16 +136,12 @@ void BM_PredictRobotArrivalTime(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// Five repetitions each; the console shows only the aggregates (mean, median, stddev, cv, max).
-#define SSL_MODEL_BENCHMARK(fn) \
-  BENCHMARK(fn)->Unit(benchmark::kNanosecond)->Repetitions(5)->ComputeStatistics("max", maxOf)->DisplayAggregatesOnly(true)
-
-SSL_MODEL_BENCHMARK(BM_PredictBallPosition);
-SSL_MODEL_BENCHMARK(BM_BallTimeToTravel);
-SSL_MODEL_BENCHMARK(BM_PlanMotion1D);
-SSL_MODEL_BENCHMARK(BM_PredictRobotArrivalTime);
+BENCHMARK(BM_PredictBallPosition)->Apply(bench::withWorst)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_BallTimeToTravel)->Apply(bench::withWorst)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_PlanMotion1D)->Apply(bench::withWorst)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_PredictRobotArrivalTime)->Apply(bench::withWorst)->Unit(benchmark::kNanosecond);
 
 }  // namespace
 }  // namespace ssl
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return ssl::bench::run(argc, argv, 5); }
