@@ -287,7 +287,7 @@ void runExport(const Options& o, const Params& params) {
       tick(f.t_capture);
     });
   } else {
-    stats = forEachWorldState(o.file, params, options, [&](const WorldState& w) {
+    stats = forEachWorldState(o.file, params.tracker, params.ball, options, [&](const WorldState& w) {
       sink.add(toJson(w).dump());
       tick(w.t);
     });
@@ -305,7 +305,7 @@ void runGenerate(const Options& o, const Params& params) {
   SampleLogOptions options;
   options.seed = o.seed;
   options.duration = o.duration;
-  const std::uint64_t written = writeSampleLog(o.out, params, options);
+  const std::uint64_t written = writeSampleLog(o.out, params.field, params.ball, options);
   fmt::print(stderr, "{}: sample log of {} s (seed {}): {} messages written\n", o.out, o.duration, o.seed, written);
 }
 

@@ -278,7 +278,7 @@ void runFrames(const Options& o, const Context& ctx, const OpponentProfile& oppo
   }
   if (!o.frame_plot.empty() && f.states.empty()) throw InputError("--frame-plot: no state was read");
   const std::vector<PossessionResult> results =
-      predictPossessionBatch(ctx.params, opponent, f.states, options, o.threads);
+      predictPossessionBatch(ctx.params, ctx.params.possession, opponent, f.states, options, o.threads);
 
   std::vector<TimelineSample> samples;
   std::optional<TimelineSummary> summary;
@@ -339,7 +339,7 @@ void run(const Options& o, const Context& ctx) {
   if (!o.log.empty()) {
     if (o.team.empty()) throw InputError("--log: say which team is ours with --team blue|yellow");
     std::vector<WorldState> states;
-    const LogWorldStats stats = forEachWorldState(o.log, ctx.params, LogWorldOptions{},
+    const LogWorldStats stats = forEachWorldState(o.log, ctx.params.tracker, ctx.params.ball, LogWorldOptions{},
                                                   [&](const WorldState& state) { states.push_back(state); });
     runFrames(o, ctx, opponent, framesFromStates(std::move(states), o, goalies, fmt::format("--log {}: ", o.log), true));
     // Damage after a valid start: the verdicts of the states before it are out; then exit 1.

@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 
 namespace ssl::cli {
 

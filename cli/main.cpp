@@ -13,7 +13,7 @@
 #include "cli/command.hpp"
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/core/error.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 
 namespace {
 

@@ -3,51 +3,79 @@
 # one shared library, libssltool.so, that aggregates them. Modules are declared in dependency order.
 include(${PROJECT_SOURCE_DIR}/cmake/ssl_module.cmake)
 
-# The parameter defaults are compiled in, so the binary needs no data directory at run time.
-set(SSL_PARAM_FILES
-  ${PROJECT_SOURCE_DIR}/data/params/defaults.json
-  ${PROJECT_SOURCE_DIR}/data/params/field-a.json
-  ${PROJECT_SOURCE_DIR}/data/params/field-b.json)
-# Opponent profiles of `ssltool possession --opponent NAME`, embedded under their file names.
+# Each module's parameter files are compiled into it, so the binary needs no data directory at run
+# time: ssl_embed_params(MODULE [kName=data/params/FILE.json ...] [OPPONENTS]) writes
+# ssltool/MODULE/embedded_params.hpp (cmake/embed_params.cmake) on an include path of that module
+# alone. OPPONENTS adds the opponent profiles of `ssltool possession --opponent NAME`
+# (data/params/opponents/*.json, embedded under their file names).
 file(GLOB SSL_OPPONENT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/params/opponents/*.json)
-set(SSL_GENERATED_ROOT ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(SSL_EMBEDDED_HPP ${SSL_GENERATED_ROOT}/ssltool/core/embedded_params.hpp)
-add_custom_command(
-  OUTPUT ${SSL_EMBEDDED_HPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${SSL_EMBEDDED_HPP} -DDEFAULTS=${PROJECT_SOURCE_DIR}/data/params/defaults.json
-          -DFIELD_A=${PROJECT_SOURCE_DIR}/data/params/field-a.json -DFIELD_B=${PROJECT_SOURCE_DIR}/data/params/field-b.json
-          -DOPPONENTS_DIR=${PROJECT_SOURCE_DIR}/data/params/opponents
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
-  DEPENDS ${SSL_PARAM_FILES} ${SSL_OPPONENT_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
-  COMMENT "Embedding data/params/*.json")
+function(ssl_embed_params module)
+  cmake_parse_arguments(E "OPPONENTS" "" "" ${ARGN})
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/generated/${module})
+  set(out ${root}/ssltool/${module}/embedded_params.hpp)
+  set(entries "")
+  set(depends ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake)
+  foreach(entry IN LISTS E_UNPARSED_ARGUMENTS)
+    string(REGEX REPLACE "^([A-Za-z0-9_]+)=(.*)$" "\\1=${PROJECT_SOURCE_DIR}/\\2" entry ${entry})
+    string(REGEX REPLACE "^[A-Za-z0-9_]+=" "" file ${entry})
+    list(APPEND entries ${entry})
+    list(APPEND depends ${file})
+  endforeach()
+  string(REPLACE ";" "|" entries "${entries}")
+  set(opponents "")
+  if(E_OPPONENTS)
+    set(opponents -DOPPONENTS_DIR=${PROJECT_SOURCE_DIR}/data/params/opponents)
+    list(APPEND depends ${SSL_OPPONENT_FILES})
+  endif()
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out} "-DENTRIES=${entries}" ${opponents}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_params.cmake
+    DEPENDS ${depends}
+    COMMENT "Embedding the parameter files of ${module}"
+    VERBATIM)
+  target_sources(ssl_${module} PRIVATE ${out})
+  target_include_directories(ssl_${module} PRIVATE ${root})
+endfunction()
 
 add_subdirectory(protocol/proto)  # ssl_proto: the league's protobuf messages, for lib/protocol only
 
 ssl_module(core
-  SOURCES error.cpp angles.cpp field.cpp params.cpp atomic_file.cpp world_state.cpp world_state_json.cpp
-          ${SSL_EMBEDDED_HPP}
+  SOURCES error.cpp angles.cpp field.cpp param_section.cpp field_params.cpp atomic_file.cpp world_state.cpp
+          world_state_json.cpp
   LINK Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX)
-target_include_directories(ssl_core PUBLIC $<BUILD_INTERFACE:${SSL_GENERATED_ROOT}>)
+ssl_embed_params(core kFieldAJson=data/params/field-a.json kFieldBJson=data/params/field-b.json)
 
-ssl_module(model SOURCES ball_model.cpp robot_motion_1d.cpp robot_motion_2d.cpp USES core)
+ssl_module(model SOURCES ball_params.cpp robot_params.cpp ball_model.cpp robot_motion_1d.cpp robot_motion_2d.cpp
+  USES core)
+ssl_embed_params(model kBallParamsJson=data/params/ball.json kRobotParamsJson=data/params/robot.json)
 ssl_module(plot SOURCES figure.cpp USES core PRIVATE_LINK PkgConfig::CAIRO)
 ssl_module(predict
-  SOURCES pursuit.cpp possession.cpp scenario_json.cpp possession_json.cpp possession_timeline.cpp
-          possession_figure.cpp
+  SOURCES pursuit_params.cpp possession_params.cpp pursuit.cpp possession.cpp scenario_json.cpp
+          possession_json.cpp possession_timeline.cpp possession_figure.cpp
   USES model plot)
+ssl_embed_params(predict kPursuitParamsJson=data/params/pursuit.json
+                 kPossessionParamsJson=data/params/possession.json OPPONENTS)
 ssl_module(compute SOURCES backends.cpp grid.cpp heatmap.cpp USES predict)
 target_compile_definitions(ssl_compute PRIVATE SSL_VERSION="${PROJECT_VERSION}")  # build info of --version
-ssl_module(dribbler SOURCES contact_model.cpp sweep.cpp USES core)
+ssl_module(dribbler SOURCES dribbler_params.cpp contact_model.cpp sweep.cpp USES core)
+ssl_embed_params(dribbler kDribblerParamsJson=data/params/dribbler.json)
 # The trackline experiment runs the firmware's own angle planner and velocity PID (host-built).
-ssl_module(imu SOURCES yaw_calibration.cpp trackline_sim.cpp imu_csv.cpp USES core PRIVATE_LINK ssl_firmware)
-ssl_module(protocol SOURCES league_packets.cpp USES core PRIVATE_LINK ssl_proto)
+ssl_module(imu SOURCES trackline_params.cpp yaw_calibration.cpp trackline_sim.cpp imu_csv.cpp USES core
+  PRIVATE_LINK ssl_firmware)
+ssl_embed_params(imu kTracklineParamsJson=data/params/trackline.json)
+# The geometry packet carries the ball model's parameters (model/ball_params.hpp).
+ssl_module(protocol SOURCES league_packets.cpp USES model PRIVATE_LINK ssl_proto)
 ssl_module(net SOURCES udp.cpp USES core)
 # log record writes what net receives into a log file.
 ssl_module(logfile SOURCES ssl_log.cpp log_summary.cpp log_record.cpp USES protocol net PRIVATE_LINK ZLIB::ZLIB)
-ssl_module(world SOURCES robot_filter.cpp ball_filter.cpp tracker.cpp USES model)
+ssl_module(world SOURCES tracker_params.cpp robot_filter.cpp ball_filter.cpp tracker.cpp USES model)
+ssl_embed_params(world kTrackerParamsJson=data/params/tracker.json)
 ssl_module(sim SOURCES camera_model.cpp USES model protocol net)
 ssl_module(pipeline SOURCES log_world.cpp USES logfile net protocol world sim)
 ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim protocol logfile)
+# The composition root of the parameters: Params, made of the sections the modules declare.
+ssl_module(params SOURCES params.cpp USES model predict dribbler imu world)
 
 if(SSL_HAVE_CUDA)
   # The heatmap kernel runs the SSL_HD headers of core/, model/, predict/ and compute/ on the

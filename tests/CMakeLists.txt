@@ -20,11 +20,12 @@ function(ssl_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 120 ${SSL_TEST_ENVIRONMENT})
 endfunction()
 
-ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/params_test.cpp core/atomic_file_test.cpp
-             core/world_state_json_test.cpp)
-ssl_add_test(model_test model/ball_model_test.cpp model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
-ssl_add_test(predict_test predict/pursuit_test.cpp)
-ssl_add_test(possession_test predict/possession_test.cpp predict/possession_timeline_test.cpp
+ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/param_section_test.cpp core/field_params_test.cpp
+             core/atomic_file_test.cpp core/world_state_json_test.cpp)
+ssl_add_test(model_test model/ball_params_test.cpp model/robot_params_test.cpp model/ball_model_test.cpp
+             model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
+ssl_add_test(predict_test predict/pursuit_params_test.cpp predict/pursuit_test.cpp)
+ssl_add_test(possession_test predict/possession_params_test.cpp predict/possession_test.cpp predict/possession_timeline_test.cpp
              predict/possession_figure_test.cpp)
 target_link_libraries(possession_test PRIVATE PkgConfig::CAIRO)  # the figure test reads its PNG back
 ssl_add_test(possession_cli_test cli/possession_cli_test.cpp support/run_ssltool.cpp)
@@ -38,11 +39,12 @@ target_link_libraries(protocol_test PRIVATE ssl_proto)
 ssl_add_test(logfile_test logfile/ssl_log_test.cpp support/run_ssltool.cpp)
 target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
 ssl_add_test(compute_test compute/heatmap_test.cpp)
-ssl_add_test(dribbler_test dribbler/contact_model_test.cpp)
+ssl_add_test(dribbler_test dribbler/dribbler_params_test.cpp dribbler/contact_model_test.cpp)
 ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
-ssl_add_test(trackline_test imu/trackline_sim_test.cpp)
-ssl_add_test(world_test world/tracker_test.cpp world/ball_filter_test.cpp world/robot_filter_test.cpp world/cv_covariance_test.cpp)
+ssl_add_test(trackline_test imu/trackline_params_test.cpp imu/trackline_sim_test.cpp)
+ssl_add_test(world_test world/tracker_params_test.cpp world/tracker_test.cpp world/ball_filter_test.cpp world/robot_filter_test.cpp world/cv_covariance_test.cpp)
 ssl_add_test(sim_test sim/camera_model_test.cpp)
+ssl_add_test(params_test params/params_test.cpp)
 ssl_add_test(synth_test synth/scripted_scene_test.cpp)
 ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(cli_test ssltool)

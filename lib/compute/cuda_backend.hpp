@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ssltool/compute/heatmap.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/predict/predict_params.hpp"
 
 namespace ssl {
 

@@ -9,13 +9,9 @@
 
 namespace ssl {
 
-double heatmapCell(const Params& params, const HeatmapRequest& request, const Vec2& robot_pos) {
-  return heatmapCell(predictParams(params), request, robot_pos);
-}
-
-HeatmapResult computeHeatmap(const Params& params, const HeatmapRequest& request, Backend backend, int threads,
+HeatmapResult computeHeatmap(const PredictParams& params, const HeatmapRequest& request, Backend backend, int threads,
                              const ProgressFn& progress) {
-  const PredictParams predict_params = predictParams(params);
+  const PredictParams predict_params = params;  // a Params' prediction part, by value
   HeatmapResult result;
   result.backend = backend;
   if (backend == Backend::kCuda) {

@@ -15,7 +15,6 @@
 
 #include "ssltool/compute/grid.hpp"
 #include "ssltool/core/host_device.hpp"
-#include "ssltool/core/params.hpp"
 #include "ssltool/predict/pursuit.hpp"
 
 namespace ssl {
@@ -51,14 +50,11 @@ SSL_HD inline double heatmapCell(const PredictParams& params, const HeatmapReque
   return predict(params, sc, request.mode, SearchMethod::kFast).time;
 }
 
-/// heatmapCell on the PredictParams part of `params` (host only).
-double heatmapCell(const Params& params, const HeatmapRequest& request, const Vec2& robot_pos);
-
 /// Evaluates every cell on `backend` (`threads` 0 = all; ignored by kCuda, which runs one device
 /// thread per cell).
 /// @throws std::runtime_error for kCuda when this build has no CUDA backend, or with the CUDA
 ///         runtime's error when the device fails (no device, out of memory, a failed kernel).
-HeatmapResult computeHeatmap(const Params& params, const HeatmapRequest& request, Backend backend, int threads,
+HeatmapResult computeHeatmap(const PredictParams& params, const HeatmapRequest& request, Backend backend, int threads,
                              const ProgressFn& progress = {});
 
 }  // namespace ssl

@@ -30,7 +30,7 @@
 
 #include <vector>
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/imu/trackline_params.hpp"
 
 namespace ssl {
 
@@ -51,7 +51,7 @@ struct TracklineComparison {
 };
 
 /// Both cases from the same start, deterministic for a given `params.seed`.
-/// @pre params satisfies the table of paramSpecs() (validateParams checks it).
+/// @pre params satisfies the trackline section's rules (validateParams checks them).
 /// @throws InputError if a key is outside its range or the run would exceed 10^7 steps
 ///         (duration × imu_rate).
 TracklineComparison simulateTrackline(const TracklineParams& params);

@@ -11,8 +11,8 @@
 #pragma once
 
 #include "ssltool/core/host_device.hpp"
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/vec2.hpp"
+#include "ssltool/model/ball_params.hpp"
 
 namespace ssl {
 

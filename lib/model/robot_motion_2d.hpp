@@ -33,9 +33,9 @@
 #pragma once
 
 #include "ssltool/core/host_device.hpp"
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/model/robot_motion_1d.hpp"
+#include "ssltool/model/robot_params.hpp"
 
 namespace ssl {
 

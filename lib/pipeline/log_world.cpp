@@ -80,10 +80,11 @@ void validateLogWorldOptions(const LogWorldOptions& options) {
   }
 }
 
-LogWorldStats forEachWorldState(const std::string& path, const Params& params, const LogWorldOptions& options,
+LogWorldStats forEachWorldState(const std::string& path, const TrackerParams& tracker_params,
+                                const BallParams& ball_model, const LogWorldOptions& options,
                                 const std::function<void(const WorldState&)>& on_state) {
   LogWorldStats stats;
-  Tracker tracker(params);
+  Tracker tracker(tracker_params, ball_model);
   std::optional<RefereeInfo> referee;
   Decimator decimator(options.every);
   readLog(

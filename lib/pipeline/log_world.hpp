@@ -31,10 +31,11 @@
 #include <optional>
 #include <string>
 
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/logfile/log_summary.hpp"  // LogDamage
 #include "ssltool/core/detection.hpp"
+#include "ssltool/model/ball_params.hpp"
+#include "ssltool/world/tracker_params.hpp"
 
 namespace ssl {
 
@@ -61,9 +62,10 @@ struct LogWorldStats {
 };
 
 /// Tracks the log at `path` and calls `on_state` for each state of the window (see the top).
-/// `params`: the tracker section and the ball model (before any geometry packet), validated.
+/// `tracker` and `ball_model` (the model before any geometry packet) validated.
 /// @throws InputError when `path` is not a log or the options are bad; whatever on_state throws.
-LogWorldStats forEachWorldState(const std::string& path, const Params& params, const LogWorldOptions& options,
+LogWorldStats forEachWorldState(const std::string& path, const TrackerParams& tracker, const BallParams& ball_model,
+                                const LogWorldOptions& options,
                                 const std::function<void(const WorldState&)>& on_state);
 
 /// The detection frames of the window untracked, as decoded (m, s), in file order, with their

@@ -11,8 +11,8 @@
 #include <omp.h>
 
 #include "ssltool/core/angles.hpp"
-#include "ssltool/core/embedded_params.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/predict/embedded_params.hpp"
 
 namespace ssl {
 namespace {
@@ -463,17 +463,18 @@ double catchTimeLowerBound(const PredictParams& params, const PursuitScenario& s
   return 0;
 }
 
-PredictParams teamPredictParams(const Params& params, const RobotParams& robot) {
-  PredictParams p = predictParams(params);
+PredictParams teamPredictParams(const PredictParams& params, const RobotParams& robot) {
+  PredictParams p = params;
   p.robot = robot;
   return p;
 }
 
-PossessionResult predictPossession(const Params& params, const OpponentProfile& opponent, const WorldState& state,
+PossessionResult predictPossession(const PredictParams& params, const PossessionParams& possession,
+                                   const OpponentProfile& opponent, const WorldState& state,
                                    const PossessionOptions& options) {
   SSL_DEMAND(state.ours.has_value());
   PossessionResult out;
-  out.margin = params.possession.margin;
+  out.margin = possession.margin;
   if (!state.ball) return out;  // no ball: none
   const BallState& ball = *state.ball;
   const TeamColor our_team = *state.ours;
@@ -481,7 +482,7 @@ PossessionResult predictPossession(const Params& params, const OpponentProfile& 
   // Robots with the ball at their dribbler, the nearest of each team.
   double our_hold = 0, their_hold = 0;
   for (const RobotState& r : state.robots) {
-    if (!holdsBall(params.possession, params.field, r, ball)) continue;
+    if (!holdsBall(possession, params.field, r, ball)) continue;
     const double d = (ball.pos - r.pos).norm();
     const bool is_ours = r.team == our_team;
     std::optional<RobotRef>& holder = is_ours ? out.our_holder : out.their_holder;
@@ -505,7 +506,8 @@ PossessionResult predictPossession(const Params& params, const OpponentProfile& 
   return out;
 }
 
-std::vector<PossessionResult> predictPossessionBatch(const Params& params, const OpponentProfile& opponent,
+std::vector<PossessionResult> predictPossessionBatch(const PredictParams& params, const PossessionParams& possession,
+                                                     const OpponentProfile& opponent,
                                                      std::span<const WorldState> states,
                                                      const PossessionOptions& options, int threads) {
   std::vector<PossessionResult> results(states.size());
@@ -514,7 +516,7 @@ std::vector<PossessionResult> predictPossessionBatch(const Params& params, const
 #pragma omp parallel for num_threads(team) schedule(dynamic, 16)
   for (long i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    results[k] = predictPossession(params, opponent, states[k], options);
+    results[k] = predictPossession(params, possession, opponent, states[k], options);
   }
   return results;
 }

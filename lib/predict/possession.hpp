@@ -36,8 +36,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/world_state.hpp"
+#include "ssltool/predict/possession_params.hpp"
 #include "ssltool/predict/pursuit.hpp"
 
 namespace ssl {
@@ -146,16 +146,18 @@ struct PossessionOptions {
 };
 
 /// The possession of one state. @pre validatePossessionState(state) passes.
-PossessionResult predictPossession(const Params& params, const OpponentProfile& opponent, const WorldState& state,
+PossessionResult predictPossession(const PredictParams& params, const PossessionParams& possession,
+                                   const OpponentProfile& opponent, const WorldState& state,
                                    const PossessionOptions& options = {});
 
 /// predictPossession for each state on `threads` OpenMP threads (0: all), results in input order,
 /// the same whatever the thread count. @pre every state validated.
-std::vector<PossessionResult> predictPossessionBatch(const Params& params, const OpponentProfile& opponent,
+std::vector<PossessionResult> predictPossessionBatch(const PredictParams& params, const PossessionParams& possession,
+                                                     const OpponentProfile& opponent,
                                                      std::span<const WorldState> states,
                                                      const PossessionOptions& options, int threads);
 
 /// The params that a team's predictions run on: `params`' prediction part with `robot` limits.
-PredictParams teamPredictParams(const Params& params, const RobotParams& robot);
+PredictParams teamPredictParams(const PredictParams& params, const RobotParams& robot);
 
 }  // namespace ssl

@@ -20,7 +20,7 @@ std::string bestText(const char* side, const std::optional<RobotCatch>& c) {
 
 // The best robot's way to the ball: the coast through the reaction delay, then its planned motion
 // under `params`' robot limits (its team's).
-FieldPath catchPath(const Params& params, const RobotCatch& c, const Vec2& start, const char* side) {
+FieldPath catchPath(const PredictParams& params, const RobotCatch& c, const Vec2& start, const char* side) {
   FieldPath path;
   if (c.delay > 0) path.points.push_back(start);
   for (const TrajectorySample& s : robotTrajectory(params, c.scenario, c.result, 0.02)) path.points.emplace_back(s.x, s.y);
@@ -50,7 +50,7 @@ unsigned verdictColor(PossessionVerdict verdict) {
   return 0x000000;
 }
 
-FieldFigure possessionFrameFigure(const Params& params, const OpponentProfile& opponent, const WorldState& state,
+FieldFigure possessionFrameFigure(const PredictParams& params, const OpponentProfile& opponent, const WorldState& state,
                                   const PossessionResult& result) {
   SSL_DEMAND(state.ours.has_value());
   const FieldGeometry& f = params.field;
@@ -95,7 +95,7 @@ FieldFigure possessionFrameFigure(const Params& params, const OpponentProfile& o
     fig.ball = state.ball->pos;
     if (state.ball->vel.norm() > 1e-9) {
       const PursuitScenario sc{state.ball->pos, state.ball->vel, Vec2::Zero(), Vec2::Zero()};
-      const detail::pursuit::BallPath path = detail::pursuit::makeBallPath(predictParams(params), sc);
+      const detail::pursuit::BallPath path = detail::pursuit::makeBallPath(params, sc);
       FieldPath ball_path;
       ball_path.points = {path.positionAt(0), path.positionAt(path.t_end)};
       ball_path.color = kBallColor;
@@ -124,7 +124,7 @@ FieldFigure possessionFrameFigure(const Params& params, const OpponentProfile& o
     }
     return c.scenario.robot_pos;
   };
-  Params their_params = params;
+  PredictParams their_params = params;
   their_params.robot = opponent.robot;
   if (result.our_best) fig.paths.push_back(catchPath(params, *result.our_best, startOf(*result.our_best), "our"));
   if (result.their_best) {
@@ -133,7 +133,7 @@ FieldFigure possessionFrameFigure(const Params& params, const OpponentProfile& o
   return fig;
 }
 
-void writePossessionFrameFigure(const Params& params, const OpponentProfile& opponent, const WorldState& state,
+void writePossessionFrameFigure(const PredictParams& params, const OpponentProfile& opponent, const WorldState& state,
                                 const PossessionResult& result, const std::string& path) {
   writeFieldFigure(possessionFrameFigure(params, opponent, state, result), path);
 }

@@ -26,11 +26,11 @@ unsigned verdictColor(PossessionVerdict verdict);
 
 /// The frame figure of `result` (computed from `state`, `params` and `opponent`).
 /// @pre state validated (validatePossessionState) and result = predictPossession(params, opponent, state).
-FieldFigure possessionFrameFigure(const Params& params, const OpponentProfile& opponent, const WorldState& state,
+FieldFigure possessionFrameFigure(const PredictParams& params, const OpponentProfile& opponent, const WorldState& state,
                                   const PossessionResult& result);
 
 /// possessionFrameFigure written to `path`. @throws as writeFieldFigure.
-void writePossessionFrameFigure(const Params& params, const OpponentProfile& opponent, const WorldState& state,
+void writePossessionFrameFigure(const PredictParams& params, const OpponentProfile& opponent, const WorldState& state,
                                 const PossessionResult& result, const std::string& path);
 
 /// The timeline figure of `samples` (each holds until the next, as summarizeTimeline counts them).

@@ -9,20 +9,8 @@
 #include "ssltool/model/robot_motion_2d.hpp"
 
 // The prediction itself is in predict/pursuit_impl.hpp (SSL_HD, shared with the CUDA backend); here
-// are the host-only parts: the Params wrappers, input checks, batches, names and trajectories.
+// are the host-only parts: input checks, batches, names and trajectories.
 namespace ssl {
-
-PursuitResult predictPursuit(const Params& params, const PursuitScenario& scenario, SearchMethod method) {
-  return predictPursuit(predictParams(params), scenario, method);
-}
-
-PursuitResult predictInterception(const Params& params, const PursuitScenario& scenario, SearchMethod method) {
-  return predictInterception(predictParams(params), scenario, method);
-}
-
-PursuitResult predict(const Params& params, const PursuitScenario& scenario, PredictMode mode, SearchMethod method) {
-  return predict(predictParams(params), scenario, mode, method);
-}
 
 void validateScenario(const PursuitScenario& sc, const FieldGeometry& field, std::string_view label,
                       ScenarioNames names) {
@@ -47,16 +35,15 @@ void validateScenario(const PursuitScenario& sc, const FieldGeometry& field, std
   }
 }
 
-std::vector<PursuitResult> predictBatch(const Params& params, std::span<const PursuitScenario> scenarios,
+std::vector<PursuitResult> predictBatch(const PredictParams& params, std::span<const PursuitScenario> scenarios,
                                         PredictMode mode, SearchMethod method, int threads) {
   std::vector<PursuitResult> results(scenarios.size());
-  const PredictParams predict_params = predictParams(params);
   const long n = static_cast<long>(scenarios.size());
   const int team = threads > 0 ? threads : omp_get_max_threads();
 #pragma omp parallel for num_threads(team) schedule(dynamic, 64)
   for (long i = 0; i < n; ++i) {
     results[static_cast<std::size_t>(i)] =
-        predict(predict_params, scenarios[static_cast<std::size_t>(i)], mode, method);
+        predict(params, scenarios[static_cast<std::size_t>(i)], mode, method);
   }
   return results;
 }
@@ -76,7 +63,7 @@ std::string_view toString(SearchMethod method) { return method == SearchMethod::
 
 namespace ssl {
 
-std::vector<TrajectorySample> robotTrajectory(const Params& params, const PursuitScenario& scenario,
+std::vector<TrajectorySample> robotTrajectory(const PredictParams& params, const PursuitScenario& scenario,
                                               const PursuitResult& result, double dt) {
   SSL_DEMAND(dt > 0);
   const Profile2D profile =

@@ -17,7 +17,7 @@
 //
 // One source for host and device: the prediction on PredictParams is SSL_HD (defined once in
 // predict/pursuit_impl.hpp), so the CUDA heatmap kernel runs the very code the CPU backends run;
-// the overloads on Params are host-only wrappers that take its PredictParams part.
+// a Params (params/params.hpp) is a PredictParams, so it is passed to them as is.
 #pragma once
 
 #include <span>
@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "ssltool/core/host_device.hpp"
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/vec2.hpp"
+#include "ssltool/predict/predict_params.hpp"
 
 namespace ssl {
 
@@ -74,17 +74,14 @@ SSL_HD inline double detourCost(const PursuitParams& params, const Vec2& robot_p
 /// Pursuit (Algorithm 1). @pre the scenario is finite (see validateScenario).
 SSL_HD inline PursuitResult predictPursuit(const PredictParams& params, const PursuitScenario& scenario,
                                            SearchMethod method);
-PursuitResult predictPursuit(const Params& params, const PursuitScenario& scenario, SearchMethod method);
 
 /// Interception: the robot waits at rest on the path. @pre as predictPursuit.
 SSL_HD inline PursuitResult predictInterception(const PredictParams& params, const PursuitScenario& scenario,
                                                 SearchMethod method);
-PursuitResult predictInterception(const Params& params, const PursuitScenario& scenario, SearchMethod method);
 
 /// `mode` kBest runs both and returns the one with the smaller time (its `mode` says which).
 SSL_HD inline PursuitResult predict(const PredictParams& params, const PursuitScenario& scenario, PredictMode mode,
                                     SearchMethod method);
-PursuitResult predict(const Params& params, const PursuitScenario& scenario, PredictMode mode, SearchMethod method);
 
 /// How validateScenario names the four quantities: JSON keys (ball_pos) or CLI options (--ball-pos).
 enum class ScenarioNames { kJsonKeys, kOptions };
@@ -96,7 +93,7 @@ void validateScenario(const PursuitScenario& scenario, const FieldGeometry& fiel
 
 /// Predictions for many scenarios on `threads` OpenMP threads (0: all); the same results whatever
 /// the thread count. @pre every scenario validated.
-std::vector<PursuitResult> predictBatch(const Params& params, std::span<const PursuitScenario> scenarios,
+std::vector<PursuitResult> predictBatch(const PredictParams& params, std::span<const PursuitScenario> scenarios,
                                         PredictMode mode, SearchMethod method, int threads);
 
 std::string_view toString(PredictMode mode);
@@ -114,7 +111,7 @@ struct TrajectorySample {
 /// The robot's planned motion to `result.point`, arriving with `result.robot_velocity` at
 /// `result.robot_motion_time`: samples every `dt` from its start state, plus the arrival itself.
 /// @pre dt > 0; result computed for `scenario`.
-std::vector<TrajectorySample> robotTrajectory(const Params& params, const PursuitScenario& scenario,
+std::vector<TrajectorySample> robotTrajectory(const PredictParams& params, const PursuitScenario& scenario,
                                               const PursuitResult& result, double dt = 0.01);
 
 }  // namespace ssl

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "ssltool/core/field.hpp"
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/core/detection.hpp"
+#include "ssltool/model/ball_params.hpp"
 
 namespace ssl {
 

@@ -33,22 +33,25 @@ std::vector<SampleRefereeStep> sampleRefereeSchedule() {
           {14.0, "NORMAL_FIRST_HALF", "HALT"}};
 }
 
-ScriptedScene sampleScene(const Params& params) { return ScriptedScene(standardScene(params.field), params.ball); }
+ScriptedScene sampleScene(const FieldGeometry& field, const BallParams& ball_model) {
+  return ScriptedScene(standardScene(field), ball_model);
+}
 
-CameraModelConfig sampleCameraConfig(const Params& params, std::uint64_t seed) {
+CameraModelConfig sampleCameraConfig(const FieldGeometry& field, std::uint64_t seed) {
   CameraModelConfig config;
-  config.cameras = cameraGrid(params.field, 2, 2, 0.4, 75.0);
+  config.cameras = cameraGrid(field, 2, 2, 0.4, 75.0);
   config.seed = seed;
   return config;
 }
 
-std::uint64_t writeSampleLog(const std::string& path, const Params& params, const SampleLogOptions& options) {
+std::uint64_t writeSampleLog(const std::string& path, const FieldGeometry& field, const BallParams& ball_model,
+                             const SampleLogOptions& options) {
   if (!(std::isfinite(options.duration) && options.duration > 0 && options.duration <= 3600)) {
     throw InputError(fmt::format("--duration: expected seconds in (0, 3600], got {}", options.duration));
   }
-  const ScriptedScene scene = sampleScene(params);
+  const ScriptedScene scene = sampleScene(field, ball_model);
   const std::vector<ReceivedFrame> frames = recordFrames(
-      sampleCameraConfig(params, options.seed), [&](double t) { return scene.at(t); }, options.duration);
+      sampleCameraConfig(field, options.seed), [&](double t) { return scene.at(t); }, options.duration);
 
   std::vector<Pending> pending;
   pending.reserve(frames.size() + static_cast<std::size_t>(options.duration / kSampleRefereePeriod) + 16);
@@ -85,8 +88,8 @@ std::uint64_t writeSampleLog(const std::string& path, const Params& params, cons
 
   // Vision, with the geometry on camera 0's first frame at or after each geometry period.
   VisionGeometry geometry;
-  geometry.field = params.field;
-  geometry.ball_model = params.ball;
+  geometry.field = field;
+  geometry.ball_model = ball_model;
   double next_geometry_t = 0;
   for (const ReceivedFrame& rf : frames) {
     bool with_geometry = false;

@@ -22,7 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/core/field.hpp"
+#include "ssltool/model/ball_params.hpp"
 #include "ssltool/sim/camera_model.hpp"
 #include "ssltool/synth/scripted_scene.hpp"
 
@@ -50,16 +51,17 @@ struct SampleRefereeStep {
 /// first kick (NORMAL_FIRST_HALF) → STOP → FORCE_START → HALT near the end of the 15 s scene.
 std::vector<SampleRefereeStep> sampleRefereeSchedule();
 
-/// The scene: standardScene(params.field) with the ball model params.ball.
-ScriptedScene sampleScene(const Params& params);
+/// The scene: standardScene(field) with the ball model `ball_model`.
+ScriptedScene sampleScene(const FieldGeometry& field, const BallParams& ball_model);
 
 /// The cameras: a 2 × 2 grid (cameraGrid, 0.4 m overlap) at 75 Hz, the camera model's default
 /// noise and faults, `seed`.
-CameraModelConfig sampleCameraConfig(const Params& params, std::uint64_t seed);
+CameraModelConfig sampleCameraConfig(const FieldGeometry& field, std::uint64_t seed);
 
 /// Writes the sample log to `path` (gzip when it ends in .gz), atomically; returns the messages
 /// written. @throws InputError for a duration outside (0, 3600]; std::runtime_error when the file
 /// cannot be written.
-std::uint64_t writeSampleLog(const std::string& path, const Params& params, const SampleLogOptions& options);
+std::uint64_t writeSampleLog(const std::string& path, const FieldGeometry& field, const BallParams& ball_model,
+                             const SampleLogOptions& options);
 
 }  // namespace ssl

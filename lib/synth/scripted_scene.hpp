@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "ssltool/core/field.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/model/ball_params.hpp"
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/core/world_state.hpp"
 

@@ -19,10 +19,11 @@
 
 #include <optional>
 
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/core/world_state.hpp"
+#include "ssltool/model/ball_params.hpp"
 #include "ssltool/world/cv_covariance.hpp"
+#include "ssltool/world/tracker_params.hpp"
 
 namespace ssl {
 

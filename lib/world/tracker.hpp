@@ -32,11 +32,12 @@
 #include <optional>
 #include <vector>
 
-#include "ssltool/core/params.hpp"
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/world/ball_filter.hpp"
 #include "ssltool/core/detection.hpp"
 #include "ssltool/world/robot_filter.hpp"
+#include "ssltool/model/ball_params.hpp"
+#include "ssltool/world/tracker_params.hpp"
 
 namespace ssl {
 
@@ -97,7 +98,6 @@ class Tracker {
  public:
   /// @pre `params` and `ball_model` validated (validateParams).
   Tracker(const TrackerParams& params, const BallParams& ball_model);
-  explicit Tracker(const Params& params) : Tracker(params.tracker, params.ball) {}
 
   /// Replaces the ball model, e.g. by the geometry packet's SSL_BallModelStraightTwoPhase; tracks
   /// keep their state. @throws InputError (validateBallModel); the model is unchanged then.

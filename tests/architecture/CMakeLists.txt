@@ -39,3 +39,12 @@ ssl_check_include(imu ssltool/imu/trackline_sim.hpp compiles)
 ssl_check_include(imu ssltool/logfile/ssl_log.hpp fails)
 ssl_check_include(compute ssltool/compute/heatmap.hpp compiles)
 ssl_check_include(compute ssltool/net/udp.hpp fails)
+# Params composes the sections of the modules below it; no module below sees it, so each takes
+# only its own sections.
+ssl_check_include(params ssltool/params/params.hpp compiles)
+ssl_check_include(params ssltool/pipeline/log_world.hpp fails)
+ssl_check_include(predict ssltool/params/params.hpp fails)
+ssl_check_include(world ssltool/params/params.hpp fails)
+ssl_check_include(compute ssltool/params/params.hpp fails)
+ssl_check_include(dribbler ssltool/model/ball_params.hpp fails)
+ssl_check_include(protocol ssltool/model/ball_params.hpp compiles)

@@ -17,6 +17,7 @@
 
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/compute/heatmap.hpp"
+#include "ssltool/params/params.hpp"
 #include "bench_stats.hpp"
 
 namespace {

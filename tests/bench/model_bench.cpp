@@ -12,7 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/model/ball_model.hpp"
 #include "ssltool/model/robot_motion_1d.hpp"

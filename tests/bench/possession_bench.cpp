@@ -18,6 +18,7 @@
 
 #include "bench_stats.hpp"
 #include "ssltool/predict/possession.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/random_world_states.hpp"
 
 namespace {
@@ -44,7 +45,7 @@ Run measure(const Params& params, const OpponentProfile& opponent, const std::ve
   for (int r = 0; r < reps; ++r) {
     const double c0 = cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<PossessionResult> results = predictPossessionBatch(params, opponent, states, options, threads);
+    const std::vector<PossessionResult> results = predictPossessionBatch(params, params.possession, opponent, states, options, threads);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rates.push_back(static_cast<double>(states.size()) / s);
     cpu_rate = std::max(cpu_rate, static_cast<double>(states.size()) / (cpuSeconds() - c0));

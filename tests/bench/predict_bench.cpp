@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ssltool/predict/pursuit.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/random_scenarios.hpp"
 #include "bench_stats.hpp"
 

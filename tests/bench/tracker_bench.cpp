@@ -20,7 +20,7 @@
 
 #include "bench_stats.hpp"
 #include "ssltool/core/angles.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/sim/camera_model.hpp"
 #include "support/rms_error.hpp"
 
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       100 * config.reorder, frames.size());
 
   // --- accuracy ---
-  Tracker tracker(params);
+  Tracker tracker(params.tracker, params.ball);
   Error ball_pos, ball_vel, ball_vel_rolling, ball_vel_all;
   Error robot_pos, robot_vel, robot_theta, robot_omega;
   long ball_missing = 0, ball_expected = 0, robot_missing = 0, robot_expected = 0, robot_ghosts = 0;
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
   std::vector<double> rates;
   double checksum = 0;
   for (int r = 0; r < reps; ++r) {
-    Tracker t(params);
+    Tracker t(params.tracker, params.ball);
     const auto t0 = std::chrono::steady_clock::now();
     for (const ReceivedFrame& rf : frames) {
       t.addFrame(rf.frame);

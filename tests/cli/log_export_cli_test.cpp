@@ -12,7 +12,7 @@
 
 #include "support/run_ssltool.hpp"
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
 #include "ssltool/core/world_state_json.hpp"
 #include "ssltool/synth/sample_log.hpp"

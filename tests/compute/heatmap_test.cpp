@@ -7,6 +7,7 @@
 
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/params/params.hpp"
 
 namespace ssl {
 namespace {
@@ -63,10 +64,10 @@ TEST_CASE("the heatmap is the predict time per cell", "[compute][heatmap]") {
   CHECK(std::isnan(cellAt(r, result.time, 0.0, 0.0)));
 }
 
-TEST_CASE("the shared cell function is predict's time through the Params wrapper", "[compute][heatmap]") {
+TEST_CASE("the shared cell function is predict's time, on a Params as on its PredictParams part", "[compute][heatmap]") {
   // heatmapCell (SSL_HD, on PredictParams) is what every backend runs, the CUDA kernel included.
   const Params params = Params::defaults();
-  const PredictParams predict_params = predictParams(params);
+  const PredictParams predict_params = params;
   for (PredictMode mode : {PredictMode::kPursuit, PredictMode::kIntercept, PredictMode::kBest}) {
     HeatmapRequest r = paperScenario(1.5, 0.5);
     r.mode = mode;

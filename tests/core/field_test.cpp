@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 
 namespace ssl {
 

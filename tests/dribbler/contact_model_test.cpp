@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/dribbler/sweep.hpp"
 
 namespace ssl {

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/params/params.hpp"
 
 namespace ssl {
 namespace {

@@ -15,7 +15,7 @@
 
 #include "support/property.hpp"
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/core/vec2.hpp"
 
 namespace ssl {

@@ -18,7 +18,7 @@
 #include "support/property.hpp"
 
 #include "ssltool/core/angles.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/model/robot_motion_1d.hpp"
 

@@ -14,7 +14,7 @@
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
 #include "ssltool/core/world_state_json.hpp"
 #include "ssltool/synth/sample_log.hpp"
@@ -33,7 +33,7 @@ const std::string& sampleLog() {
   static const std::string path = [] {
     const std::string dir = test::freshTempDir("log_world");
     const std::string p = dir + "/sample.log";
-    writeSampleLog(p, defaults(), SampleLogOptions{});
+    writeSampleLog(p, defaults().field, defaults().ball, SampleLogOptions{});
     return p;
   }();
   return path;
@@ -41,7 +41,7 @@ const std::string& sampleLog() {
 
 std::vector<WorldState> statesOf(const std::string& path, const LogWorldOptions& options, LogWorldStats* stats = nullptr) {
   std::vector<WorldState> states;
-  const LogWorldStats s = forEachWorldState(path, defaults(), options, [&](const WorldState& w) { states.push_back(w); });
+  const LogWorldStats s = forEachWorldState(path, defaults().tracker, defaults().ball, options, [&](const WorldState& w) { states.push_back(w); });
   if (stats != nullptr) *stats = s;
   return states;
 }
@@ -61,8 +61,8 @@ bool seenByAny(const std::vector<CameraView>& views, const Vec2& p) {
 using Rmse = test::RmsError;
 
 TEST_CASE("forEachWorldState tracks the sample log close to the scene's truth at the states' times") {
-  const ScriptedScene scene = sampleScene(defaults());
-  const CameraModelConfig cameras = sampleCameraConfig(defaults(), 1);
+  const ScriptedScene scene = sampleScene(defaults().field, defaults().ball);
+  const CameraModelConfig cameras = sampleCameraConfig(defaults().field, 1);
   LogWorldStats stats;
   const std::vector<WorldState> states = statesOf(sampleLog(), LogWorldOptions{}, &stats);
   REQUIRE_FALSE(stats.damage);
@@ -233,15 +233,15 @@ TEST_CASE("forEachWorldState on a damaged log gives the states before the damage
   const std::string text = dir + "/notes.txt";
   std::ofstream(text) << "not a log\n";
   int calls = 0;
-  CHECK_THROWS_AS(forEachWorldState(text, defaults(), {}, [&](const WorldState&) { ++calls; }), InputError);
+  CHECK_THROWS_AS(forEachWorldState(text, defaults().tracker, defaults().ball, {}, [&](const WorldState&) { ++calls; }), InputError);
   CHECK_THROWS_AS(forEachRawFrame(text, {}, [&](const CameraFrame&, std::int64_t) { ++calls; }), InputError);
   CHECK(calls == 0);
 }
 
 TEST_CASE("forEachRawFrame gives the camera model's frames as recorded") {
-  const ScriptedScene scene = sampleScene(defaults());
+  const ScriptedScene scene = sampleScene(defaults().field, defaults().ball);
   const std::vector<ReceivedFrame> recorded = recordFrames(
-      sampleCameraConfig(defaults(), 1), [&](double t) { return scene.at(t); }, scene.duration());
+      sampleCameraConfig(defaults().field, 1), [&](double t) { return scene.at(t); }, scene.duration());
   std::vector<CameraFrame> frames;
   std::vector<std::int64_t> receive;
   const LogWorldStats stats = forEachRawFrame(sampleLog(), {}, [&](const CameraFrame& f, std::int64_t ns) {
@@ -274,10 +274,10 @@ TEST_CASE("writeSampleLog is deterministic and refuses a bad duration") {
   const std::string dir = test::freshTempDir("sample_log");
   SampleLogOptions options;
   options.duration = 2;
-  writeSampleLog(dir + "/a.log.gz", defaults(), options);
-  writeSampleLog(dir + "/b.log.gz", defaults(), options);
+  writeSampleLog(dir + "/a.log.gz", defaults().field, defaults().ball, options);
+  writeSampleLog(dir + "/b.log.gz", defaults().field, defaults().ball, options);
   options.seed = 2;
-  writeSampleLog(dir + "/c.log.gz", defaults(), options);
+  writeSampleLog(dir + "/c.log.gz", defaults().field, defaults().ball, options);
   auto bytes = [](const std::string& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -286,9 +286,9 @@ TEST_CASE("writeSampleLog is deterministic and refuses a bad duration") {
   CHECK(bytes(dir + "/a.log.gz") != bytes(dir + "/c.log.gz"));
   CHECK(LogReader(dir + "/a.log.gz").compressed());
   options.duration = 0;
-  CHECK_THROWS_AS(writeSampleLog(dir + "/d.log", defaults(), options), InputError);
+  CHECK_THROWS_AS(writeSampleLog(dir + "/d.log", defaults().field, defaults().ball, options), InputError);
   options.duration = 4000;
-  CHECK_THROWS_AS(writeSampleLog(dir + "/d.log", defaults(), options), InputError);
+  CHECK_THROWS_AS(writeSampleLog(dir + "/d.log", defaults().field, defaults().ball, options), InputError);
   CHECK_FALSE(std::filesystem::exists(dir + "/d.log"));
 }
 

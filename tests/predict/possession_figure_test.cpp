@@ -1,5 +1,6 @@
 // Tests of the possession figures (predict/possession_figure.hpp) and of the field and timeline figures of
 // plot/figure.hpp they draw with.
+#include "ssltool/params/params.hpp"
 #include "ssltool/predict/possession_figure.hpp"
 
 #include <unistd.h>
@@ -83,7 +84,7 @@ TEST_CASE("the frame figure shows every robot and the ball path and both bests' 
   const Params params = Params::defaults();
   const OpponentProfile opponent = loadOpponentProfile("default");
   const WorldState s = figureState();
-  const PossessionResult r = predictPossession(params, opponent, s);
+  const PossessionResult r = predictPossession(params, params.possession, opponent, s);
   REQUIRE(r.our_best);
   REQUIRE(r.their_best);
   const FieldFigure f = possessionFrameFigure(params, opponent, s, r);
@@ -124,7 +125,7 @@ TEST_CASE("the frame PNG has the teams' colours where the robots are and the bal
   const Params params = Params::defaults();
   const OpponentProfile opponent = loadOpponentProfile("default");
   const WorldState s = figureState();
-  const PossessionResult r = predictPossession(params, opponent, s);
+  const PossessionResult r = predictPossession(params, params.possession, opponent, s);
   writePossessionFrameFigure(params, opponent, s, r, (dir / "frame.png").string());
   writePossessionFrameFigure(params, opponent, s, r, (dir / "frame.svg").string());
   const Png png(dir / "frame.png");
@@ -163,7 +164,7 @@ TEST_CASE("figure errors from a wrong extension or a missing directory leave no 
   const Params params = Params::defaults();
   const OpponentProfile opponent = loadOpponentProfile("default");
   const WorldState s = figureState();
-  const PossessionResult r = predictPossession(params, opponent, s);
+  const PossessionResult r = predictPossession(params, params.possession, opponent, s);
   CHECK_THROWS_AS(writePossessionFrameFigure(params, opponent, s, r, (dir / "frame.jpg").string()), InputError);
   CHECK_THROWS_AS(writePossessionFrameFigure(params, opponent, s, r, (dir / "missing" / "frame.png").string()),
                   std::runtime_error);

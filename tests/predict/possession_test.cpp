@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/property.hpp"
 #include "support/random_scenarios.hpp"
 #include "support/random_world_states.hpp"
@@ -64,7 +65,7 @@ TEST_CASE("our robot alone near a resting ball is ours with the hand-derived tim
   // Ball at rest at (1, 0); our robot 0.5 m from it, theirs 5.831 m away on a diagonal, both at rest.
   const WorldState s = stateWith({1, 0}, {0, 0},
                                  {robot(TeamColor::kBlue, 3, {0.5, 0}), robot(TeamColor::kYellow, 5, {-4, 3})});
-  const PossessionResult r = predictPossession(params, defaultProfile(), s);
+  const PossessionResult r = predictPossession(params, params.possession, defaultProfile(), s);
   CHECK(r.verdict == PossessionVerdict::kOurs);
   REQUIRE(r.our_best);
   REQUIRE(r.their_best);
@@ -85,8 +86,8 @@ TEST_CASE("swapping the teams' colours keeps the verdict and swapping only ours 
   const WorldState s = stateWith({0.5, -1}, {1.2, 0.4},
                                  {robot(TeamColor::kBlue, 1, {-1, -1.5}, {0.5, 0}), robot(TeamColor::kBlue, 2, {3, 2}),
                                   robot(TeamColor::kYellow, 1, {2.5, 0.5}), robot(TeamColor::kYellow, 4, {-3, 3})});
-  const PossessionResult a = predictPossession(params, defaultProfile(), s);
-  const PossessionResult b = predictPossession(params, defaultProfile(), swapTeams(s));
+  const PossessionResult a = predictPossession(params, params.possession, defaultProfile(), s);
+  const PossessionResult b = predictPossession(params, params.possession, defaultProfile(), swapTeams(s));
   REQUIRE(a.our_best);
   REQUIRE(a.their_best);
   CHECK(a.verdict == b.verdict);
@@ -98,7 +99,7 @@ TEST_CASE("swapping the teams' colours keeps the verdict and swapping only ours 
 
   WorldState other_side = s;
   other_side.ours = TeamColor::kYellow;
-  const PossessionResult c = predictPossession(params, defaultProfile(), other_side);
+  const PossessionResult c = predictPossession(params, params.possession, defaultProfile(), other_side);
   // The default profile plays as we do, so the other side's view is the mirror of ours.
   CHECK(c.verdict == (a.verdict == PossessionVerdict::kOurs ? PossessionVerdict::kTheirs : PossessionVerdict::kOurs));
   CHECK(c.our_best->time == a.their_best->time);
@@ -111,7 +112,7 @@ TEST_CASE("a mirror-symmetric state is contested", "[predict][possession]") {
   const WorldState s =
       stateWith({0, 0}, {0, 1.0},
                 {robot(TeamColor::kBlue, 2, {-1, 0.3}, {0.2, 0.1}), robot(TeamColor::kYellow, 7, {1, 0.3}, {-0.2, 0.1})});
-  const PossessionResult r = predictPossession(params, defaultProfile(), s);
+  const PossessionResult r = predictPossession(params, params.possession, defaultProfile(), s);
   CHECK(r.verdict == PossessionVerdict::kContested);
   REQUIRE(r.our_best);
   REQUIRE(r.their_best);
@@ -123,14 +124,14 @@ TEST_CASE("a mirror-symmetric state is contested", "[predict][possession]") {
   SECTION("outside the margin it is not contested") {
     WorldState nearer = s;
     nearer.robots[0].pos = {-0.6, 0.3};  // ours 0.4 m nearer
-    const PossessionResult n = predictPossession(params, defaultProfile(), nearer);
+    const PossessionResult n = predictPossession(params, params.possession, defaultProfile(), nearer);
     REQUIRE(n.their_best->time - n.our_best->time > params.possession.margin);
     CHECK(n.verdict == PossessionVerdict::kOurs);
   }
   SECTION("a zero margin still calls an exact tie contested") {
     Params zero = params;
     zero.possession.margin = 0;
-    CHECK(predictPossession(zero, defaultProfile(), s).verdict == PossessionVerdict::kContested);
+    CHECK(predictPossession(zero, zero.possession, defaultProfile(), s).verdict == PossessionVerdict::kContested);
   }
 }
 
@@ -141,12 +142,12 @@ TEST_CASE("our goalie nearest the ball is ignored", "[predict][possession]") {
   WorldState s = stateWith({-4, 0}, {0, 0},
                            {robot(TeamColor::kBlue, 0, {-4.3, 0}, {0, 0}, 3.14159),
                             robot(TeamColor::kBlue, 4, {-1, 0}), robot(TeamColor::kYellow, 9, {-4, 1.5})});
-  const PossessionResult with_goalie = predictPossession(params, defaultProfile(), s);
+  const PossessionResult with_goalie = predictPossession(params, params.possession, defaultProfile(), s);
   CHECK(with_goalie.verdict == PossessionVerdict::kOurs);
   CHECK(with_goalie.our_best->id == 0);
 
   s.robots[0].goalie = true;
-  const PossessionResult r = predictPossession(params, defaultProfile(), s);
+  const PossessionResult r = predictPossession(params, params.possession, defaultProfile(), s);
   CHECK(r.verdict == PossessionVerdict::kTheirs);
   REQUIRE(r.our_best);
   CHECK(r.our_best->id == 4);
@@ -156,7 +157,7 @@ TEST_CASE("our goalie nearest the ball is ignored", "[predict][possession]") {
   SECTION("a team with only its goalie has no best robot") {
     WorldState only = s;
     only.robots.erase(only.robots.begin() + 1);
-    const PossessionResult o = predictPossession(params, defaultProfile(), only);
+    const PossessionResult o = predictPossession(params, params.possession, defaultProfile(), only);
     CHECK_FALSE(o.our_best);
     CHECK(o.verdict == PossessionVerdict::kTheirs);
   }
@@ -171,7 +172,7 @@ TEST_CASE("the ball resting at an opponent's dribbler is theirs-controlled", "[p
                            {robot(TeamColor::kYellow, 6, {2, 0}, {0, 0}, 3.14159265),
                             robot(TeamColor::kBlue, 1, {ball.x() - 0.17, 0.0}, {0, 0}, 0.0)});
   // Our robot faces the ball 0.17 m away: its front is 0.0585 m short, past hold_distance (0.04).
-  const PossessionResult r = predictPossession(params, defaultProfile(), s);
+  const PossessionResult r = predictPossession(params, params.possession, defaultProfile(), s);
   CHECK(r.verdict == PossessionVerdict::kTheirsControlled);
   REQUIRE(r.their_holder);
   CHECK(r.their_holder->id == 6);
@@ -182,21 +183,21 @@ TEST_CASE("the ball resting at an opponent's dribbler is theirs-controlled", "[p
   SECTION("beside the robot, past hold_angle, it is free") {
     WorldState side = s;
     side.robots[0].orientation = 3.14159265 - (params.possession.hold_angle + 0.05);
-    CHECK(predictPossession(params, defaultProfile(), side).verdict != PossessionVerdict::kTheirsControlled);
+    CHECK(predictPossession(params, params.possession, defaultProfile(), side).verdict != PossessionVerdict::kTheirsControlled);
   }
   SECTION("a ball kicked off the dribbler is free") {
     WorldState kicked = s;
     kicked.ball->vel = {-(params.possession.hold_relative_speed + 0.5), 0};
-    CHECK(predictPossession(params, defaultProfile(), kicked).verdict != PossessionVerdict::kTheirsControlled);
+    CHECK(predictPossession(params, params.possession, defaultProfile(), kicked).verdict != PossessionVerdict::kTheirsControlled);
   }
   SECTION("the same at our dribbler is ours-controlled, at both contested") {
     WorldState ours = s;
     ours.ours = TeamColor::kYellow;  // the holder's team is ours now
-    CHECK(predictPossession(params, defaultProfile(), ours).verdict == PossessionVerdict::kOursControlled);
-    CHECK(predictPossession(params, defaultProfile(), swapTeams(s)).verdict == PossessionVerdict::kTheirsControlled);
+    CHECK(predictPossession(params, params.possession, defaultProfile(), ours).verdict == PossessionVerdict::kOursControlled);
+    CHECK(predictPossession(params, params.possession, defaultProfile(), swapTeams(s)).verdict == PossessionVerdict::kTheirsControlled);
     WorldState both = s;
     both.robots[1] = robot(TeamColor::kBlue, 1, {ball.x() - 0.09 - 0.0215 - gap, 0}, {0, 0}, 0.0);
-    CHECK(predictPossession(params, defaultProfile(), both).verdict == PossessionVerdict::kContested);
+    CHECK(predictPossession(params, params.possession, defaultProfile(), both).verdict == PossessionVerdict::kContested);
   }
 }
 
@@ -220,42 +221,42 @@ TEST_CASE("no ball or no robots is none", "[predict][possession]") {
   const Params params = Params::defaults();
   WorldState s = stateWith({0, 0}, {0, 0}, {robot(TeamColor::kBlue, 1, {1, 1})});
   s.ball.reset();
-  const PossessionResult no_ball = predictPossession(params, defaultProfile(), s);
+  const PossessionResult no_ball = predictPossession(params, params.possession, defaultProfile(), s);
   CHECK(no_ball.verdict == PossessionVerdict::kNone);
   CHECK_FALSE(no_ball.our_best);
   WorldState empty = stateWith({0, 0}, {1, 0}, {});
-  CHECK(predictPossession(params, defaultProfile(), empty).verdict == PossessionVerdict::kNone);
+  CHECK(predictPossession(params, params.possession, defaultProfile(), empty).verdict == PossessionVerdict::kNone);
   WorldState only_theirs = stateWith({0, 0}, {1, 0}, {robot(TeamColor::kYellow, 2, {3, 3})});
-  CHECK(predictPossession(params, defaultProfile(), only_theirs).verdict == PossessionVerdict::kTheirs);
+  CHECK(predictPossession(params, params.possession, defaultProfile(), only_theirs).verdict == PossessionVerdict::kTheirs);
 }
 
 TEST_CASE("an opponent profile's delay and limits and method count", "[predict][possession]") {
   const Params params = Params::defaults();
   const WorldState s = stateWith({0, 0}, {0, 0}, {robot(TeamColor::kBlue, 1, {-3, 0}), robot(TeamColor::kYellow, 2, {2, 0})});
   OpponentProfile p = defaultProfile();
-  const double t0 = predictPossession(params, p, s).their_best->time;
+  const double t0 = predictPossession(params, params.possession, p, s).their_best->time;
   CHECK(t0 == approx(restToRest(2.0), 1e-6));
   // A ball at rest and a robot at rest: the delay adds to the time, nothing else changes.
   p.reaction_delay = 0.25;
-  const PossessionResult delayed = predictPossession(params, p, s);
+  const PossessionResult delayed = predictPossession(params, params.possession, p, s);
   CHECK(delayed.their_best->time == approx(t0 + 0.25, 1e-9));
   CHECK(delayed.their_best->delay == 0.25);
   // Half the acceleration: the triangle 2·sqrt(2/1.75) = 2.13809 s.
   p.reaction_delay = 0;
   p.robot.a_max = 1.75;
-  CHECK(predictPossession(params, p, s).their_best->time == approx(2.0 * std::sqrt(2.0 / 1.75), 1e-6));
+  CHECK(predictPossession(params, params.possession, p, s).their_best->time == approx(2.0 * std::sqrt(2.0 / 1.75), 1e-6));
   // An intercept-only team reports interception.
   const OpponentProfile slow = loadOpponentProfile("slow-intercept");
   CHECK(slow.mode == PredictMode::kIntercept);
   const WorldState moving = stateWith({0, 0}, {0, 1.5}, {robot(TeamColor::kBlue, 1, {-3, 0}), robot(TeamColor::kYellow, 2, {0, -1})});
-  CHECK(predictPossession(params, slow, moving).their_best->result.mode == PredictMode::kIntercept);
+  CHECK(predictPossession(params, params.possession, slow, moving).their_best->result.mode == PredictMode::kIntercept);
 
   SECTION("during the delay a moving robot coasts and the ball rolls on") {
     OpponentProfile d = defaultProfile();
     d.reaction_delay = 0.2;
     WorldState m = moving;
     m.robots[1].vel = {0.5, 0};
-    const PossessionResult r = predictPossession(params, d, m);
+    const PossessionResult r = predictPossession(params, params.possession, d, m);
     REQUIRE(r.their_best);
     CHECK(r.their_best->scenario.robot_pos.x() == approx(0.1, 1e-12));
     CHECK(r.their_best->scenario.ball_pos.y() == approx(predictBallPosition(params.ball, {0, 0}, {0, 1.5}, 0.2).y(), 1e-12));
@@ -337,7 +338,7 @@ TEST_CASE("the lower bound never exceeds a prediction (seeded sweep)", "[predict
   const Params params = Params::defaults();
   std::mt19937_64 rng(test::propertySeed(909));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const PredictParams base = predictParams(params);
+  const PredictParams base = params;
   const int n = propertyCount(3000);
   for (int i = 0; i < n; ++i) {
     PursuitScenario sc = test::randomScenario(rng);
@@ -371,8 +372,8 @@ TEST_CASE("pruned predictions give the same verdict and best robots as predictin
                                           loadOpponentProfile("fast")}) {
     int pruned_work = 0, full_work = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
-      const PossessionResult fast = predictPossession(params, opponent, states[i]);
-      const PossessionResult all = predictPossession(params, opponent, states[i], PossessionOptions{true, SearchMethod::kFast});
+      const PossessionResult fast = predictPossession(params, params.possession, opponent, states[i]);
+      const PossessionResult all = predictPossession(params, params.possession, opponent, states[i], PossessionOptions{true, SearchMethod::kFast});
       CAPTURE(opponent.name, i);
       CHECK(fast.verdict == all.verdict);
       REQUIRE(fast.our_best);
@@ -396,13 +397,13 @@ TEST_CASE("pruned predictions give the same verdict and best robots as predictin
 TEST_CASE("a batch gives each state's result in order and the same on 1 and 2 threads", "[predict][possession]") {
   const Params params = Params::defaults();
   const std::vector<WorldState> states = test::randomWorldStates(200, 5);
-  const auto one = predictPossessionBatch(params, defaultProfile(), states, {}, 1);
-  const auto two = predictPossessionBatch(params, defaultProfile(), states, {}, 2);
+  const auto one = predictPossessionBatch(params, params.possession, defaultProfile(), states, {}, 1);
+  const auto two = predictPossessionBatch(params, params.possession, defaultProfile(), states, {}, 2);
   REQUIRE(one.size() == states.size());
   REQUIRE(two.size() == states.size());
   for (std::size_t i = 0; i < states.size(); ++i) {
     CAPTURE(i);
-    const PossessionResult single = predictPossession(params, defaultProfile(), states[i]);
+    const PossessionResult single = predictPossession(params, params.possession, defaultProfile(), states[i]);
     CHECK(one[i].verdict == single.verdict);
     CHECK(two[i].verdict == single.verdict);
     CHECK(two[i].our_best->time == single.our_best->time);

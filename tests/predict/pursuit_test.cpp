@@ -12,6 +12,7 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/model/ball_model.hpp"
 #include "ssltool/model/robot_motion_2d.hpp"
+#include "ssltool/params/params.hpp"
 
 namespace ssl {
 namespace {

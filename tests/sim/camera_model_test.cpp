@@ -10,7 +10,7 @@
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

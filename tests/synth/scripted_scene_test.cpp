@@ -1,6 +1,7 @@
 // Tests of the scripted scene (lib/synth/scripted_scene.hpp): the ball follows the two-phase model
 // from kick to kick, robots' velocities are the derivatives of their positions, absences hide
 // robots, the standard scene stays where the cameras see it, and scripts are validated.
+#include "ssltool/params/params.hpp"
 #include "ssltool/synth/scripted_scene.hpp"
 
 #include <catch2/catch.hpp>

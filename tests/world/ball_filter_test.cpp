@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ssltool/model/ball_model.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

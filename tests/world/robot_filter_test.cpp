@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ssltool/core/angles.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/property.hpp"
 
 namespace ssl {

@@ -15,7 +15,7 @@
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/model/ball_model.hpp"
 #include "ssltool/sim/camera_model.hpp"
 #include "ssltool/synth/scripted_scene.hpp"
@@ -119,7 +119,7 @@ TEST_CASE("a kicked ball's estimated velocity follows the two-phase model until 
   const ScriptedScene scene(script, defaults().ball);
   CameraModelConfig config = twoCameras(3);
   config.false_balls = 0;
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   const std::vector<Sample> samples = track(tracker, scene, record(config, scene));
 
   test::RmsError velocity_error;
@@ -150,7 +150,7 @@ TEST_CASE("a robot crossing from one camera's view into another's keeps one trac
   script.robots = {straightRobot(TeamColor::kYellow, 3, Vec2(-2.0, 0.5), Vec2(1.5, 0.0), 0.3, 0.0)};
   const ScriptedScene scene(script, defaults().ball);
   const CameraModelConfig config = twoCameras(5);
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   const std::vector<Sample> samples = track(tracker, scene, record(config, scene));
 
   std::set<std::uint64_t> track_ids;
@@ -186,7 +186,7 @@ TEST_CASE("duplicate detections of one object are merged", "[world][tracker]") {
     const ScriptedScene scene(script, defaults().ball);
     CameraModelConfig config = twoCameras(9);
     config.false_balls = 0;
-    Tracker tracker(defaults());
+    Tracker tracker(defaults().tracker, defaults().ball);
     const std::vector<Sample> samples = track(tracker, scene, record(config, scene));
     for (const Sample& s : samples) {
       REQUIRE(s.ball_tracks.size() == 1);
@@ -198,7 +198,7 @@ TEST_CASE("duplicate detections of one object are merged", "[world][tracker]") {
     CHECK((samples.back().est.ball->pos - Vec2(0.05, -1.0)).norm() <= 0.002);
   }
   SECTION("two detections of one id or one ball in one frame: the nearer one is taken") {
-    Tracker tracker(defaults());
+    Tracker tracker(defaults().tracker, defaults().ball);
     const Vec2 p(1.0, 1.0);
     for (std::uint32_t k = 0; k < 10; ++k) {
       const double t = k / 75.0;
@@ -226,7 +226,7 @@ TEST_CASE("orientation through ±pi: no 2 pi spin and an angular velocity of the
     // θ = 2.5 + spin·t crosses ±π at t = 0.21 s (spin > 0) or 1.88 s (spin < 0), and again later.
     script.robots = {straightRobot(TeamColor::kBlue, 1, Vec2(2.0, 1.0), Vec2::Zero(), 2.5, spin)};
     const ScriptedScene scene(script, defaults().ball);
-    Tracker tracker(defaults());
+    Tracker tracker(defaults().tracker, defaults().ball);
     const std::vector<Sample> samples = track(tracker, scene, record(twoCameras(11), scene));
     std::optional<double> prev;
     double worst_step = 0, worst_error = 0, omega_sum_sq = 0;
@@ -251,7 +251,7 @@ TEST_CASE("orientation through ±pi: no 2 pi spin and an angular velocity of the
     CHECK(std::sqrt(omega_sum_sq / n) <= 0.5);  // |ω| = 3 rad/s; tracker_bench gives 0.3–0.5 rad/s RMS
   }
   SECTION("detections alternating at pi - 0.01 and -pi + 0.01 average to pi") {
-    Tracker tracker(defaults());
+    Tracker tracker(defaults().tracker, defaults().ball);
     for (std::uint32_t k = 0; k < 60; ++k) {
       const double theta = k % 2 == 0 ? kPi - 0.01 : -kPi + 0.01;
       tracker.addFrame(frameAt(0, k, k / 75.0, {}, {robotDetection(4, Vec2(0, 0), theta)}));
@@ -270,7 +270,7 @@ TEST_CASE("a robot switched off is dropped after the timeout and comes back with
   r.absent = {{1.0, 2.0}};  // off for 1 s; it moves on meanwhile (a robot taken out and put back)
   script.robots = {r};
   const ScriptedScene scene(script, defaults().ball);
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   const std::vector<Sample> samples = track(tracker, scene, record(twoCameras(13), scene));
   const double timeout = defaults().tracker.robot_timeout;  // 0.5 s
   std::set<std::uint64_t> before, after;
@@ -299,7 +299,7 @@ TEST_CASE("a robot switched off is dropped after the timeout and comes back with
 
 TEST_CASE("out-of-order and repeated and stale frames are dropped while late frames of another camera are used",
           "[world][tracker]") {
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   const auto robotAt = [](double t) { return robotDetection(1, Vec2(1.0 * t, 0), 0.0); };
   for (std::uint32_t k = 0; k < 20; ++k) {
     const double t = k / 75.0;
@@ -341,7 +341,7 @@ TEST_CASE("out-of-order and repeated and stale frames are dropped while late fra
     const ScriptedScene scene(script, defaults().ball);
     CameraModelConfig config = twoCameras(17);
     config.reorder = 0.2;
-    Tracker t(defaults());
+    Tracker t(defaults().tracker, defaults().ball);
     const std::vector<Sample> samples = track(t, scene, record(config, scene));
     double sum_sq = 0;
     int n = 0;
@@ -369,7 +369,7 @@ TEST_CASE("false balls do not take over the primary ball", "[world][tracker]") {
   for (ReceivedFrame& f : frames) {
     if (f.frame.camera_id == 1 && f.frame.t_capture >= 0.5) f.frame.balls.push_back({Vec2(1.0, 2.0), 0, 0.9});
   }
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   const std::vector<Sample> samples = track(tracker, scene, frames);
   std::size_t most_tracks = 0;
   double worst = 0;
@@ -393,7 +393,7 @@ TEST_CASE("a ball hidden and kicked meanwhile is found again where it reappears"
   const ScriptedScene scene(script, defaults().ball);
   CameraModelConfig config = twoCameras(23);
   config.false_balls = 0;
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   const std::vector<Sample> samples = track(tracker, scene, record(config, scene));
   for (const Sample& s : samples) {
     if (s.t < 1.6 + 0.1) continue;  // a new candidate needs ball_confirm_updates detections
@@ -412,7 +412,7 @@ TEST_CASE("the same frames give the same states and another seed other frames", 
     short_script.duration = 2.0;
     short_script.ball.kicks.resize(1);  // the kick at 0.5 s
     const ScriptedScene s(short_script, defaults().ball);
-    Tracker tracker(defaults());
+    Tracker tracker(defaults().tracker, defaults().ball);
     return track(tracker, s, record(c, s));
   };
   const std::vector<Sample> a = run(config);
@@ -447,7 +447,7 @@ TEST_CASE("worldState predicts to a requested time (latency compensation)", "[wo
   script.ball.start = Vec2(-3.0, 2.0);
   script.ball.kicks = {{0.1, Vec2(2.0, 0.0)}};
   const ScriptedScene scene(script, defaults().ball);
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   track(tracker, scene, record(twoCameras(29), scene));
   const double t = *tracker.newestCaptureTime();
   for (const double ahead : {0.05, 0.1}) {
@@ -487,8 +487,8 @@ TEST_CASE("the ball model can be replaced by the geometry packet's", "[world][tr
     REQUIRE(w.ball);
     return (w.ball->pos - scene.ballAt(t0 + 0.9).pos).norm();
   };
-  Tracker default_model(defaults());
-  Tracker packet_model(defaults());
+  Tracker default_model(defaults().tracker, defaults().ball);
+  Tracker packet_model(defaults().tracker, defaults().ball);
   packet_model.setBallModel(sticky);
   CHECK(packet_model.ballModel().acc_roll == -0.6);
   const double e_default = predictionError(default_model);
@@ -502,7 +502,7 @@ TEST_CASE("the ball model can be replaced by the geometry packet's", "[world][tr
 }
 
 TEST_CASE("invalid frames are refused naming the field and leave the tracker unchanged", "[world][tracker]") {
-  Tracker tracker(defaults());
+  Tracker tracker(defaults().tracker, defaults().ball);
   tracker.addFrame(frameAt(0, 0, 0.0, {}, {robotDetection(1, Vec2(0, 0), 0.0)}));
   CHECK_THROWS_WITH(tracker.addFrame(frameAt(0, 1, 0.01, {}, {robotDetection(16, Vec2(0, 0), 0.0)})),
                     "camera frame (camera 0, frame 1): robots[0].id: expected 0..15, got 16");

@@ -1,4 +1,4 @@
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -37,9 +37,10 @@ std::string overlayError(const json& overlay) {
 
 }  // namespace
 
-TEST_CASE("defaults hold the documented values", "[core][params]") {
+TEST_CASE("defaults hold the documented values", "[params]") {
   const Params p = Params::defaults();
-  // data/params/defaults.json: TIGERs' ball model, ZJUNlict's robot limits, the paper's Table 1.
+  // data/params/ball.json, robot.json, pursuit.json, dribbler.json: TIGERs' ball model, ZJUNlict's
+  // robot limits, the paper's Table 1; field-a.json: Division A.
   CHECK(p.ball.acc_slide == -3.0);
   CHECK(p.ball.acc_roll == -0.26);
   CHECK(p.ball.k_switch == 0.64);
@@ -54,7 +55,7 @@ TEST_CASE("defaults hold the documented values", "[core][params]") {
   CHECK(p.field.length == 12.0);  // Division A
 }
 
-TEST_CASE("an overlay changes only the keys it names", "[core][params]") {
+TEST_CASE("an overlay changes only the keys it names", "[params]") {
   const Params p = overlayParams(Params::defaults(), json::parse(R"({"robot": {"v_max": 2.5}, "dribbler": {"M": [0.1]}})"), "t");
   CHECK(p.robot.v_max == 2.5);
   CHECK(p.robot.a_max == 3.5);
@@ -66,7 +67,7 @@ TEST_CASE("an overlay changes only the keys it names", "[core][params]") {
   CHECK(q.field.length == 12.0);
 }
 
-TEST_CASE("bad overlays are refused naming the file, the key and the value", "[core][params]") {
+TEST_CASE("bad overlays are refused naming the file, the key and the value", "[params]") {
   CHECK(overlayError(json::parse(R"({"robot": {"v_max": "fast"}})")) ==
         "--params p.json: robot.v_max: expected a positive number, got \"fast\"");
   CHECK(overlayError(json::parse(R"({"robot": {"v_max": -1}})")) ==
@@ -95,7 +96,7 @@ TEST_CASE("bad overlays are refused naming the file, the key and the value", "[c
   CHECK(overlayError(json::parse("[1, 2]")) == "--params p.json: expected a JSON object at the top level, got [1,2]");
 }
 
-TEST_CASE("infinite and NaN values are refused", "[core][params]") {
+TEST_CASE("infinite and NaN values are refused", "[params]") {
   // JSON has no NaN or Infinity literal; a number too large for a double would be infinite.
   const TempFile file(R"({"robot": {"a_max": 1e999}})");
   CHECK_THROWS_WITH(loadParams({"A", file.path.string()}), Catch::Contains("not a finite number") && Catch::Contains("1e999"));
@@ -109,7 +110,7 @@ TEST_CASE("infinite and NaN values are refused", "[core][params]") {
   CHECK_THROWS_WITH(loadParams({"A", nan_file.path.string()}), Catch::Contains("not valid JSON"));
 }
 
-TEST_CASE("loadParams reads files and reports unreadable ones", "[core][params]") {
+TEST_CASE("loadParams reads files and reports unreadable ones", "[params]") {
   const TempFile file(R"({"pursuit": {"w1": 0.25}})");
   const Params p = loadParams({"B", file.path.string()});
   CHECK(p.pursuit.w1 == 0.25);
@@ -119,7 +120,7 @@ TEST_CASE("loadParams reads files and reports unreadable ones", "[core][params]"
   CHECK_THROWS_WITH(loadParams({"A", broken.path.string()}), Catch::StartsWith("--params " + broken.path.string() + ": not valid JSON"));
 }
 
-TEST_CASE("a field JSON file selects a venue's field", "[core][params][field]") {
+TEST_CASE("a field JSON file selects a venue's field", "[params][field]") {
   // A complete field description in the schema of data/params/field-a.json.
   const TempFile field(R"({"length": 10.0, "width": 7.0, "goal_width": 1.2, "goal_depth": 0.18,
     "defense_depth": 1.2, "defense_width": 2.4, "boundary_width_touch": 0.3, "boundary_width_goal": 0.3,
@@ -132,7 +133,7 @@ TEST_CASE("a field JSON file selects a venue's field", "[core][params][field]") 
   CHECK_THROWS_AS(loadParams({"C", ""}), InputError);
 }
 
-TEST_CASE("toJson round-trips through overlayParams", "[core][params]") {
+TEST_CASE("toJson round-trips through overlayParams", "[params]") {
   Params changed = Params::defaults();
   changed.robot.v_max = 2.25;
   changed.dribbler.M = {0.07, 0.09};
@@ -142,7 +143,17 @@ TEST_CASE("toJson round-trips through overlayParams", "[core][params]") {
   CHECK(toJson(back) == toJson(changed));
 }
 
-TEST_CASE("every key is documented with a unit and a rule", "[core][params]") {
+TEST_CASE("the sections' errors keep their order across sections", "[params]") {
+  // Numbers of every section first, then lists, then relations between keys, whatever the sections' order.
+  CHECK(overlayError(json::parse(R"({"dribbler": {"M": [-1]}, "tracker": {"ball_gate": -1}})")) ==
+        "--params p.json: tracker.ball_gate: expected a positive number, got -1");
+  CHECK(overlayError(json::parse(R"({"field": {"goal_width": 10}, "tracker": {"ball_gate": -1}})")) ==
+        "--params p.json: tracker.ball_gate: expected a positive number, got -1");
+  CHECK(overlayError(json::parse(R"({"field": {"goal_width": 10}, "dribbler": {"M": [-1]}})")) ==
+        "--params p.json: dribbler.M[0]: expected a positive number, got -1");
+}
+
+TEST_CASE("every key is documented with a unit and a rule", "[params]") {
   const json all = toJson(Params::defaults());
   std::size_t keys = 0;
   for (const auto& [section, object] : all.items()) keys += object.size();
@@ -152,6 +163,18 @@ TEST_CASE("every key is documented with a unit and a rule", "[core][params]") {
     CHECK_FALSE(spec.doc.empty());
     CHECK_FALSE(spec.rule.empty());
   }
+  // In the order of --help: every section's numbers, then the lists.
+  CHECK(paramSpecs().front().key == "ball.acc_slide");
+  CHECK(paramSpecs()[paramSpecs().size() - 2].key == "tracker.robot_timeout");
+  CHECK(paramSpecs().back().key == "dribbler.M");
+}
+
+TEST_CASE("a Params is the prediction's parameters with the other sections", "[params]") {
+  const Params p = Params::defaults();
+  const PredictParams& prediction = p;
+  CHECK(&prediction.ball == &p.ball);
+  CHECK(prediction.field.length == 12.0);
+  CHECK(toJson(p).size() == 8);
 }
 
 }  // namespace ssl
