@@ -6,7 +6,7 @@
 // ballParamsSection(); the key table and the embedded defaults are in its .cpp). Core reads,
 // overlays, validates and writes any section (core/param_loader.hpp); lib/params/ composes the
 // sections into Params. Nothing registers itself: the sections are named in one list, in the
-// order of --help and of error messages. This header holds no JSON, so that the structs' headers
+// order of paramSpecs() and of error messages. This header holds no JSON, so that the structs' headers
 // stay light (and nvcc compiles them for the CUDA kernel).
 #pragma once
 
@@ -65,7 +65,7 @@ template <class S>
 struct ParamSection {
   using Struct = S;
   std::string_view name;              ///< the key of its JSON object in a --params file: "ball"
-  std::span<const ParamKey<S>> keys;  ///< in the order of --help and of "unknown key" messages
+  std::span<const ParamKey<S>> keys;  ///< in the order of paramSpecs() and of "unknown key" messages
   std::string_view defaults_file;     ///< where the defaults come from: "data/params/ball.json"
   std::string_view defaults_json;     ///< that file's text, compiled in: a complete section object
   /// Rules between keys (a goal no wider than the field), checked once every key satisfies its own

@@ -15,7 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-// The composition: every section with its member, in the order of --help, of validation and of the
+// The composition: every section with its member, in the order of paramSpecs(), of validation and of the
 // "unknown section" message. `f` is called as f(section struct, its ParamSection). P is Params or
 // const Params.
 template <class P, class F>

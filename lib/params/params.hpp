@@ -4,7 +4,7 @@
 // Each module owns its section (core/param_section.hpp): its struct, its keys with their units,
 // rules and docs, and its defaults, data/params/SECTION.json (the field's: data/params/field-a.json
 // and field-b.json); all are compiled into the library, so a binary needs no data directory. This
-// module only composes them (params.cpp names the sections, in the order of --help and of error
+// module only composes them (params.cpp names the sections, in the order of paramSpecs() and of error
 // messages) over core's loader (core/param_loader.hpp). A user file overlays one JSON object of
 // sections on the defaults: only the keys it names change. Units are SI and are listed, with each
 // key's range, by paramSpecs(). Adding a section: the module's header and .cpp, its defaults file,

@@ -145,7 +145,9 @@ struct PossessionOptions {
   SearchMethod method = SearchMethod::kFast;
 };
 
-/// The possession of one state. @pre validatePossessionState(state) passes.
+/// The possession of one state: our team predicted on `params` (ball, our robot limits, pursuit,
+/// field), theirs on `params` with `opponent`'s limits; `possession` sets the tie margin and when a
+/// robot holds the ball. @pre validatePossessionState(state) passes.
 PossessionResult predictPossession(const PredictParams& params, const PossessionParams& possession,
                                    const OpponentProfile& opponent, const WorldState& state,
                                    const PossessionOptions& options = {});
@@ -157,7 +159,7 @@ std::vector<PossessionResult> predictPossessionBatch(const PredictParams& params
                                                      std::span<const WorldState> states,
                                                      const PossessionOptions& options, int threads);
 
-/// The params that a team's predictions run on: `params`' prediction part with `robot` limits.
+/// The params that a team's predictions run on: `params` with `robot` limits.
 PredictParams teamPredictParams(const PredictParams& params, const RobotParams& robot);
 
 }  // namespace ssl

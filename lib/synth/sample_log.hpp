@@ -2,7 +2,7 @@
 // (synth/scripted_scene.hpp: standardScene) seen by four cameras at 75 Hz through the camera model
 // (sim/camera_model.hpp, its default noise and faults), with the game controller's referee
 // messages and ssl-vision's geometry packets, as an SSL log (logfile/ssl_log.hpp). Known truth: what a
-// tracker or a team's tool makes of it can be checked against sampleScene(params).at(t).
+// tracker or a team's tool makes of it can be checked against sampleScene(field, ball_model).at(t).
 //
 // Clocks: t_capture and t_sent are the scene's clock (0 at the scene's start: a simulator's own
 // clock); a message's receive timestamp is kSampleLogStart_ns + t_receive·1e9, the camera model's
@@ -10,12 +10,12 @@
 // message (the referee message at t = 0) are scene seconds.
 // Messages, in receive order (referee before vision on ties):
 //   vision 2014   every received detection frame; the first frame of camera 0 captured at or after
-//                 each multiple of kSampleGeometryPeriod also carries the geometry packet (the field
-//                 of `params`, the ball model params.ball)
+//                 each multiple of kSampleGeometryPeriod also carries the geometry packet (`field`
+//                 and `ball_model`)
 //   referee       every kSampleRefereePeriod from t = 0, and at each command change: the schedule of
 //                 sampleRefereeSchedule(), teams "Sample Yellow" and "Sample Blue", goalkeepers
 //                 kSampleYellowGoalkeeper and kSampleBlueGoalkeeper (robots of the scene throughout)
-// Deterministic: the same params, seed and duration give the same bytes (gzip included).
+// Deterministic: the same field, ball model, seed and duration give the same bytes (gzip included).
 #pragma once
 
 #include <cstdint>
