@@ -100,7 +100,7 @@ void run(const Options& o, const Params& params) {
       tick(f.t_capture);
     });
   } else {
-    stats = forEachWorldState(o.file, params, options, [&](const WorldState& w) {
+    stats = forEachWorldState(o.file, params.tracker, params.ball, options, [&](const WorldState& w) {
       out.write(toJson(w));
       tick(w.t);
     });

@@ -29,7 +29,7 @@ void run(const Options& o, const Params& params) {
   SampleLogOptions options;
   options.seed = o.seed;
   options.duration = o.duration;
-  const std::uint64_t written = writeSampleLog(o.out, params, options);
+  const std::uint64_t written = writeSampleLog(o.out, params.field, params.ball, options);
   fmt::print(stderr, "{}: sample log of {} s (seed {}): {} messages written\n", o.out, o.duration, o.seed, written);
 }
 

@@ -2,7 +2,7 @@
 // (synth/scripted_scene.hpp: standardScene) seen by four cameras at 75 Hz through the camera model
 // (sim/camera_model.hpp, its default noise and faults), with the game controller's referee
 // messages and ssl-vision's geometry packets, as an SSL log (logfile/ssl_log.hpp). Known truth: what a
-// tracker or a team's tool makes of it can be checked against sampleScene(params).at(t).
+// tracker or a team's tool makes of it can be checked against sampleScene(field, ball_model).at(t).
 //
 // Clocks: t_capture and t_sent are the scene's clock (0 at the scene's start: a simulator's own
 // clock); a message's receive timestamp is kSampleLogStart_ns + t_receive·1e9, the camera model's
@@ -10,19 +10,20 @@
 // message (the referee message at t = 0) are scene seconds.
 // Messages, in receive order (referee before vision on ties):
 //   vision 2014   every received detection frame; the first frame of camera 0 captured at or after
-//                 each multiple of kSampleGeometryPeriod also carries the geometry packet (the field
-//                 of `params`, the ball model params.ball)
+//                 each multiple of kSampleGeometryPeriod also carries the geometry packet (`field`
+//                 and `ball_model`)
 //   referee       every kSampleRefereePeriod from t = 0, and at each command change: the schedule of
 //                 sampleRefereeSchedule(), teams "Sample Yellow" and "Sample Blue", goalkeepers
 //                 kSampleYellowGoalkeeper and kSampleBlueGoalkeeper (robots of the scene throughout)
-// Deterministic: the same params, seed and duration give the same bytes (gzip included).
+// Deterministic: the same field, ball model, seed and duration give the same bytes (gzip included).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/core/field.hpp"
+#include "ssltool/model/ball_params.hpp"
 #include "ssltool/sim/camera_model.hpp"
 #include "ssltool/synth/scripted_scene.hpp"
 
@@ -50,16 +51,17 @@ struct SampleRefereeStep {
 /// first kick (NORMAL_FIRST_HALF) → STOP → FORCE_START → HALT near the end of the 15 s scene.
 std::vector<SampleRefereeStep> sampleRefereeSchedule();
 
-/// The scene: standardScene(params.field) with the ball model params.ball.
-ScriptedScene sampleScene(const Params& params);
+/// The scene: standardScene(field) with the ball model `ball_model`.
+ScriptedScene sampleScene(const FieldGeometry& field, const BallParams& ball_model);
 
 /// The cameras: a 2 × 2 grid (cameraGrid, 0.4 m overlap) at 75 Hz, the camera model's default
 /// noise and faults, `seed`.
-CameraModelConfig sampleCameraConfig(const Params& params, std::uint64_t seed);
+CameraModelConfig sampleCameraConfig(const FieldGeometry& field, std::uint64_t seed);
 
 /// Writes the sample log to `path` (gzip when it ends in .gz), atomically; returns the messages
 /// written. @throws InputError for a duration outside (0, 3600]; std::runtime_error when the file
 /// cannot be written.
-std::uint64_t writeSampleLog(const std::string& path, const Params& params, const SampleLogOptions& options);
+std::uint64_t writeSampleLog(const std::string& path, const FieldGeometry& field, const BallParams& ball_model,
+                             const SampleLogOptions& options);
 
 }  // namespace ssl

@@ -19,6 +19,7 @@
 #include "bench_main.hpp"
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/compute/heatmap.hpp"
+#include "ssltool/params/params.hpp"
 
 namespace ssl {
 namespace {

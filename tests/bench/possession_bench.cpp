@@ -13,6 +13,7 @@
 
 #include "bench_main.hpp"
 #include "ssltool/predict/possession.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/random_world_states.hpp"
 
 namespace ssl {
@@ -36,7 +37,7 @@ void BM_Possession(benchmark::State& state, Mode mode) {
   options.all_robots = mode == Mode::kAllRobots;
   std::vector<PossessionResult> results;
   for (auto _ : state) {
-    results = predictPossessionBatch(params, opponent, states, options, threads);
+    results = predictPossessionBatch(params, params.possession, opponent, states, options, threads);
     benchmark::DoNotOptimize(results.data());
   }
   long predicted = 0;

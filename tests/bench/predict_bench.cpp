@@ -10,6 +10,7 @@
 
 #include "bench_main.hpp"
 #include "ssltool/predict/pursuit.hpp"
+#include "ssltool/params/params.hpp"
 #include "support/random_scenarios.hpp"
 
 namespace ssl {

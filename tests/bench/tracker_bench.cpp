@@ -26,7 +26,7 @@
 
 #include "bench_main.hpp"
 #include "ssltool/core/angles.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/sim/camera_model.hpp"
 #include "ssltool/synth/scripted_scene.hpp"
 #include "ssltool/world/tracker.hpp"
@@ -73,7 +73,7 @@ void BM_TrackerAccuracy(benchmark::State& state, const Setup& setup) {
   long ball_missing = 0, ball_expected = 0, robot_missing = 0, robot_expected = 0, robot_ghosts = 0;
   TrackerStats stats;
   for (auto _ : state) {
-    Tracker tracker(setup.params);
+    Tracker tracker(setup.params.tracker, setup.params.ball);
     std::vector<double> kick_times;
     for (const BallKick& k : setup.scene.script().ball.kicks) kick_times.push_back(k.t);
     for (const ReceivedFrame& rf : setup.frames) {
@@ -148,7 +148,7 @@ void BM_TrackerAccuracy(benchmark::State& state, const Setup& setup) {
 
 void BM_TrackerThroughput(benchmark::State& state, const Setup& setup) {
   for (auto _ : state) {
-    Tracker tracker(setup.params);
+    Tracker tracker(setup.params.tracker, setup.params.ball);
     for (const ReceivedFrame& rf : setup.frames) {
       tracker.addFrame(rf.frame);
       const WorldState w = tracker.worldState();

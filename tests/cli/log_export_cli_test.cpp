@@ -13,7 +13,7 @@
 #include "support/run_ssltool.hpp"
 #include "support/temp_dir.hpp"
 
-#include "ssltool/core/params.hpp"
+#include "ssltool/params/params.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
 #include "ssltool/core/world_state_json.hpp"
 #include "ssltool/synth/sample_log.hpp"

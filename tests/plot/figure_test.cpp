@@ -18,7 +18,7 @@
 #include "support/temp_dir.hpp"
 
 #include "ssltool/core/error.hpp"
-#include "ssltool/core/params.hpp"
+#include "ssltool/core/field_params.hpp"
 
 namespace ssl {
 namespace {
@@ -50,8 +50,6 @@ FieldGeometry smallField() {
                        .center_circle_radius = 0.15, .ball_radius = 0.0215, .robot_radius = 0.09};
 }
 
-/// The field of a division's parameter file (data/params/field-a.json, field-b.json).
-FieldGeometry divisionField(const std::string& division) { return loadParams(ParamsSource{division, ""}).field; }
 
 /// 20×10 cells of 0.1 m from (−1, −0.5): value = i + 2j (gradient), a NaN block at i = 15..17, j = 2..4.
 HeatmapFigure testHeatmap() {
