@@ -21,3 +21,4 @@ target_include_directories(ssltool PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ssltool PRIVATE ssltool::ssltool CLI11::CLI11 ssl_warnings)
 set_target_properties(ssltool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
   BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")
+install(TARGETS ssltool RUNTIME DESTINATION bin)

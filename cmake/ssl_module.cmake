@@ -29,6 +29,9 @@ function(ssl_module name)
   add_library(${target} OBJECT ${sources})
   ssl_module_include_root(${name} root)
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>)
+  # __FILE__ (internal assertions) names the source file, not its path through the include root.
+  target_compile_options(${target} PUBLIC
+    $<$<COMPILE_LANGUAGE:CXX>:-fmacro-prefix-map=${root}/ssltool=${PROJECT_SOURCE_DIR}/lib>)
   target_compile_features(${target} PUBLIC cxx_std_20)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   foreach(used IN LISTS M_USES)

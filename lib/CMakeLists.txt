@@ -92,8 +92,9 @@ if(SSL_HAVE_CUDA)
   set_target_properties(ssl_compute PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
 endif()
 
-# The shared library: named after the project (OpenSSL owns libssl), found next to the binary's
-# ../lib once installed ($ORIGIN), and in the build tree through the build RUNPATH.
+# The shared library: named after the project (OpenSSL owns libssl). bin/ssltool finds it as
+# $ORIGIN/../lib, in the build tree and once installed (cmake --install: bin/ and lib/ under the
+# prefix); the library's own RUNPATH names only dependencies outside the build tree (CUDA's).
 get_property(SSL_MODULE_TARGETS GLOBAL PROPERTY SSL_MODULE_TARGETS)
 add_library(ssltool_lib SHARED)
 add_library(ssltool::ssltool ALIAS ssltool_lib)
@@ -101,5 +102,6 @@ target_link_libraries(ssltool_lib PUBLIC ${SSL_MODULE_TARGETS})
 set_target_properties(ssltool_lib PROPERTIES OUTPUT_NAME ssltool
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  LINKER_LANGUAGE CXX INSTALL_RPATH "$ORIGIN")
+  LINKER_LANGUAGE CXX INSTALL_RPATH_USE_LINK_PATH ON)
 target_link_libraries(ssltool_lib PRIVATE ssl_warnings)
+install(TARGETS ssltool_lib LIBRARY DESTINATION lib)

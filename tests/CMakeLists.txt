@@ -76,4 +76,5 @@ catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:" WORKING_DIRECTOR
                      PROPERTIES ${SSL_TEST_PROPERTIES})
 
 add_subdirectory(architecture)
+add_subdirectory(install)
 add_subdirectory(bench)

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
@@ -45,7 +46,8 @@ TEST_CASE("CsvWriter writes NaN and infinities as fmt spells them", "[formats][c
 }
 
 TEST_CASE("CsvWriter's file appears whole on commit and not at all without it", "[formats][csv]") {
-  const fs::path dir = test::freshTestDir("ssl_formats_test", "csv_writer");
+  const test::TempDir temp("csv_writer");
+  const fs::path& dir = temp.path();
   const fs::path path = dir / "out.csv";
   {
     CsvWriter csv(TextOutput::file(path.string()), {{"i"}});
@@ -59,7 +61,6 @@ TEST_CASE("CsvWriter's file appears whole on commit and not at all without it", 
     csv.row(1);
   }
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);  // out.csv, no temporary
-  fs::remove_all(dir);
 }
 
 }  // namespace ssl

@@ -11,6 +11,7 @@
 
 #include "ssltool/core/error.hpp"
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
@@ -64,7 +65,8 @@ TEST_CASE("forEachJsonLine stops at what the caller throws, with its line's labe
 
 TEST_CASE("readJsonLines reads a file and names it with its option; a missing one is an InputError",
           "[formats][json_lines]") {
-  const fs::path dir = test::freshTestDir("ssl_formats_test", "read_json_lines");
+  const test::TempDir temp("read_json_lines");
+  const fs::path& dir = temp.path();
   const std::string path = (dir / "in.jsonl").string();
   std::ofstream(path, std::ios::binary) << "1\r\n\r\n2\r\n";
   std::vector<std::string> labels;
@@ -75,7 +77,6 @@ TEST_CASE("readJsonLines reads a file and names it with its option; a missing on
   CHECK_THROWS_AS(readJsonLines("--input", missing, [](const JsonLine&) {}), InputError);
   CHECK_THROWS_WITH(readJsonLines("--input", missing, [](const JsonLine&) {}),
                     "--input " + missing + ": cannot read the file: No such file or directory");
-  fs::remove_all(dir);
 }
 
 TEST_CASE("JsonLinesWriter writes one compact value a line, a newline in a string escaped", "[formats][json_lines]") {
@@ -88,7 +89,8 @@ TEST_CASE("JsonLinesWriter writes one compact value a line, a newline in a strin
 }
 
 TEST_CASE("JsonLinesWriter's file appears whole on commit and not at all without it", "[formats][json_lines]") {
-  const fs::path dir = test::freshTestDir("ssl_formats_test", "json_lines_writer");
+  const test::TempDir temp("json_lines_writer");
+  const fs::path& dir = temp.path();
   const fs::path path = dir / "out.jsonl";
   std::string expected;
   {
@@ -110,7 +112,6 @@ TEST_CASE("JsonLinesWriter's file appears whole on commit and not at all without
   }  // destroyed without commit(): an exception half-way
   CHECK_FALSE(fs::exists(abandoned));
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);  // out.jsonl, no temporary
-  fs::remove_all(dir);
 }
 
 }  // namespace ssl

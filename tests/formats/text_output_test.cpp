@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
@@ -27,18 +28,19 @@ TEST_CASE("TextOutput::memory keeps what was written", "[formats][text_output]")
 }
 
 TEST_CASE("TextOutput::fileOrStdout takes - for stdout and any other path for a file", "[formats][text_output]") {
-  const fs::path dir = test::freshTestDir("ssl_formats_test", "file_or_stdout");
+  const test::TempDir temp("file_or_stdout");
+  const fs::path& dir = temp.path();
   CHECK(TextOutput::fileOrStdout("-").toStdout());
   TextOutput out = TextOutput::fileOrStdout((dir / "x.txt").string());
   CHECK_FALSE(out.toStdout());
   out.write("bytes\r\n");
   out.commit();
   CHECK(test::readFile(dir / "x.txt") == "bytes\r\n");  // as written: no newline translation
-  fs::remove_all(dir);
 }
 
 TEST_CASE("TextOutput::file names - a file, not stdout", "[formats][text_output]") {
-  const fs::path dir = test::freshTestDir("ssl_formats_test", "dash_file");
+  const test::TempDir temp("dash_file");
+  const fs::path& dir = temp.path();
   const fs::path cwd = fs::current_path();
   fs::current_path(dir);
   {
@@ -49,18 +51,18 @@ TEST_CASE("TextOutput::file names - a file, not stdout", "[formats][text_output]
   }
   fs::current_path(cwd);
   CHECK(test::readFile(dir / "-") == "t\n");
-  fs::remove_all(dir);
 }
 
 TEST_CASE("TextOutput::file refuses a missing folder, naming the path", "[formats][text_output]") {
-  const fs::path dir = test::freshTestDir("ssl_formats_test", "missing_folder");
+  const test::TempDir temp("missing_folder");
+  const fs::path& dir = temp.path();
   const std::string path = (dir / "no" / "out.csv").string();
   CHECK_THROWS_WITH(TextOutput::file(path), path + ": cannot create file: No such file or directory");
-  fs::remove_all(dir);
 }
 
 TEST_CASE("TextOutput::file leaves the old file when the commit fails", "[formats][text_output]") {
-  const fs::path dir = test::freshTestDir("ssl_formats_test", "failed_commit");
+  const test::TempDir temp("failed_commit");
+  const fs::path& dir = temp.path();
   const fs::path sub = dir / "sub";
   fs::create_directories(sub);
   TextOutput out = TextOutput::file((sub / "out.csv").string());
@@ -69,7 +71,6 @@ TEST_CASE("TextOutput::file leaves the old file when the commit fails", "[format
   CHECK_THROWS_AS(out.commit(), std::runtime_error);
   CHECK_FALSE(fs::exists(sub / "out.csv"));
   CHECK(entries(dir) == 0);
-  fs::remove_all(dir);
 }
 
 }  // namespace ssl

@@ -8,6 +8,7 @@
 
 #include "ssltool/core/error.hpp"
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 
@@ -101,7 +102,8 @@ TEST_CASE("parseImuCsv and parseVisionCsv read the two streams", "[imu][csv]") {
 }
 
 TEST_CASE("writeYawCsv writes the matched log that parseYawCsv reads back", "[imu][csv]") {
-  const std::filesystem::path dir = test::freshTestDir("ssl_imu_test", "write_yaw_csv");
+  const test::TempDir temp("write_yaw_csv");
+  const std::filesystem::path& dir = temp.path();
   const std::filesystem::path path = dir / "log.csv";
   const std::vector<YawSample> samples = {{0.0135, 3, 3.1, -3.1, true}, {0.02, 3, -0.25, 0.0, false}};
   writeYawCsv(path.string(), samples);
@@ -112,7 +114,6 @@ TEST_CASE("writeYawCsv writes the matched log that parseYawCsv reads back", "[im
   REQUIRE(back.size() == 2);
   CHECK(back[0].vision_yaw_rad == -3.1);
   CHECK_FALSE(back[1].vision_seen);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace ssl

@@ -281,7 +281,8 @@ bool dark(std::uint32_t argb) {
 
 TEST_CASE("a heatmap draws the field of its parameters: lines, defense areas, goals, centre circle",
           "[io][figure]") {
-  const fs::path dir = freshDir("heat_field");
+  const test::TempDir tmp("figure_heat_field");
+  const fs::path& dir = tmp.path();
   for (const std::string division : {"A", "B"}) {
     CAPTURE(division);
     const FieldGeometry field = divisionField(division);
@@ -327,11 +328,11 @@ TEST_CASE("a heatmap draws the field of its parameters: lines, defense areas, go
   const Png png_a(dir / "field_A.png");
   REQUIRE(png_a.ok());
   CHECK(png_a.pixel(heatmapFigurePosition(a, {3.5, 0.5})) == 0xffffffffU);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("a heatmap without a field draws no lines; a field without a size is refused", "[io][figure]") {
-  const fs::path dir = freshDir("heat_no_field");
+  const test::TempDir tmp("figure_heat_no_field");
+  const fs::path& dir = tmp.path();
   HeatmapFigure f = emptyFieldHeatmap(divisionField("B"));
   f.field.reset();
   writeHeatmapFigure(f, (dir / "none.png").string());
@@ -343,11 +344,11 @@ TEST_CASE("a heatmap without a field draws no lines; a field without a size is r
   CHECK_THROWS_WITH(writeHeatmapFigure(f, (dir / "bad.png").string()),
                     "heatmap figure: field: expected a positive field length and width, got 0 x 0");
   CHECK_FALSE(fs::exists(dir / "bad.png"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("a field figure draws the field of its parameters, Division A and B", "[io][figure]") {
-  const fs::path dir = freshDir("field");
+  const test::TempDir tmp("figure_field");
+  const fs::path& dir = tmp.path();
   for (const std::string division : {"A", "B"}) {
     CAPTURE(division);
     FieldFigure f;
@@ -384,7 +385,6 @@ TEST_CASE("a field figure draws the field of its parameters, Division A and B", 
   CHECK_THROWS_WITH(writeFieldFigure(no_field, (dir / "bad.png").string()),
                     "field figure: expected a positive field length and width, got 0 x 0");
   CHECK_FALSE(fs::exists(dir / "bad.png"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("figureFormatOf: .png and .svg in any case, nothing else", "[io][figure]") {

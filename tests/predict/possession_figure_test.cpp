@@ -1,6 +1,5 @@
 // Tests of the possession figures (predict/possession_figure.hpp) and of the field and timeline figures of
 // plot/figure.hpp they draw with.
-#include "ssltool/params/params.hpp"
 #include "ssltool/predict/possession_figure.hpp"
 
 #include <cairo.h>
@@ -14,11 +13,12 @@
 
 #include <catch2/catch.hpp>
 
-#include "support/files.hpp"
-#include "support/temp_dir.hpp"
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/params/params.hpp"
+#include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
@@ -158,14 +158,15 @@ TEST_CASE("the frame PNG has the teams' colours where the robots are and the bal
 }
 
 TEST_CASE("the frame draws the field of the parameters: a Division B field", "[io][possession_figure]") {
-  const fs::path dir = freshDir("frame_b");
+  const test::TempDir tmp("possession_figure_frame_b");
+  const fs::path& dir = tmp.path();
   const Params params = loadParams(ParamsSource{"B", ""});
   const OpponentProfile opponent = loadOpponentProfile("default");
   WorldState s;
   s.ours = TeamColor::kBlue;
   s.ball = BallState{{0.5, -1.0}, {1.0, 1.2}};
   s.robots = {robot(TeamColor::kBlue, 1, {-1, -2}), robot(TeamColor::kYellow, 2, {2, -1.5})};
-  const PossessionResult r = predictPossession(params, opponent, s);
+  const PossessionResult r = predictPossession(params, params.possession, opponent, s);
   const FieldFigure f = possessionFrameFigure(params, opponent, s, r);
   // The figure's field is the parameters' field, every value of it.
   const FieldGeometry& g = params.field;
