@@ -17,7 +17,7 @@ set(SSL_FUZZ_LIB_SOURCES
 add_library(ssl_fuzz_lib STATIC ${SSL_FUZZ_LIB_SOURCES})
 # The modules' include roots ("ssltool/MODULE/x.hpp"), as the main build makes them.
 include(${PROJECT_SOURCE_DIR}/cmake/ssl_module.cmake)
-foreach(module core protocol logfile)
+foreach(module core model protocol logfile)
   ssl_module_include_root(${module} root)
   target_include_directories(ssl_fuzz_lib PUBLIC ${root})
 endforeach()

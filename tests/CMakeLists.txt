@@ -15,6 +15,10 @@ endif()
 # empties it before the first test, and its check fails after the last when anything is left.
 set(SSL_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${SSL_TEST_TMPDIR})  # catch_discover_tests lists the tests in it at build time
+# ... and again before each test executable is linked, should it have been removed since.
+function(ssl_test_needs_tmpdir target)
+  add_custom_command(TARGET ${target} PRE_LINK COMMAND ${CMAKE_COMMAND} -E make_directory ${SSL_TEST_TMPDIR})
+endfunction()
 foreach(mode setup check)
   add_test(NAME tmpdir:${mode} COMMAND ${CMAKE_COMMAND} -DDIR=${SSL_TEST_TMPDIR} -DMODE=${mode}
                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/test_tmpdir.cmake)
@@ -28,6 +32,7 @@ function(ssl_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ssltool::ssltool ssl_test_main ssl_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  ssl_test_needs_tmpdir(${name})
   target_compile_definitions(${name} PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>"
                                              SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} TEST_PREFIX "${name}:" WORKING_DIRECTORY ${SSL_TEST_TMPDIR}
@@ -72,6 +77,7 @@ add_dependencies(log_export_cli_test ssltool)
 
 add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_planner_test.cpp firmware/velocity_pid_test.cpp)
 target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)
+ssl_test_needs_tmpdir(firmware_test)
 catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:" WORKING_DIRECTORY ${SSL_TEST_TMPDIR}
                      PROPERTIES ${SSL_TEST_PROPERTIES})
 
