@@ -3,7 +3,9 @@
 // Exit codes are decided here alone: 0 success (and --help, --version); 2 a usage or input error
 // (CLI11's parse errors, ssl::InputError); 1 a failure while running (anything else). Every error
 // is printed once, as `ssltool <cmd>: error: <message>`.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -100,6 +102,12 @@ int main(int argc, char** argv) {
     try {
       const ssl::Params params = ssl::loadParams(source);
       r.run(ssl::cli::Context{params, name});
+      // Whatever a subcommand printed must have reached stdout: a full disk or a closed pipe is a
+      // failure, not a silent loss (issue #15, point 1).
+      if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+        printError(name, fmt::format("stdout: write failed: {}", std::strerror(errno)));
+        return 1;
+      }
       return 0;
     } catch (const ssl::InputError& e) {
       printError(name, e.what());

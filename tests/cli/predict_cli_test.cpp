@@ -139,4 +139,45 @@ TEST_CASE("a bad input line refuses the batch and writes no file", "[cli][predic
   CHECK_THAT(lines[3]["error"].get<std::string>(), Catch::Contains("not valid JSON"));
 }
 
+TEST_CASE("predict --output keeps a link a link, writes through a device and fails on a full one",
+          "[cli][predict]") {
+  namespace fs = std::filesystem;
+  const TempDir tmp("predict_output_kinds");
+  const fs::path& dir = tmp.path();
+  const std::string in = (dir / "in.jsonl").string();
+  {
+    std::ofstream f(in);
+    f << R"({"ball_pos": [0, 0], "ball_vel": [0, 1.5], "robot_pos": [0, -1], "robot_vel": [0, 0]})" << "\n";
+  }
+  const RunResult plain = runSsltool("predict --input " + in);
+  REQUIRE(plain.exit_code == 0);
+
+  fs::create_directory(dir / "results");
+  fs::create_symlink(dir / "results" / "latest.jsonl", dir / "latest.jsonl");
+  {
+    std::ofstream f(dir / "results" / "latest.jsonl");
+    f << "old\n";
+  }
+  const RunResult linked = runSsltool("predict --input " + in + " --output " + (dir / "latest.jsonl").string());
+  CHECK(linked.exit_code == 0);
+  CHECK(fs::is_symlink(dir / "latest.jsonl"));
+  std::ifstream result(dir / "results" / "latest.jsonl");
+  std::stringstream text;
+  text << result.rdbuf();
+  CHECK(text.str() == plain.out);
+
+  const RunResult discarded = runSsltool("predict --input " + in + " --output /dev/null");
+  CHECK(discarded.exit_code == 0);
+  CHECK(fs::is_character_file("/dev/null"));
+  if (fs::is_character_file("/dev/full")) {
+    const RunResult full = runSsltool("predict --input " + in + " --output /dev/full");
+    CHECK(full.exit_code == 1);
+    CHECK_THAT(full.err, Catch::StartsWith("ssltool predict: error: /dev/full: write failed"));
+  }
+  const RunResult into_dir = runSsltool("predict --input " + in + " --output " + (dir / "results").string());
+  CHECK(into_dir.exit_code == 1);
+  CHECK_THAT(into_dir.err, Catch::Contains("not a regular file"));
+  CHECK(fs::is_directory(dir / "results"));
+}
+
 }  // namespace ssl::test

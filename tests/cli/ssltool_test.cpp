@@ -1,9 +1,14 @@
 // End-to-end tests of the ssltool binary: exit codes, the one-line errors, help and version.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <catch2/catch.hpp>
 
+#include "support/files.hpp"
 #include "support/run_ssltool.hpp"
 #include "support/temp_dir.hpp"
 
@@ -94,6 +99,19 @@ TEST_CASE("a subcommand that has not landed says so and exits 1", "[cli]") {
     CHECK_THAT(r.err, Catch::StartsWith(std::string("ssltool ") + name + ": error: '" + name + "' has not landed yet"));
     CHECK(countLines(r.err) == 1);
   }
+}
+
+TEST_CASE("output that does not reach stdout (a full disk) is exit 1 with one line", "[cli]") {
+  if (!std::filesystem::is_character_file("/dev/full")) return;  // no full device to write to here
+  const TempDir tmp("stdout_full");
+  const std::string err = tmp.string() + "/stderr";
+  const std::string command = std::string("'") + SSLTOOL_BINARY +
+                              "' predict --json --ball-pos 0,0 --ball-vel 0,1.5 --robot-pos 0,-1 </dev/null >/dev/full 2>'" +
+                              err + "'";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK(readFile(err) == "ssltool predict: error: stdout: write failed: No space left on device\n");
 }
 
 }  // namespace ssl::test
