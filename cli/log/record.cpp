@@ -40,6 +40,7 @@ void run(const Options& o) {
   add(LogMessageType::kReferee, o.referee, kRefereeEndpoint, "--referee");
   if (!o.no_tracker) add(LogMessageType::kTracker, o.tracker, kTrackerEndpoint, "--tracker");
 
+  RecordReceivers input = openRecordReceivers(sources);  // bound before the file is touched
   LogWriter writer(o.file);
   g_stop_recording.store(false);
   struct sigaction action {};
@@ -51,7 +52,7 @@ void run(const Options& o) {
   fmt::print(stderr, "{}: recording", o.file);
   for (const RecordSource& s : sources) fmt::print(stderr, " {} {}", logMessageTypeName(static_cast<std::int32_t>(s.type)), toString(s.endpoint));
   fmt::print(stderr, " until Ctrl-C\n");
-  const RecordStats stats = recordLog(sources, writer, g_stop_recording, [&](const RecordStats& so_far) {
+  const RecordStats stats = recordLog(input, writer, g_stop_recording, [&](const RecordStats& so_far) {
     if (progress.enabled()) progress.draw(fmt::format("{} packets received, {} written", so_far.received, so_far.written));
   });
   writer.close();

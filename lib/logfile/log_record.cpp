@@ -14,11 +14,18 @@ std::vector<RecordSource> defaultRecordSources() {
           {LogMessageType::kTracker, kTrackerEndpoint}};
 }
 
-RecordStats recordLog(const std::vector<RecordSource>& sources, LogWriter& writer, const std::atomic<bool>& stop,
+RecordReceivers openRecordReceivers(const std::vector<RecordSource>& sources) {
+  RecordReceivers input;
+  input.sources = sources;
+  input.receivers.reserve(sources.size());
+  for (const RecordSource& source : sources) input.receivers.emplace_back(source.endpoint);
+  return input;
+}
+
+RecordStats recordLog(RecordReceivers& input, LogWriter& writer, const std::atomic<bool>& stop,
                       const std::function<void(const RecordStats&)>& on_progress) {
-  std::vector<UdpReceiver> receivers;
-  receivers.reserve(sources.size());
-  for (const RecordSource& source : sources) receivers.emplace_back(source.endpoint);
+  const std::vector<RecordSource>& sources = input.sources;
+  std::vector<UdpReceiver>& receivers = input.receivers;
 
   RecordStats stats;
   stats.received_by_source.assign(sources.size(), 0);

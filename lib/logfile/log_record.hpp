@@ -31,11 +31,21 @@ struct RecordStats {
   std::vector<std::uint64_t> received_by_source;  ///< in the order of the sources
 };
 
+/// The sources with their receivers bound and joined: what recordLog reads.
+struct RecordReceivers {
+  std::vector<RecordSource> sources;
+  std::vector<UdpReceiver> receivers;  ///< one per source, in the same order
+};
+
+/// Binds and joins a receiver for each source. Done before the output file is opened, so that a bad
+/// interface or a port in use fails before anything is written (an existing log stays as it was).
+/// @throws InputError for a bad endpoint; std::system_error when a socket fails.
+RecordReceivers openRecordReceivers(const std::vector<RecordSource>& sources);
+
 /// Records until `stop` becomes true (checked at least every 100 ms; a signal handler may set it).
 /// `on_progress` (may be empty) is called after each burst with the counts so far.
-/// @throws InputError for a bad endpoint; std::system_error when a socket fails;
-///         std::runtime_error when the file cannot be written.
-RecordStats recordLog(const std::vector<RecordSource>& sources, LogWriter& writer, const std::atomic<bool>& stop,
+/// @throws std::system_error when a socket fails; std::runtime_error when the file cannot be written.
+RecordStats recordLog(RecordReceivers& input, LogWriter& writer, const std::atomic<bool>& stop,
                       const std::function<void(const RecordStats&)>& on_progress = {});
 
 }  // namespace ssl

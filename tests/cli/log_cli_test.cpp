@@ -259,5 +259,20 @@ TEST_CASE("log record writes every packet it received until SIGINT") {
   CHECK(line.find(total + " packets received, " + total + " written") != std::string::npos);
 }
 
+TEST_CASE("log record binds before it touches the file: a bad interface leaves an existing log as it was") {
+  const test::TempDir tmp("log_record_bind_first");
+  const std::string log = writeSampleLog(tmp.string());
+  auto bytes = [&] {
+    std::ifstream in(log, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string before = bytes();
+  REQUIRE_FALSE(before.empty());
+  const test::RunResult r = test::runSsltool("log record " + log + " --interface nosuchif");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("no such interface"));
+  CHECK(bytes() == before);
+}
+
 }  // namespace
 }  // namespace ssl
