@@ -15,6 +15,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/files.hpp"
+#include "support/png.hpp"
 #include "support/temp_dir.hpp"
 
 #include "ssltool/core/error.hpp"
@@ -82,40 +83,7 @@ Vec2 cellCentre(const HeatmapFigure& f, std::size_t i, std::size_t j) {
   return Vec2(f.x_min + static_cast<double>(i) * f.res, f.y_min + static_cast<double>(j) * f.res);
 }
 
-/// A PNG read back with cairo: the pixels as (R, G, B, A) 0..255.
-class Png {
- public:
-  explicit Png(const fs::path& path) : surface_(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(surface_); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-
-  bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(surface_); }
-  int height() const { return cairo_image_surface_get_height(surface_); }
-
-  /// R + G + B of the pixel at figure coordinates `p` (un-premultiplied; transparent counts 0).
-  int brightness(const Vec2& p) const {
-    const std::uint32_t argb = pixel(p);
-    return static_cast<int>(((argb >> 16) & 0xffU) + ((argb >> 8) & 0xffU) + (argb & 0xffU));
-  }
-  std::uint32_t pixel(const Vec2& p) const {
-    cairo_surface_flush(surface_);
-    const int x = static_cast<int>(std::floor(p.x()));
-    const int y = static_cast<int>(std::floor(p.y()));
-    REQUIRE(x >= 0);
-    REQUIRE(y >= 0);
-    REQUIRE(x < width());
-    REQUIRE(y < height());
-    const unsigned char* row = cairo_image_surface_get_data(surface_) + y * cairo_image_surface_get_stride(surface_);
-    std::uint32_t argb = 0;
-    std::memcpy(&argb, row + 4 * x, 4);
-    return argb;
-  }
-
- private:
-  cairo_surface_t* surface_;
-};
+using test::Png;
 }  // namespace
 
 TEST_CASE("writeHeatmapFigure writes a PNG of the figure size and no temporary", "[io][figure]") {

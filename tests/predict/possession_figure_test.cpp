@@ -18,39 +18,17 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
 #include "support/files.hpp"
+#include "support/png.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ssl {
 namespace {
 namespace fs = std::filesystem;
 
-/// A PNG read back with cairo; pixels as 0xAARRGGBB.
-class Png {
- public:
-  explicit Png(const fs::path& path) : surface_(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(surface_); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-  bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(surface_); }
-  int height() const { return cairo_image_surface_get_height(surface_); }
-  std::uint32_t pixel(const Vec2& p) const {
-    cairo_surface_flush(surface_);
-    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-    REQUIRE((x >= 0 && y >= 0 && x < width() && y < height()));
-    const unsigned char* row = cairo_image_surface_get_data(surface_) + y * cairo_image_surface_get_stride(surface_);
-    std::uint32_t argb = 0;
-    std::memcpy(&argb, row + 4 * x, 4);
-    return argb;
-  }
-
- private:
-  cairo_surface_t* surface_;
-};
-
-int red(std::uint32_t argb) { return static_cast<int>((argb >> 16) & 0xffU); }
-int green(std::uint32_t argb) { return static_cast<int>((argb >> 8) & 0xffU); }
-int blue(std::uint32_t argb) { return static_cast<int>(argb & 0xffU); }
+using test::blue;
+using test::green;
+using test::Png;
+using test::red;
 
 RobotState robot(TeamColor team, int id, Vec2 pos, double orientation = 0.0) {
   RobotState r;
