@@ -41,4 +41,14 @@ Vec2 parseVec2(std::string_view option, const std::string& text) {
   return {(*xy)[0], (*xy)[1]};
 }
 
+void addPrecisionOption(CLI::App& app, NumberPrecision& precision) {
+  app.add_option_function<std::string>(
+         "--precision",
+         [&precision](const std::string& value) {
+           precision = value == "full" ? NumberPrecision::kFull : NumberPrecision::kRounded;
+         },
+         "Numbers written: rounded (0.1 mm, 1 mrad, 1 mm/s, 1 us) or full (every digit) [rounded]")
+      ->check(CLI::IsMember({"rounded", "full"}));
+}
+
 }  // namespace ssl::cli

@@ -6,6 +6,9 @@
 #include <vector>
 #include <string_view>
 
+#include <CLI/CLI.hpp>
+
+#include "ssltool/core/json_number.hpp"
 #include "ssltool/core/vec2.hpp"
 
 namespace ssl::cli {
@@ -17,5 +20,8 @@ std::optional<std::vector<double>> parseNumbers(std::string_view text, char sepa
 /// "X,Y" → Vec2. @throws InputError "--ball-vel: expected two numbers, got 'nan,0'" on anything but
 /// two finite numbers separated by a comma.
 Vec2 parseVec2(std::string_view option, const std::string& text);
+
+/// Registers `--precision rounded|full` (default rounded: core/json_number.hpp's quanta) on `app`.
+void addPrecisionOption(CLI::App& app, NumberPrecision& precision);
 
 }  // namespace ssl::cli
