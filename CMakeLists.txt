@@ -35,16 +35,9 @@ if(NOT Protobuf_PROTOC_EXECUTABLE)
   message(FATAL_ERROR "protoc not found: install Debian's protobuf-compiler")
 endif()
 
-# A fuzzing build is its own configuration: the protocol messages and the fuzz targets, nothing else.
-if(SSL_FUZZ)
-  add_subdirectory(lib/protocol/proto)
-  add_subdirectory(fuzz)
-  return()
-endif()
-
 # CUDA backend: compiled when nvcc is found (AUTO) or required (ON).
 set(SSL_HAVE_CUDA OFF)
-if(NOT SSL_CUDA STREQUAL "OFF")
+if(NOT SSL_CUDA STREQUAL "OFF" AND NOT SSL_FUZZ)
   include(CheckLanguage)
   if(NOT CMAKE_CUDA_COMPILER AND EXISTS /usr/local/cuda/bin/nvcc)
     set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
@@ -86,6 +79,13 @@ if(NOT SSL_SANITIZE STREQUAL "OFF")
   target_compile_options(ssl_warnings INTERFACE
     $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=${SSL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all>)
   target_link_options(ssl_warnings INTERFACE -fsanitize=${SSL_SANITIZE})
+endif()
+
+# A fuzzing build is its own configuration: the fuzz targets and the library modules they link
+# (lib/ declared as in the main build, built only where a target needs it), nothing else.
+if(SSL_FUZZ)
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 add_subdirectory(firmware)

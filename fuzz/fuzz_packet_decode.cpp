@@ -1,50 +1,23 @@
-// libFuzzer target: any bytes as each of the league's packets, decoded with our message definitions
-// (lib/protocol/proto), and where they decode, through our own code that reads them. Must never crash, leak,
-// hit undefined behaviour or hang.
+// libFuzzer target: any bytes as each packet that our own code decodes (ssl-vision's wrapper, the
+// game controller's referee message, the tracker's wrapper), with our message definitions
+// (lib/protocol/proto), round-tripped, and where they decode, through the conversions to our SI types
+// and back (lib/protocol/league_packets.hpp). The grSim and simulation-protocol messages have their
+// own targets (fuzz_grsim, fuzz_sim_protocol). Must never crash, leak, hit undefined behaviour or hang.
 #include <cstddef>
 #include <cstdint>
-#include <string>
 
+#include "fuzz_support.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/protocol/league_packets.hpp"
-#include "ssltool/protocol/parse_message.hpp"
-#include "proto/grSim_Packet.pb.h"
-#include "proto/grSim_Robotstatus.pb.h"
 #include "proto/ssl_gc_referee_message.pb.h"
-#include "proto/ssl_simulation_control.pb.h"
-#include "proto/ssl_simulation_robot_control.pb.h"
-#include "proto/ssl_simulation_robot_feedback.pb.h"
 #include "proto/ssl_vision_wrapper.pb.h"
 #include "proto/ssl_vision_wrapper_tracked.pb.h"
 
-namespace {
-
-template <typename Message>
-void decode(const std::string& bytes) {
-  Message message;
-  if (ssl::parseWhole(message, bytes)) {
-    // Round trip: what parsed must serialize and parse back to the same bytes' meaning.
-    std::string again;
-    if (message.SerializeToString(&again)) {
-      Message back;
-      (void)ssl::parseWhole(back, again);
-    }
-  }
-  (void)message.ParsePartialFromString(bytes);
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  decode<SSL_WrapperPacket>(bytes);
-  decode<Referee>(bytes);
-  decode<TrackerWrapperPacket>(bytes);
-  decode<grSim_Packet>(bytes);
-  decode<Robots_Status>(bytes);
-  decode<RobotControl>(bytes);
-  decode<RobotControlResponse>(bytes);
-  decode<SimulatorCommand>(bytes);
+  const std::string_view bytes = ssl::fuzz::asText(data, size);
+  ssl::fuzz::decodeRoundTrip<SSL_WrapperPacket>(bytes);
+  ssl::fuzz::decodeRoundTrip<Referee>(bytes);
+  ssl::fuzz::decodeRoundTrip<TrackerWrapperPacket>(bytes);
   // Our side of the boundary: what decodes must convert to sane SI types and encode back.
   if (const auto packet = ssl::decodeVisionPacket(bytes)) {
     if (packet->detection) (void)ssl::encodeVisionPacket(*packet->detection);

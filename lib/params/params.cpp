@@ -50,7 +50,10 @@ Params overlayParams(const Params& base, const json& overlay, std::string_view l
     throw InputError(std::string(label) + ": expected a JSON object at the top level, got " + overlay.dump());
   }
   Params params = base;
-  for (const auto& [name, object] : overlay.items()) {
+  for (const auto& item : overlay.items()) {
+    // Named, not structured bindings: clang before 16 (the fuzz build's) cannot capture those.
+    const std::string& name = item.key();
+    const json& object = item.value();
     bool known = false;
     forEachSection(params, [&](auto& s, const auto& section) {
       if (section.name != name) return;
