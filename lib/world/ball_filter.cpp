@@ -44,7 +44,8 @@ BallFilter::Motion BallFilter::advanced(const BallParams& model, double dt) cons
   const BallPhases phases = ballPhases(rest, speed);
   const Vec2 u = m.v_FB / speed;
   m.p_FB += u * ballDistanceAt(phases, rest, dt);
-  m.v_FB = u * ballSpeedAt(phases, rest, dt);
+  const double speed_after = ballSpeedAt(phases, rest, dt);
+  m.v_FB = speed_after > 0 ? Vec2(u * speed_after) : Vec2::Zero();  // at rest: (0, 0), not −0
   if (dt >= phases.switch_time) m.sliding = false;
   return m;
 }
@@ -63,8 +64,7 @@ void BallFilter::kalmanUpdate(const TrackerParams& params, const BallParams& mod
   const double tau = t - t_;  // ≤ 0
   const CvGain g = cov_.gain(tau, square(params.ball_pos_noise), q);
   const Vec2 innovation = p_FB - (state_.p_FB + state_.v_FB * tau);
-  state_.p_FB += g.k_pos * innovation;
-  state_.v_FB += g.k_vel * innovation;
+  for (int axis = 0; axis < 2; ++axis) applyInnovation(g, innovation[axis], state_.p_FB[axis], state_.v_FB[axis]);
   cov_.apply(g);
   if (state_.sliding) {
     // Sliding since the kick at |acc_slide|: the kick speed this speed implies.

@@ -10,6 +10,12 @@
 // applied to the present state through H = [1, τ], the position the state extrapolates back to
 // (the out-of-sequence update without the process noise between, whose variance q·|τ|³/3 is added
 // to the measurement's instead). Not handled: correlations between axes, measurements of velocity.
+//
+// The state update (applyInnovation) reads a residual within kCvPosResolution as a measurement met
+// exactly (the position takes it), and a velocity within kCvVelResolution as zero. Without this, a
+// detection repeated exactly (a simulator without noise: grSim's resting ball at x = 0) draws the
+// estimate towards it by a constant factor each frame, a geometric sequence that never reaches it:
+// after a few thousand frames the position and velocity read 1e-283 instead of 0.
 #pragma once
 
 #include <cmath>
@@ -25,6 +31,21 @@ struct CvGain {
   double s = 0;      ///< innovation variance [m² or rad²]
   double tau = 0;    ///< the measurement's time offset from the state, ≤ 0 [s]
 };
+
+/// The smallest residual a filter tells from a measurement met exactly [m or rad]: far below any
+/// camera's noise (millimetres, milliradians), far above the rounding of a double on the field.
+inline constexpr double kCvPosResolution = 1e-9;
+/// The smallest velocity a filter tells from rest [m/s or rad/s] (a nanometre a second).
+inline constexpr double kCvVelResolution = 1e-9;
+
+/// Applies the `innovation` z − (p + v·τ) of one axis to its position `p` and velocity `v` with the
+/// gain `g`: p += k_pos·innovation (p += innovation, z met, when |innovation| ≤ kCvPosResolution),
+/// v += k_vel·innovation, then v = 0 when |v| ≤ kCvVelResolution (see the top).
+inline void applyInnovation(const CvGain& g, double innovation, double& p, double& v) {
+  p += std::abs(innovation) <= kCvPosResolution ? innovation : g.k_pos * innovation;
+  v += g.k_vel * innovation;
+  if (std::abs(v) <= kCvVelResolution) v = 0;
+}
 
 struct CvCovariance {
   double pp = 0;  ///< position variance [m²]

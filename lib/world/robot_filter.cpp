@@ -35,8 +35,7 @@ void RobotFilter::update(const TrackerParams& params, double t, const Vec2& p_FR
 
   const CvGain g = pos_cov_.gain(tau, square(params.robot_pos_noise), q_pos);
   const Vec2 innovation = p_FR - (p_FR_ + v_FR_ * tau);
-  p_FR_ += g.k_pos * innovation;
-  v_FR_ += g.k_vel * innovation;
+  for (int axis = 0; axis < 2; ++axis) applyInnovation(g, innovation[axis], p_FR_[axis], v_FR_[axis]);
   pos_cov_.apply(g);
 
   if (!theta_FR) return;
@@ -50,8 +49,8 @@ void RobotFilter::update(const TrackerParams& params, double t, const Vec2& p_FR
   }
   const CvGain ga = angle_cov_.gain(tau, square(params.robot_angle_noise), q_angle);
   const double angle_innovation = angleDifference(*theta_FR, theta_FR_ + omega_ * tau);
-  theta_FR_ = wrapAngle(theta_FR_ + ga.k_pos * angle_innovation);
-  omega_ += ga.k_vel * angle_innovation;
+  applyInnovation(ga, angle_innovation, theta_FR_, omega_);
+  theta_FR_ = wrapAngle(theta_FR_);
   angle_cov_.apply(ga);
 }
 

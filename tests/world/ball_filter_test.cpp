@@ -84,4 +84,23 @@ TEST_CASE("the ball gate grows with the time unseen up to its maximum", "[world]
   CHECK(f.gateRadius(tp, 2.0) == approx(0.5, 1e-12));
 }
 
+
+// grSim's resting ball: every camera reports x = 0 exactly, frame after frame. Each update draws the
+// estimate towards it by the factor 1 − k_pos, a geometric sequence that read 8.75e-283 after 15 s;
+// a residual within kCvPosResolution is the measurement met (cv_covariance.hpp), so it reads 0.
+TEST_CASE("a ball resting at an exactly repeated detection reads that detection and zero velocity", "[world][ball]") {
+  const TrackerParams& tp = defaults().tracker;
+  const BallParams& model = defaults().ball;
+  const Vec2 rest(0.0, 0.8307165527343751);  // the grSim recording's resting ball [m]
+  BallFilter f(tp, 0.0, Vec2(1e-3, 0.83));   // 1 mm off in x: the residual to decay
+  for (int k = 1; k <= 15 * 75; ++k) f.update(tp, model, k * kFrame, rest);
+  const BallState s = f.stateAt(model, 15.0);
+  CHECK(s.pos.x() == 0.0);  // not 1e-283
+  CHECK(s.pos.y() == rest.y());
+  CHECK(s.vel.x() == 0.0);
+  CHECK(s.vel.y() == 0.0);
+  CHECK_FALSE(std::signbit(s.vel.x()));  // a ball at rest moves at (0, 0), not (−0, −0)
+  CHECK_FALSE(std::signbit(s.vel.y()));
+}
+
 }  // namespace ssl

@@ -66,4 +66,30 @@ TEST_CASE("a late measurement updates the present state like an exact retrodicti
   CHECK(late.vv == approx(back.vv, 1e-15));
 }
 
+
+// applyInnovation: a residual above kCvPosResolution is the Kalman update p += k_pos·e,
+// v += k_vel·e; one within it is the measurement met, p += e; a velocity within kCvVelResolution is
+// rest, 0 (cv_covariance.hpp, the top).
+TEST_CASE("applyInnovation updates by the gain, meets a residual within the resolution, rests a tiny velocity",
+          "[world][cv]") {
+  const CvGain g{0.25, 2.0, 1e-5, 0.0};
+  double p = 1.0, v = 0.5;
+  applyInnovation(g, 0.01, p, v);
+  CHECK(p == approx(1.0025, 1e-15));
+  CHECK(v == approx(0.52, 1e-15));
+  p = 3e-10;
+  v = 1e-6;
+  applyInnovation(g, -3e-10, p, v);  // z = 0 met exactly
+  CHECK(p == 0.0);
+  CHECK(v == approx(1e-6 - 6e-10, 1e-21));
+  p = 0.0;
+  v = 0.0;
+  applyInnovation(g, 2 * kCvPosResolution, p, v);  // just above: the gain again
+  CHECK(p == approx(0.25 * 2 * kCvPosResolution, 1e-24));
+  CHECK(v == approx(2.0 * 2 * kCvPosResolution, 1e-24));
+  v = 1.5e-9;
+  applyInnovation(g, -3e-10, p, v);  // 1.5e-9 − 6e-10 = 9e-10 m/s ≤ kCvVelResolution: at rest
+  CHECK(v == 0.0);
+}
+
 }  // namespace ssl

@@ -75,4 +75,21 @@ TEST_CASE("a robot first seen without orientation starts its angle at the first 
   CHECK(f.stateAt(kFrame).angular_velocity == 0.0);
 }
 
+
+// A robot standing still in a simulator without noise: the same detection every frame, at x = 0 and
+// orientation 0. The estimate meets it (cv_covariance.hpp, kCvPosResolution, kCvVelResolution)
+// instead of decaying towards it for ever: 0, not 1e-283, and at rest.
+TEST_CASE("a robot resting at an exactly repeated detection reads that detection", "[world][robot]") {
+  const Vec2 rest(0.0, -1.5);
+  RobotFilter f(params(), 0.0, Vec2(2e-3, -1.5), 0.01);
+  for (int k = 1; k <= 15 * 75; ++k) f.update(params(), k * kFrame, rest, 0.0);
+  const RobotState s = f.stateAt(15.0);
+  CHECK(s.pos.x() == 0.0);
+  CHECK(s.pos.y() == rest.y());
+  CHECK(s.orientation == 0.0);
+  CHECK(s.vel.x() == 0.0);
+  CHECK(s.vel.y() == 0.0);
+  CHECK(s.angular_velocity == 0.0);
+}
+
 }  // namespace ssl
