@@ -7,6 +7,8 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/protocol/league_packets.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
+#include "ssltool/pipeline/capture_steps.hpp"
+#include "ssltool/pipeline/capture_time_check.hpp"
 #include "ssltool/world/tracker.hpp"
 
 namespace ssl {
@@ -85,34 +87,52 @@ LogWorldStats forEachWorldState(const std::string& path, const TrackerParams& tr
                                 const std::function<void(const WorldState&)>& on_state) {
   LogWorldStats stats;
   Tracker tracker(tracker_params, ball_model);
+  CaptureTimeCheck times;
+  CaptureSteps steps;
   std::optional<RefereeInfo> referee;
+  // What the open step's state carries: whether its latest frame was in the window, and the referee
+  // message read before that frame.
+  bool step_in_window = false;
+  std::optional<RefereeInfo> step_referee;
   Decimator decimator(options.every);
+  auto handOn = [&] {
+    steps.close();
+    if (!step_in_window || !decimator.take()) return;
+    WorldState state = tracker.worldState(steps.time());
+    if (step_referee) {
+      for (RobotState& r : state.robots) {
+        r.goalie = r.id == (r.team == TeamColor::kYellow ? step_referee->yellow_goalkeeper : step_referee->blue_goalkeeper);
+      }
+      state.referee = step_referee;
+    }
+    ++stats.states;
+    on_state(state);
+  };
   readLog(
       path, options, stats,
       [&](const CameraFrame& frame, std::int64_t, bool in_window) {
+        if (!times.plausible(frame.t_capture)) {
+          ++stats.frames_bad_time;
+          ++stats.frames_dropped;
+          return;
+        }
         try {
           validateFrame(frame);
         } catch (const InputError&) {
           ++stats.frames_dropped;
           return;
         }
+        if (steps.closedBy(frame.t_capture)) handOn();  // before the tracker moves on
         if (tracker.addFrame(frame) != FrameVerdict::kAccepted) {
           ++stats.frames_dropped;
           return;
         }
         ++stats.frames_accepted;
-        // Only a frame that is the newest capture makes a state (see the header).
-        if (!in_window || frame.t_capture != *tracker.newestCaptureTime()) return;
-        if (!decimator.take()) return;
-        WorldState state = tracker.worldState();
-        if (referee) {
-          for (RobotState& r : state.robots) {
-            r.goalie = r.id == (r.team == TeamColor::kYellow ? referee->yellow_goalkeeper : referee->blue_goalkeeper);
-          }
-          state.referee = referee;
-        }
-        ++stats.states;
-        on_state(state);
+        // A frame older than the newest capture (late) joins no step: it refines the next state.
+        if (frame.t_capture != *tracker.newestCaptureTime()) return;
+        step_in_window = in_window;
+        step_referee = referee;
+        if (steps.add(frame.camera_id, frame.t_capture)) handOn();
       },
       [&](const RefereeMessage& m) { referee = m.info; },
       [&](const VisionGeometry& g) {
@@ -123,6 +143,7 @@ LogWorldStats forEachWorldState(const std::string& path, const TrackerParams& tr
           ++stats.ball_models_refused;
         }
       });
+  if (steps.open()) handOn();  // the last step: the log, its window or its undamaged part ends
   return stats;
 }
 

@@ -1,24 +1,29 @@
 // From an SSL log to world states: the one pipeline of `ssltool log export` and `possession --log`.
 //
 // forEachWorldState reads a log streaming (logfile/ssl_log.hpp), decodes its vision 2014 packets
-// (protocol/league_packets.hpp), feeds each detection frame to a Tracker (world/tracker.hpp) in file
-// order and, after each accepted frame that advances the newest capture time, hands on the tracked
-// state at that time: one state a frame, at strictly increasing times (a clock reset starts over).
-// A frame accepted late (older than another camera's newest frame) refines the tracks and so the
-// next state; it makes no state of its own, so that no two states share a time.
+// (protocol/league_packets.hpp) and feeds each detection frame to a Tracker (world/tracker.hpp) in
+// file order. The frames of one capture time are one step (pipeline/capture_steps.hpp: one frame
+// from ssl-vision, whose cameras each have their own t_capture; all cameras' frames from grSim,
+// which stamps them with one), and each step makes one state, at its capture time, once the tracker
+// has taken the step's frames: one state per distinct capture time, at strictly increasing times
+// (a clock reset of the tracker starts over). A frame accepted late (older than another camera's
+// newest frame) refines the tracks and so the next state; it makes no state of its own. A frame
+// whose capture time is not plausible (not finite, negative, more than a day from the clock:
+// pipeline/capture_time_check.hpp) is skipped and counted before the tracker sees it.
 //
 // Time bases: WorldState::t is the cameras' t_capture clock [s] (the tracker's); the window
 // [from_s, to_s] is in receive time, seconds after the log's first message (`log cut`'s). The
 // tracker sees every frame from the log's start whatever the window, so a state is the same with
 // or without --from (the filters are warm at from_s).
 //
-// Referee: every state carries the latest Referee message read before it (stage, command,
-// goalkeeper ids; none before the first), and RobotState::goalie is set for the robots whose ids
-// are their team's goalkeeper. Geometry: a packet's straight two-phase ball model replaces the
+// Referee: every state carries the latest Referee message read before its step's latest frame
+// (stage, command, goalkeeper ids; none before the first), and RobotState::goalie is set for the
+// robots whose ids are their team's goalkeeper. Geometry: a packet's straight two-phase ball model replaces the
 // tracker's (a model the tracker refuses is ignored and counted).
 //
 // Faults of a log from the wild are counted, never fatal: a payload that does not decode, a frame
-// that validateFrame refuses (a camera id out of range, a NaN...), a frame out of order or stale.
+// with an implausible capture time, one that validateFrame refuses (a camera id out of range, a
+// NaN...), a frame out of order or stale. The window's last step holds the frames received in it.
 // Damage to the file after a valid start ends the stream: the states before it have been handed
 // on, and LogWorldStats::damage says where (the CLI exits 1). A file that is not a log at all is an
 // InputError, thrown before any state.
@@ -54,7 +59,8 @@ struct LogWorldStats {
   std::uint64_t referee_messages = 0; ///< referee messages that decoded
   std::uint64_t geometry_packets = 0; ///< vision packets with geometry
   std::uint64_t frames_accepted = 0;  ///< detection frames the tracker took (forEachRawFrame: all frames)
-  std::uint64_t frames_dropped = 0;   ///< out of order, stale, or refused by validateFrame
+  std::uint64_t frames_dropped = 0;   ///< implausible time, out of order, stale, or refused by validateFrame
+  std::uint64_t frames_bad_time = 0;  ///< of frames_dropped: capture time not plausible (capture_time_check.hpp)
   std::uint64_t ball_models_refused = 0;  ///< geometry ball models validateBallModel refused
   std::uint64_t undecodable = 0;      ///< vision or referee payloads that did not decode
   std::uint64_t states = 0;           ///< states (raw frames) handed on

@@ -32,11 +32,12 @@ struct CvGain {
   double tau = 0;    ///< the measurement's time offset from the state, ≤ 0 [s]
 };
 
-/// The smallest residual a filter tells from a measurement met exactly [m or rad]: far below any
-/// camera's noise (millimetres, milliradians), far above the rounding of a double on the field.
-inline constexpr double kCvPosResolution = 1e-9;
-/// The smallest velocity a filter tells from rest [m/s or rad/s] (a nanometre a second).
-inline constexpr double kCvVelResolution = 1e-9;
+/// The smallest residual a filter tells from a measurement met exactly [m or rad]: a picometre, so
+/// far below any camera's noise (millimetres, milliradians) that a noisy detection never falls
+/// within it, and far above the rounding of a double on the field (1e-15 m at 10 m).
+inline constexpr double kCvPosResolution = 1e-12;
+/// The smallest velocity a filter tells from rest [m/s or rad/s]: a picometre a second.
+inline constexpr double kCvVelResolution = 1e-12;
 
 /// Applies the `innovation` z − (p + v·τ) of one axis to its position `p` and velocity `v` with the
 /// gain `g`: p += k_pos·innovation (p += innovation, z met, when |innovation| ≤ kCvPosResolution),

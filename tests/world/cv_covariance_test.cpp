@@ -77,18 +77,18 @@ TEST_CASE("applyInnovation updates by the gain, meets a residual within the reso
   applyInnovation(g, 0.01, p, v);
   CHECK(p == approx(1.0025, 1e-15));
   CHECK(v == approx(0.52, 1e-15));
-  p = 3e-10;
+  p = 3e-13;
   v = 1e-6;
-  applyInnovation(g, -3e-10, p, v);  // z = 0 met exactly
+  applyInnovation(g, -3e-13, p, v);  // z = 0 met exactly
   CHECK(p == 0.0);
-  CHECK(v == approx(1e-6 - 6e-10, 1e-21));
+  CHECK(v == approx(1e-6 - 6e-13, 1e-24));
   p = 0.0;
   v = 0.0;
   applyInnovation(g, 2 * kCvPosResolution, p, v);  // just above: the gain again
-  CHECK(p == approx(0.25 * 2 * kCvPosResolution, 1e-24));
-  CHECK(v == approx(2.0 * 2 * kCvPosResolution, 1e-24));
-  v = 1.5e-9;
-  applyInnovation(g, -3e-10, p, v);  // 1.5e-9 − 6e-10 = 9e-10 m/s ≤ kCvVelResolution: at rest
+  CHECK(p == approx(0.25 * 2 * kCvPosResolution, 1e-27));
+  CHECK(v == approx(2.0 * 2 * kCvPosResolution, 1e-27));
+  v = 1.5e-12;
+  applyInnovation(g, -3e-13, p, v);  // 1.5e-12 − 6e-13 = 9e-13 m/s ≤ kCvVelResolution: at rest
   CHECK(v == 0.0);
 }
 
