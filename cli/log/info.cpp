@@ -23,7 +23,10 @@ struct Options {
 constexpr const char* kFooter = R"(JSON fields (--json):
   path, compressed, indexed   the file, whether gzip, whether it carries the trailing index
   messages                    messages in the file (the index not counted)
-  duration_s                  last minus first receive timestamp [s]
+  duration_s                  the time the log covers in file order [s]: last minus first receive
+                              timestamp, or where time goes back, the sum of its rising stretches
+  backward_jumps              messages received before the message before them (0 in a log
+                              in time order)
   first_timestamp_ns, last_timestamp_ns   receive timestamps [ns since the Unix epoch]
   messages_by_type            {type name: count}: blank, unknown, vision_2010, referee,
                               vision_2014, tracker, index, type_<n>
@@ -34,9 +37,11 @@ constexpr const char* kFooter = R"(JSON fields (--json):
   stages, commands            {name: times entered / times issued} from the referee
   geometry                    null, or the last geometry packet in m: field_length_m, field_width_m,
                               goal_width_m, goal_depth_m, boundary_width_m, penalty_area_depth_m,
-                              penalty_area_width_m, center_circle_radius_m, cameras_calibrated,
-                              ball_model {acc_slide, acc_roll, k_switch, damping_xy_first_hop,
-                              damping_xy_other_hops, damping_z} (null where the packet has none)
+                              penalty_area_width_m, center_circle_radius_m, ball_model
+                              {acc_slide, acc_roll, k_switch, damping_xy_first_hop,
+                              damping_xy_other_hops, damping_z} (null where the packet has none);
+                              of every geometry packet: cameras_calibrated (how many cameras have
+                              a calibration, each once) and calibrated_camera_ids
   damage                      null, or {offset, message}: where the file breaks (exit code 1)
 Exit codes: 0 a whole log, 1 damage after a valid start, 2 not a log.)";
 
@@ -56,6 +61,10 @@ std::string idsText(const std::set<std::uint32_t>& ids) {
 void printSummary(const LogSummary& s) {
   fmt::print("{}: SSL log{}{}, {} messages over {:.3f} s\n", s.path, s.compressed ? " (gzip)" : "",
              s.indexed ? " (indexed)" : "", s.messages, s.duration_s);
+  if (s.backward_jumps > 0) {
+    fmt::print("  time            goes back {} time{} (the duration sums the stretches between)\n", s.backward_jumps,
+               s.backward_jumps == 1 ? "" : "s");
+  }
   fmt::print("  by type         {}\n", countsText(s.messages_by_type));
   if (!s.skipped_by_type.empty()) fmt::print("  skipped         {}\n", countsText(s.skipped_by_type));
   for (const LogCamera& c : s.cameras) {
@@ -69,8 +78,10 @@ void printSummary(const LogSummary& s) {
   fmt::print("  commands        {}\n", countsText(s.commands));
   if (s.geometry) {
     const VisionGeometry& g = *s.geometry;
-    fmt::print("  field           {:.3f} x {:.3f} m, goal {:.3f} m, boundary {:.3f} m, {} camera calibrations\n",
-               g.field.length, g.field.width, g.field.goal_width, g.field.boundary_width_touch, g.cameras_calibrated);
+    const std::size_t calibrated = s.calibrated_camera_ids.size();
+    fmt::print("  field           {:.3f} x {:.3f} m, goal {:.3f} m, boundary {:.3f} m, {} camera{} calibrated{}\n",
+               g.field.length, g.field.width, g.field.goal_width, g.field.boundary_width_touch, calibrated,
+               calibrated == 1 ? "" : "s", calibrated == 0 ? "" : fmt::format(" ({})", idsText(s.calibrated_camera_ids)));
     if (g.ball_model) {
       fmt::print("  ball model      two-phase: acc_slide {} m/s², acc_roll {} m/s², k_switch {}\n",
                  g.ball_model->acc_slide, g.ball_model->acc_roll, g.ball_model->k_switch);

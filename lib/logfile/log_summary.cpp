@@ -25,7 +25,15 @@ class Summarizer {
   explicit Summarizer(LogSummary& summary) : s_(summary) {}
 
   void add(const LogMessage& m) {
-    if (s_.messages == 0) s_.first_timestamp_ns = m.timestamp_ns;
+    if (s_.messages == 0) {
+      s_.first_timestamp_ns = m.timestamp_ns;
+      run_first_ns_ = m.timestamp_ns;
+    } else if (m.timestamp_ns < s_.last_timestamp_ns) {
+      // Case: time goes back: the rising run before it is done, a new one starts here.
+      ++s_.backward_jumps;
+      runs_s_ += secondsBetween(run_first_ns_, s_.last_timestamp_ns);
+      run_first_ns_ = m.timestamp_ns;
+    }
     s_.last_timestamp_ns = m.timestamp_ns;
     ++s_.messages;
     const std::string type_name(logMessageTypeName(m.type));
@@ -41,7 +49,7 @@ class Summarizer {
   }
 
   void finish() {
-    s_.duration_s = s_.messages == 0 ? 0.0 : secondsBetween(s_.first_timestamp_ns, s_.last_timestamp_ns);
+    s_.duration_s = s_.messages == 0 ? 0.0 : runs_s_ + secondsBetween(run_first_ns_, s_.last_timestamp_ns);
     for (const auto& [id, span] : cameras_) {
       LogCamera c;
       c.id = id;
@@ -65,7 +73,11 @@ class Summarizer {
       s_.yellow_robot_ids.insert(vision_.yellow_ids.begin(), vision_.yellow_ids.end());
       s_.blue_robot_ids.insert(vision_.blue_ids.begin(), vision_.blue_ids.end());
     }
-    if (vision_.geometry) s_.geometry = *vision_.geometry;
+    if (vision_.geometry) {
+      s_.geometry = *vision_.geometry;
+      s_.calibrated_camera_ids.insert(vision_.geometry->calibrated_camera_ids.begin(),
+                                      vision_.geometry->calibrated_camera_ids.end());
+    }
     return true;
   }
 
@@ -92,6 +104,9 @@ class Summarizer {
   }
 
   LogSummary& s_;
+  // The duration as rising runs of receive timestamps: the closed runs' spans [s], the open run's start.
+  double runs_s_ = 0;
+  std::int64_t run_first_ns_ = 0;
   std::map<std::uint32_t, CameraSpan> cameras_;
   std::string last_stage_;
   std::optional<std::uint32_t> last_command_counter_;
@@ -142,7 +157,8 @@ nlohmann::json toJson(const LogSummary& s) {
                 {"penalty_area_depth_m", optionalJson(g.has_defense_depth, g.field.defense_depth)},
                 {"penalty_area_width_m", optionalJson(g.has_defense_width, g.field.defense_width)},
                 {"center_circle_radius_m", optionalJson(g.has_center_circle_radius, g.field.center_circle_radius)},
-                {"cameras_calibrated", g.cameras_calibrated},
+                {"cameras_calibrated", s.calibrated_camera_ids.size()},
+                {"calibrated_camera_ids", s.calibrated_camera_ids},
                 {"ball_model",
                  {{"acc_slide", optionalJson(g.ball_model.has_value(), straight.acc_slide)},
                   {"acc_roll", optionalJson(g.ball_model.has_value(), straight.acc_roll)},
@@ -158,6 +174,7 @@ nlohmann::json toJson(const LogSummary& s) {
           {"indexed", s.indexed},
           {"messages", s.messages},
           {"duration_s", s.duration_s},
+          {"backward_jumps", s.backward_jumps},
           {"first_timestamp_ns", s.first_timestamp_ns},
           {"last_timestamp_ns", s.last_timestamp_ns},
           {"messages_by_type", s.messages_by_type},

@@ -4,6 +4,12 @@
 // header claims (ssl-vision wrapper, referee, tracker) and counts what it finds. A payload that does
 // not decode as its type is counted as skipped, never fatal; damage to the file itself ends the
 // summary where it starts and is reported in it (LogSummary::damage), with everything before it.
+//
+// Receive time: a log is written in the order its messages arrived, so their timestamps rise; one
+// that goes back (a recorder's clock set back, logs joined out of order) is counted, and the
+// duration is the time the log covers in file order: the sum of its forward steps, never negative
+// (last − first for a log in time order). Cameras calibrated: ssl-vision sends every calibration in
+// each geometry packet, grSim each camera's in its own; a camera counts once, by camera_id, in any.
 #pragma once
 
 #include <cstdint>
@@ -37,7 +43,8 @@ struct LogSummary {
   bool indexed = false;
   std::uint64_t messages = 0;                          ///< all messages (the index not counted)
   std::int64_t first_timestamp_ns = 0, last_timestamp_ns = 0;
-  double duration_s = 0;                               ///< last − first receive timestamp
+  double duration_s = 0;                               ///< the forward steps of the receive timestamps, summed [s], ≥ 0
+  std::uint64_t backward_jumps = 0;                    ///< messages received before the message before them
   std::map<std::string, std::uint64_t> messages_by_type;  ///< logMessageTypeName → count
   std::map<std::string, std::uint64_t> skipped_by_type;   ///< payloads that did not decode as their type
   std::vector<LogCamera> cameras;                      ///< by id
@@ -45,7 +52,8 @@ struct LogSummary {
   std::string yellow_team_name, blue_team_name;        ///< from the referee's team infos
   std::map<std::string, std::uint64_t> stages;         ///< referee stage name → times entered
   std::map<std::string, std::uint64_t> commands;       ///< referee command name → times issued
-  std::optional<VisionGeometry> geometry;            ///< the last geometry packet
+  std::optional<VisionGeometry> geometry;              ///< the last geometry packet
+  std::set<std::uint32_t> calibrated_camera_ids;       ///< cameras calibrated in any geometry packet
   std::optional<LogDamage> damage;                     ///< where the file breaks, if it does
 };
 
@@ -53,10 +61,11 @@ struct LogSummary {
 /// damage after a valid start is not thrown but reported in the summary.
 LogSummary summarizeLog(const std::string& path);
 
-/// The summary as JSON: path, compressed, indexed, messages, duration_s, first_timestamp_ns,
-/// last_timestamp_ns, messages_by_type, skipped_by_type, cameras [{id, frames, frame_rate_hz}],
-/// robots {yellow: [ids], blue: [ids]}, teams {yellow, blue}, stages, commands, geometry (or null),
-/// damage (null or {offset, message}).
+/// The summary as JSON: path, compressed, indexed, messages, duration_s, backward_jumps,
+/// first_timestamp_ns, last_timestamp_ns, messages_by_type, skipped_by_type, cameras [{id, frames,
+/// frame_rate_hz}], robots {yellow: [ids], blue: [ids]}, teams {yellow, blue}, stages, commands,
+/// geometry (or null; its cameras_calibrated and calibrated_camera_ids count every geometry
+/// packet's), damage (null or {offset, message}).
 nlohmann::json toJson(const LogSummary& summary);
 
 /// Writes the messages of `in_path` received in [from_s, to_s] seconds after its first message to

@@ -77,7 +77,7 @@ VisionGeometry geometryOf(const SSL_GeometryData& g) {
   out.has_defense_depth = f.has_penalty_area_depth();
   out.has_defense_width = f.has_penalty_area_width();
   out.has_center_circle_radius = f.has_center_circle_radius();
-  out.cameras_calibrated = static_cast<std::uint64_t>(g.calib_size());
+  for (const SSL_GeometryCameraCalibration& c : g.calib()) out.calibrated_camera_ids.push_back(c.camera_id());
   field.ball_radius = f.has_ball_radius() && f.ball_radius() > 0 ? metres(f.ball_radius()) : 0.0215;
   field.robot_radius = f.has_max_robot_radius() && f.max_robot_radius() > 0 ? metres(f.max_robot_radius()) : 0.09;
   if (g.has_models() && g.models().has_straight_two_phase()) {

@@ -39,7 +39,7 @@ struct VisionGeometry {
   bool has_center_circle_radius = false;
   std::optional<BallParams> ball_model;  ///< the straight two-phase model, when the packet has it
   std::optional<ChipBallDamping> chip_model;  ///< the fixed-loss chip model, when the packet has it
-  std::uint64_t cameras_calibrated = 0;  ///< camera calibrations in the packet
+  std::vector<std::uint32_t> calibrated_camera_ids;  ///< camera_id of each camera calibration in the packet
 };
 
 /// One decoded ssl-vision wrapper packet.
