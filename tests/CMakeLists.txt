@@ -57,7 +57,7 @@ ssl_add_test(net_test net/udp_test.cpp)
 # The wire tests write league packets with protoc's classes: the only tests that see *.pb.h.
 ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.cpp)
 target_link_libraries(protocol_test PRIVATE ssl_proto)
-ssl_add_test(logfile_test logfile/ssl_log_test.cpp)
+ssl_add_test(logfile_test logfile/ssl_log_test.cpp logfile/log_summary_test.cpp)
 target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
 ssl_add_test(compute_test compute/heatmap_test.cpp)
 ssl_add_test(dribbler_test dribbler/dribbler_params_test.cpp dribbler/contact_model_test.cpp)
@@ -71,7 +71,7 @@ ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp cli/heatmap_
 add_dependencies(cli_test ssltool)
 ssl_add_test(log_cli_test cli/log_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_cli_test ssltool)
-ssl_add_test(pipeline_test pipeline/log_world_test.cpp)
+ssl_add_test(pipeline_test pipeline/log_world_test.cpp pipeline/capture_steps_test.cpp pipeline/capture_time_check_test.cpp)
 ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_export_cli_test ssltool)
 

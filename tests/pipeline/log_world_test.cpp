@@ -7,9 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "support/grsim_log.hpp"
 #include "support/rms_error.hpp"
 
 #include "ssltool/core/angles.hpp"
@@ -17,7 +20,9 @@
 #include "ssltool/params/params.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
 #include "ssltool/core/world_state_json.hpp"
+#include "ssltool/protocol/league_packets.hpp"
 #include "ssltool/synth/sample_log.hpp"
+#include "ssltool/world/tracker.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ssl {
@@ -292,6 +297,175 @@ TEST_CASE("writeSampleLog is deterministic and refuses a bad duration") {
   options.duration = 4000;
   CHECK_THROWS_AS(writeSampleLog(dir + "/d.log", defaults().field, defaults().ball, options), InputError);
   CHECK_FALSE(std::filesystem::exists(dir + "/d.log"));
+}
+
+// grSim-like frames: `steps` capture times 1/60 s apart, from 100 s, each seen by four cameras
+// stamped with that one time and sent one after another (the order of `cameras`); camera k sees
+// yellow robot k only, cameras 0 and 2 both see the ball, rolling along x at 1 m/s.
+std::vector<CameraFrame> sharedTimeFrames(int steps, std::vector<int> cameras = {0, 1, 2, 3}) {
+  std::vector<CameraFrame> frames;
+  for (int k = 0; k < steps; ++k) {
+    const double t = 100.0 + k / 60.0;
+    for (int cam : cameras) {
+      CameraFrame f;
+      f.camera_id = cam;
+      f.frame_number = static_cast<std::uint32_t>(k);
+      f.t_capture = t;
+      f.t_sent = t;
+      f.robots.push_back({TeamColor::kYellow, cam, Vec2(-2.0 + cam, 1.0), 0.1 * cam, 0.9});
+      if (cam % 2 == 0) f.balls.push_back({Vec2(-1.0 + (t - 100.0), 0.0), 0.0, 0.9});
+      frames.push_back(f);
+    }
+  }
+  return frames;
+}
+
+// The frames as a log, received 1 ms after each other.
+void writeFrames(const std::string& path, const std::vector<CameraFrame>& frames) {
+  LogWriter writer(path);
+  std::int64_t t_ns = 1'700'000'000'000'000'000;
+  for (const CameraFrame& f : frames) {
+    LogMessage m;
+    m.timestamp_ns = t_ns;
+    t_ns += 1'000'000;
+    m.type = static_cast<std::int32_t>(LogMessageType::kVision2014);
+    m.payload = encodeVisionPacket(f);
+    writer.write(m);
+  }
+  writer.close();
+}
+
+// The tracker's state after each frame `is_last` picks, fed the frames as the log carries them.
+std::vector<WorldState> trackerStates(const std::vector<CameraFrame>& frames, const std::function<bool(std::size_t)>& is_last) {
+  Tracker tracker(defaults().tracker, defaults().ball);
+  std::vector<WorldState> states;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    CameraFrame f = frames[i];
+    f = decodeVisionPacket(encodeVisionPacket(f))->detection.value();  // as the wire rounds it (mm in float)
+    tracker.addFrame(f);
+    if (is_last(i)) states.push_back(tracker.worldState());
+  }
+  return states;
+}
+
+TEST_CASE("forEachWorldState makes one state per capture time of cameras that share one, after the last of them") {
+  const test::TempDir tmp("log_world_shared");
+  const std::vector<CameraFrame> frames = sharedTimeFrames(60);
+  const std::string path = tmp.string() + "/shared.log";
+  writeFrames(path, frames);
+  LogWorldStats stats;
+  const std::vector<WorldState> states = statesOf(path, LogWorldOptions{}, &stats);
+  CHECK(stats.frames_accepted == 240);
+  CHECK(stats.frames_dropped == 0);
+  REQUIRE(states.size() == 60);  // not 240 states at 60 times
+  // Each the tracker's state once all four cameras of its time are in: every robot is there.
+  const std::vector<WorldState> expected = trackerStates(frames, [](std::size_t i) { return i % 4 == 3; });
+  REQUIRE(expected.size() == states.size());
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    CAPTURE(k);
+    REQUIRE(states[k].t == 100.0 + static_cast<double>(k) / 60.0);
+    REQUIRE(toJson(states[k]) == toJson(expected[k]));
+    if (k >= 1) REQUIRE(states[k].robots.size() == 4);  // confirmed after two updates
+  }
+  // A camera missing from some steps: the steps still make one state each, at their own time.
+  std::vector<CameraFrame> lossy;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (i % 37 != 5) lossy.push_back(frames[i]);
+  }
+  writeFrames(tmp.string() + "/lossy.log", lossy);
+  const std::vector<WorldState> lossy_states = statesOf(tmp.string() + "/lossy.log", LogWorldOptions{});
+  REQUIRE(lossy_states.size() == 60);
+  for (std::size_t k = 0; k < lossy_states.size(); ++k) REQUIRE(lossy_states[k].t == states[k].t);
+}
+
+TEST_CASE("forEachWorldState on cameras with their own capture times makes a state after each frame, as before") {
+  // ssl-vision: the sample log's four cameras each have their own t_capture. Its states are the
+  // tracker's after each frame that advances the newest capture time, none delayed or merged.
+  std::vector<CameraFrame> frames;
+  forEachRawFrame(sampleLog(), {}, [&](const CameraFrame& f, std::int64_t) { frames.push_back(f); });
+  Tracker tracker(defaults().tracker, defaults().ball);
+  std::vector<WorldState> expected;
+  for (const CameraFrame& f : frames) {
+    if (tracker.addFrame(f) == FrameVerdict::kAccepted && f.t_capture == tracker.newestCaptureTime()) {
+      expected.push_back(tracker.worldState());
+    }
+  }
+  const std::vector<WorldState>& states = allStates();
+  REQUIRE(states.size() == expected.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    WorldState e = expected[i];
+    e.referee = states[i].referee;
+    for (std::size_t r = 0; r < e.robots.size() && r < states[i].robots.size(); ++r) e.robots[r].goalie = states[i].robots[r].goalie;
+    REQUIRE(toJson(states[i]) == toJson(e));
+  }
+}
+
+TEST_CASE("forEachWorldState skips and counts frames whose capture time is not plausible") {
+  const test::TempDir tmp("log_world_bad_time");
+  const std::vector<CameraFrame> clean = sharedTimeFrames(30, {0});  // one camera: a state per frame
+  std::vector<CameraFrame> bad;
+  const double wild[] = {1e308, std::numeric_limits<double>::quiet_NaN(), -5.0, 100.25 + 2 * 86400.0,
+                         std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < clean.size(); ++i) {
+    bad.push_back(clean[i]);
+    if (i % 6 == 2) {
+      CameraFrame f = clean[i];
+      f.camera_id = 1;  // another camera, so that the tracker would take it
+      f.t_capture = wild[i / 6];
+      bad.push_back(f);
+    }
+  }
+  writeFrames(tmp.string() + "/clean.log", clean);
+  writeFrames(tmp.string() + "/bad.log", bad);
+  LogWorldStats stats;
+  const std::vector<WorldState> states = statesOf(tmp.string() + "/bad.log", LogWorldOptions{}, &stats);
+  CHECK(stats.frames_bad_time == 5);
+  CHECK(stats.frames_dropped == 5);
+  CHECK(stats.frames_accepted == 30);
+  // The same states as without the wild frames: they never reached the tracker.
+  const std::vector<WorldState> expected = statesOf(tmp.string() + "/clean.log", LogWorldOptions{});
+  REQUIRE(states.size() == expected.size());
+  for (std::size_t i = 0; i < states.size(); ++i) REQUIRE(toJson(states[i]) == toJson(expected[i]));
+  for (std::size_t i = 1; i < states.size(); ++i) REQUIRE(states[i].t > states[i - 1].t);
+}
+
+// Whether a state holds a number that is neither 0 nor of a sane size (the 8.75e-283 the resting
+// ball's x read before the filters met exact detections, cv_covariance.hpp).
+bool hasTinyNumber(const nlohmann::json& j) {
+  if (j.is_number_float()) return j.get<double>() != 0.0 && std::abs(j.get<double>()) < 1e-200;
+  bool tiny = false;
+  if (j.is_structured()) {
+    for (const auto& item : j) tiny = tiny || hasTinyNumber(item);
+  }
+  return tiny;
+}
+
+TEST_CASE("forEachWorldState on the grSim recording: one state per capture time, clean numbers", "[grsim]") {
+  const std::optional<std::string> log = test::grsimLog();
+  if (!log) {
+    WARN(test::grsimLogMissing());
+    return;
+  }
+  std::set<double> capture_times;
+  forEachRawFrame(*log, {}, [&](const CameraFrame& f, std::int64_t) { capture_times.insert(f.t_capture); });
+  REQUIRE(capture_times.size() == test::kGrsimCaptureTimes);
+  LogWorldStats stats;
+  const std::vector<WorldState> states = statesOf(*log, LogWorldOptions{}, &stats);
+  CHECK(stats.frames_accepted == test::kGrsimVisionPackets);
+  CHECK(stats.frames_bad_time == 0);
+  REQUIRE(states.size() == capture_times.size());  // 4,704 at 1,176 distinct times before
+  auto time = capture_times.begin();
+  for (std::size_t i = 0; i < states.size(); ++i, ++time) {
+    CAPTURE(i);
+    REQUIRE(states[i].t == *time);
+    REQUIRE_FALSE(hasTinyNumber(toJson(states[i])));
+    if (i > 0) REQUIRE(states[i].robots.size() == 22u);  // 11 v 11, each confirmed by its second update
+  }
+  // The ball comes to rest near (0, 0.83) m, seen at x = 0 exactly: it reads 0, and rests.
+  REQUIRE(states.back().ball);
+  CHECK(states.back().ball->pos.x() == 0.0);
+  CHECK(states.back().ball->pos.y() == Approx(0.83).margin(0.01));
+  CHECK(states.back().ball->vel.norm() == 0.0);
 }
 
 }  // namespace
