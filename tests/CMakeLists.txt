@@ -72,7 +72,7 @@ add_dependencies(cli_test ssltool)
 ssl_add_test(log_cli_test cli/log_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_cli_test ssltool)
 ssl_add_test(pipeline_test pipeline/log_world_test.cpp pipeline/capture_steps_test.cpp pipeline/capture_time_check_test.cpp)
-ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp support/run_ssltool.cpp)
+ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp cli/log_live_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_export_cli_test ssltool)
 
 add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_planner_test.cpp firmware/velocity_pid_test.cpp)

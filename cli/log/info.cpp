@@ -23,8 +23,8 @@ struct Options {
 constexpr const char* kFooter = R"(JSON fields (--json):
   path, compressed, indexed   the file, whether gzip, whether it carries the trailing index
   messages                    messages in the file (the index not counted)
-  duration_s                  the time the log covers in file order [s]: last minus first receive
-                              timestamp, or where time goes back, the sum of its rising stretches
+  duration_s                  latest minus earliest receive timestamp [s] (last minus first in a
+                              log in time order)
   backward_jumps              messages received before the message before them (0 in a log
                               in time order)
   first_timestamp_ns, last_timestamp_ns   receive timestamps [ns since the Unix epoch]
@@ -62,7 +62,7 @@ void printSummary(const LogSummary& s) {
   fmt::print("{}: SSL log{}{}, {} messages over {:.3f} s\n", s.path, s.compressed ? " (gzip)" : "",
              s.indexed ? " (indexed)" : "", s.messages, s.duration_s);
   if (s.backward_jumps > 0) {
-    fmt::print("  time            goes back {} time{} (the duration sums the stretches between)\n", s.backward_jumps,
+    fmt::print("  receive time    goes back {} time{} (the duration is latest minus earliest)\n", s.backward_jumps,
                s.backward_jumps == 1 ? "" : "s");
   }
   fmt::print("  by type         {}\n", countsText(s.messages_by_type));

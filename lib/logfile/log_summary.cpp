@@ -1,5 +1,6 @@
 #include "ssltool/logfile/log_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,14 +28,13 @@ class Summarizer {
   void add(const LogMessage& m) {
     if (s_.messages == 0) {
       s_.first_timestamp_ns = m.timestamp_ns;
-      run_first_ns_ = m.timestamp_ns;
+      earliest_ns_ = latest_ns_ = m.timestamp_ns;
     } else if (m.timestamp_ns < s_.last_timestamp_ns) {
-      // Case: time goes back: the rising run before it is done, a new one starts here.
       ++s_.backward_jumps;
-      runs_s_ += secondsBetween(run_first_ns_, s_.last_timestamp_ns);
-      run_first_ns_ = m.timestamp_ns;
     }
     s_.last_timestamp_ns = m.timestamp_ns;
+    earliest_ns_ = std::min(earliest_ns_, m.timestamp_ns);
+    latest_ns_ = std::max(latest_ns_, m.timestamp_ns);
     ++s_.messages;
     const std::string type_name(logMessageTypeName(m.type));
     ++s_.messages_by_type[type_name];
@@ -49,7 +49,7 @@ class Summarizer {
   }
 
   void finish() {
-    s_.duration_s = s_.messages == 0 ? 0.0 : runs_s_ + secondsBetween(run_first_ns_, s_.last_timestamp_ns);
+    s_.duration_s = s_.messages == 0 ? 0.0 : secondsBetween(earliest_ns_, latest_ns_);
     for (const auto& [id, span] : cameras_) {
       LogCamera c;
       c.id = id;
@@ -104,9 +104,8 @@ class Summarizer {
   }
 
   LogSummary& s_;
-  // The duration as rising runs of receive timestamps: the closed runs' spans [s], the open run's start.
-  double runs_s_ = 0;
-  std::int64_t run_first_ns_ = 0;
+  // The span of the receive timestamps so far [ns since the Unix epoch].
+  std::int64_t earliest_ns_ = 0, latest_ns_ = 0;
   std::map<std::uint32_t, CameraSpan> cameras_;
   std::string last_stage_;
   std::optional<std::uint32_t> last_command_counter_;

@@ -5,10 +5,11 @@
 // not decode as its type is counted as skipped, never fatal; damage to the file itself ends the
 // summary where it starts and is reported in it (LogSummary::damage), with everything before it.
 //
-// Receive time: a log is written in the order its messages arrived, so their timestamps rise; one
-// that goes back (a recorder's clock set back, logs joined out of order) is counted, and the
-// duration is the time the log covers in file order: the sum of its forward steps, never negative
-// (last − first for a log in time order). Cameras calibrated: ssl-vision sends every calibration in
+// Receive time: a log is written in the order its messages arrived, so their timestamps rise. Where
+// one goes back (a recorder's clock set back, logs joined out of order, sources stamped apart) it
+// is counted, and the duration is the span the log covers, latest − earliest timestamp: never
+// negative, last − first for a log in time order, and a message a little out of order changes
+// nothing. Cameras calibrated: ssl-vision sends every calibration in
 // each geometry packet, grSim each camera's in its own; a camera counts once, by camera_id, in any.
 #pragma once
 
@@ -43,7 +44,7 @@ struct LogSummary {
   bool indexed = false;
   std::uint64_t messages = 0;                          ///< all messages (the index not counted)
   std::int64_t first_timestamp_ns = 0, last_timestamp_ns = 0;
-  double duration_s = 0;                               ///< the forward steps of the receive timestamps, summed [s], ≥ 0
+  double duration_s = 0;                               ///< latest − earliest receive timestamp [s], ≥ 0
   std::uint64_t backward_jumps = 0;                    ///< messages received before the message before them
   std::map<std::string, std::uint64_t> messages_by_type;  ///< logMessageTypeName → count
   std::map<std::string, std::uint64_t> skipped_by_type;   ///< payloads that did not decode as their type

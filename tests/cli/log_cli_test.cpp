@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <thread>
 
 #include <catch2/catch.hpp>
@@ -157,6 +158,35 @@ TEST_CASE("log info counts a payload that is not the type it claims as skipped")
   CHECK(j["skipped_by_type"]["referee"] == 1);
   CHECK(j["messages_by_type"]["type_99"] == 1);
   CHECK(r.err.empty());  // no protobuf chatter on stderr
+}
+
+// A log whose receive time goes back (a recorder's clock set back): 0 → 3 s, back to 1 s → 2 s.
+// Last − first would be 2 s; the log spans 0 to 3 s, with one jump back. A log going back only,
+// 5 → 2 s, spans 3 s, not −3 s.
+TEST_CASE("log info never prints a negative duration and counts where receive time goes back") {
+  const test::TempDir tmp("log_info_backward");
+  const std::string& dir = tmp.string();
+  auto write = [&](const std::string& name, std::initializer_list<std::int64_t> seconds) {
+    LogWriter writer(dir + "/" + name);
+    for (std::int64_t t : seconds) writer.write({kT0_ns + t * 1'000'000'000, static_cast<std::int32_t>(LogMessageType::kBlank), "", 0});
+    writer.close();
+    return dir + "/" + name;
+  };
+  const std::string back = write("back.log", {0, 1, 3, 1, 2});
+  const test::RunResult r = test::runSsltool("log info --json " + back);
+  REQUIRE(r.exit_code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["duration_s"] == 3.0);
+  CHECK(j["backward_jumps"] == 1);
+  const test::RunResult text = test::runSsltool("log info " + back);
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("5 messages over 3.000 s") != std::string::npos);
+  CHECK(text.out.find("goes back 1 time ") != std::string::npos);
+
+  const test::RunResult only_back = test::runSsltool("log info " + write("only_back.log", {5, 2}));
+  REQUIRE(only_back.exit_code == 0);
+  CHECK(only_back.out.find("2 messages over 3.000 s") != std::string::npos);  // "over -3.000 s" before
+  CHECK(only_back.out.find("over -") == std::string::npos);
 }
 
 TEST_CASE("log cut keeps the messages of the range and refuses a bad one without writing") {

@@ -1,6 +1,6 @@
 // Tests of the log summary (lib/logfile/log_summary.hpp): cameras calibrated counted once by id
 // over every geometry packet (grSim sends one camera's calibration a packet), and the duration of a
-// log whose receive time goes back: the rising stretches summed, never negative, the jumps counted.
+// log whose receive time goes back: latest − earliest timestamp, never negative, the jumps counted.
 #include "ssltool/logfile/log_summary.hpp"
 
 #include <catch2/catch.hpp>
@@ -78,7 +78,7 @@ TEST_CASE("cameras calibrated are counted once by id over every geometry packet"
   CHECK(j["geometry"]["calibrated_camera_ids"] == nlohmann::json::array({0, 1, 2, 5}));
 }
 
-TEST_CASE("a log in time order lasts last minus first, one that goes back the rising stretches", "[logfile]") {
+TEST_CASE("a log lasts from its earliest to its latest receive timestamp, whatever their order", "[logfile]") {
   const test::TempDir tmp("log_summary_time");
   auto summaryOf = [&](const std::string& name, std::initializer_list<double> seconds) {
     const std::string path = tmp.string() + "/" + name;
@@ -88,17 +88,17 @@ TEST_CASE("a log in time order lasts last minus first, one that goes back the ri
     return summarizeLog(path);
   };
   const LogSummary in_order = summaryOf("in_order.log", {0.0, 0.25, 0.25, 1.5});
-  CHECK(in_order.duration_s == 1.5);  // an equal timestamp is no jump
+  CHECK(in_order.duration_s == 1.5);  // last − first; an equal timestamp is no jump
   CHECK(in_order.backward_jumps == 0);
-  // 0 → 2 s (2 s), back to 1.5 → 2.5 s (1 s), back to 0.5 s (0 s): 3 s over two jumps.
+  // Back twice (2 → 1.5 s, 2.5 → 0.5 s): 0 to 2.5 s, two jumps; last − first would be 0.5 s.
   const LogSummary twice = summaryOf("twice.log", {0.0, 1.0, 2.0, 1.5, 2.5, 0.5});
-  CHECK(twice.duration_s == Approx(3.0).margin(1e-9));
+  CHECK(twice.duration_s == 2.5);
   CHECK(twice.backward_jumps == 2);
   CHECK(twice.first_timestamp_ns == kT0_ns);
   CHECK(twice.last_timestamp_ns == kT0_ns + 500'000'000);
   // Only backwards: last − first would be −4 s.
   const LogSummary backwards = summaryOf("backwards.log", {5.0, 3.0, 1.0});
-  CHECK(backwards.duration_s == 0.0);
+  CHECK(backwards.duration_s == 4.0);
   CHECK(backwards.backward_jumps == 2);
   CHECK(toJson(backwards)["backward_jumps"] == 2);
 }
