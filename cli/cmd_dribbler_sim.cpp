@@ -1,5 +1,7 @@
 // ssltool dribbler-sim: the paper's 2-DOF dribbler contact model, its metrics, sweeps and figures.
 #include <cmath>
+#include <optional>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -30,6 +32,7 @@ struct Options {
   bool pivot = false;
   PivotBar bar{0.1, 0.06, 0.03, 0.04, 0.16, 0.032};
   std::vector<std::pair<std::string, CLI::Option*>> given;  // parameter flags, to know which were set
+  CLI::Option* tolerance_option = nullptr;
 };
 
 constexpr const char* kFooter = R"(Model (the paper's eqs. (1)-(2)), ball m at x1, dribbler M at x2, SI units:
@@ -45,47 +48,66 @@ bounces, x1_peak, x1_steady, settle_time, steps}, ... ]}):
 --pivot: the dribbler as a rigid bar on a pivot, reduced to the 1-DOF model (small angles):
   I = bar_mass bar_length^2 / 12 + bar_mass pivot_offset^2   (about the pivot)
   M = I / L^2,  k2 = k_theta / L^2,  c2 = c_theta / L^2      (L = contact_distance)
---sweep NAME=START:STOP:N (NAME: m M k1 k2 c1 c2 v0 f dt; repeat for a 2D sweep). --plot: no sweep,
-x1 over time per M (the paper's Fig. 2); one sweep, --metric over the parameter; two sweeps, a
-heatmap of --metric.)";
+--pivot takes the place of --M, --k2 and --c2 (and of sweeping them); the --bar-* options,
+--pivot-offset, --contact-distance, --k-theta and --c-theta need it.
+--sweep NAME=START:STOP:N (NAME: m M k1 k2 c1 c2 v0 f dt; repeat with another NAME for a 2D sweep).
+--plot: no sweep, x1 over time per M (the paper's Fig. 2); one sweep, --metric over the parameter;
+two sweeps, a heatmap of --metric. --tolerance only with --method adaptive.)";
 
 void setup(CLI::App& app, Options& o) {
+  // The model's numbers: any finite number here, their ranges checked by validateDribbler (as those
+  // of --params are).
   auto param = [&](const char* flag, double& slot, const char* help) {
-    o.given.emplace_back(flag, app.add_option(flag, slot, help));
+    CLI::Option* option = app.add_option(flag, slot, help)->transform(numberIn<double>(kAnyNumber));
+    o.given.emplace_back(flag, option);
+    return option;
   };
   param("--m", o.m, "Ball mass [kg]");
-  o.given.emplace_back("--M", app.add_option("--M", o.M, "Dribbler masses, a comma list [kg] (default 0.05,0.15,0.25)"));
+  CLI::Option* mass =
+      app.add_option("--M", o.M, "Dribbler masses, a comma list [kg] (default 0.05,0.15,0.25)");
+  o.given.emplace_back("--M", mass);
   param("--k1", o.k1, "Contact stiffness [N/m]");
-  param("--k2", o.k2, "Suspension stiffness [N/m]");
+  CLI::Option* k2 = param("--k2", o.k2, "Suspension stiffness [N/m]");
   param("--c1", o.c1, "Contact damping [N*s/m]");
-  param("--c2", o.c2, "Suspension damping [N*s/m]");
+  CLI::Option* c2 = param("--c2", o.c2, "Suspension damping [N*s/m]");
   param("--v0", o.v0, "Ball speed at first contact [m/s]");
   param("--f", o.f, "Force pushing the ball into the bar [N]");
   param("--dt", o.dt, "Time step [s] (RK4 step; largest adaptive step)");
-  app.add_option("--t-end", o.t_end, "Simulated time [s]")->capture_default_str();
+  app.add_option("--t-end", o.t_end, "Simulated time [s]")->transform(numberIn<double>(kAnyNumber))->capture_default_str();
   app.add_option("--method", o.method, "rk4 (fixed step, contact switch located in the step) | adaptive (Dormand-Prince 5(4))")
-      ->check(CLI::IsMember({"rk4", "adaptive"}))
+      ->check(oneOf({"rk4", "adaptive"}))
       ->capture_default_str();
-  app.add_option("--tolerance", o.tolerance, "Adaptive: per-step error bound")->check(CLI::PositiveNumber)->capture_default_str();
+  o.tolerance_option = app.add_option("--tolerance", o.tolerance, "With --method adaptive: per-step error bound")
+                           ->transform(numberIn<double>(positive()))
+                           ->capture_default_str();
   app.add_flag("--json", o.json, "Print {\"runs\": [...]} as JSON");
   app.add_option("--csv", o.csv, "Write t,M,x1,x2,v1,v2,contact for every step of every run (no sweeps)");
   app.add_option("--plot", o.plot, "Figure FILE.png or FILE.svg");
-  app.add_option("--sweep", o.sweeps, "NAME=START:STOP:N, both ends included; repeat for a 2D sweep");
+  CLI::Option* sweep =
+      app.add_option("--sweep", o.sweeps, "NAME=START:STOP:N, both ends included; repeat for a 2D sweep (two names)");
   app.add_option("--metric", o.metric, "Metric plotted for sweeps")
-      ->check(CLI::IsMember({"max_gap", "bounces", "x1_peak", "settle_time"}))
-      ->capture_default_str();
-  app.add_option("--threads", o.threads, "OpenMP threads for several runs (0: all)")->check(CLI::Range(0, 1024))->capture_default_str();
-  app.add_flag("--pivot", o.pivot, "Model the dribbler as a bar on a pivot (sets M, k2, c2; see below)");
-  app.add_option("--bar-mass", o.bar.bar_mass, "--pivot: bar mass [kg]")->capture_default_str();
-  app.add_option("--bar-length", o.bar.bar_length, "--pivot: bar length [m]")->capture_default_str();
-  app.add_option("--pivot-offset", o.bar.pivot_offset, "--pivot: pivot to the bar's centre of mass [m]")->capture_default_str();
-  app.add_option("--contact-distance", o.bar.contact_distance, "--pivot: pivot to the ball contact point L [m]")->capture_default_str();
-  app.add_option("--k-theta", o.bar.k_theta, "--pivot: mount stiffness [N*m/rad]")->capture_default_str();
-  app.add_option("--c-theta", o.bar.c_theta, "--pivot: mount damping [N*m*s/rad]")->capture_default_str();
+      ->check(oneOf({"max_gap", "bounces", "x1_peak", "settle_time"}))
+      ->capture_default_str()
+      ->needs(sweep);
+  addThreadsOption(app, o.threads, "OpenMP threads for several runs (0: all)");
+  // --pivot sets M, k2 and c2: giving them too would be ignored, so it is refused.
+  CLI::Option* pivot =
+      app.add_flag("--pivot", o.pivot, "Model the dribbler as a bar on a pivot (sets M, k2, c2; see below)")
+          ->excludes(mass)
+          ->excludes(k2)
+          ->excludes(c2);
+  for (auto [flag, slot, help] : {std::tuple{"--bar-mass", &o.bar.bar_mass, "--pivot: bar mass [kg]"},
+                                  std::tuple{"--bar-length", &o.bar.bar_length, "--pivot: bar length [m]"},
+                                  std::tuple{"--pivot-offset", &o.bar.pivot_offset, "--pivot: pivot to the bar's centre of mass [m]"},
+                                  std::tuple{"--contact-distance", &o.bar.contact_distance, "--pivot: pivot to the ball contact point L [m]"},
+                                  std::tuple{"--k-theta", &o.bar.k_theta, "--pivot: mount stiffness [N*m/rad]"},
+                                  std::tuple{"--c-theta", &o.bar.c_theta, "--pivot: mount damping [N*m*s/rad]"}}) {
+    app.add_option(flag, *slot, help)->transform(numberIn<double>(kAnyNumber))->capture_default_str()->needs(pivot);
+  }
   app.footer(kFooter);
 }
 
-bool given(const Options& o, std::string_view flag) {
+bool paramGiven(const Options& o, std::string_view flag) {
   for (const auto& [name, opt] : o.given) {
     if (name == flag) return opt->count() > 0;
   }
@@ -94,7 +116,7 @@ bool given(const Options& o, std::string_view flag) {
 
 std::vector<double> parseList(std::string_view option, const std::string& text) {
   auto values = parseNumbers(text, ',');
-  if (!values) throw InputError(fmt::format("{}: expected a comma list of numbers, got '{}'", option, text));
+  if (!values) throw InputError(fmt::format("{}: expected a comma list of numbers, got {}", option, quotedValue(text)));
   return std::move(*values);
 }
 
@@ -195,32 +217,47 @@ void run(const Options& o, const Context& ctx) {
                    {"--c1", o.c1, &model.c1}, {"--c2", o.c2, &model.c2}, {"--v0", o.v0, &model.v0},
                    {"--f", o.f, &model.f},   {"--dt", o.dt, &options.dt}};
   for (const auto& ov : overrides) {
-    if (given(o, ov.flag)) *ov.slot = ov.value;
+    if (paramGiven(o, ov.flag)) *ov.slot = ov.value;
   }
-  if (given(o, "--M")) masses = parseList("--M", o.M);
-  if (o.pivot) {
-    const PivotEquivalent eq = pivotEquivalent(o.bar, "--");
-    masses = {eq.M};
-    model.k2 = eq.k2;
-    model.c2 = eq.c2;
-    if (!o.json) {
-      fmt::print("pivot bar: I = {:.6g} kg*m^2 about the pivot -> M = {:.6g} kg, k2 = {:.6g} N/m, c2 = {:.6g} N*s/m\n",
-                 eq.inertia, eq.M, eq.k2, eq.c2);
+  if (paramGiven(o, "--M")) masses = parseList("--M", o.M);
+  if (given(o.tolerance_option) && options.method != DribblerMethod::kAdaptive) {
+    throw InputError("--tolerance: only with --method adaptive (rk4 takes fixed steps of --dt)");
+  }
+  std::vector<SweepAxis> axes;
+  for (const std::string& s : o.sweeps) {
+    axes.push_back(parseSweep(s));
+    const std::string& name = axes.back().name;
+    if (o.pivot && (name == "M" || name == "k2" || name == "c2")) {
+      throw InputError(fmt::format("--sweep {}: not with --pivot, which sets M, k2 and c2", shownValue(s)));
     }
+    if (axes.size() == 2 && axes[0].name == name) {
+      throw InputError(fmt::format("--sweep: {} swept twice ({} and {}): sweep two different parameters", name,
+                                   quotedValue(o.sweeps[0]), quotedValue(s)));
+    }
+  }
+  if (axes.size() > 2) throw InputError("--sweep: at most two sweeps");
+  std::optional<PivotEquivalent> pivot;
+  if (o.pivot) {
+    pivot = pivotEquivalent(o.bar, "--");
+    masses = {pivot->M};
+    model.k2 = pivot->k2;
+    model.c2 = pivot->c2;
   }
   for (std::size_t i = 0; i < masses.size(); ++i) {
     if (!(masses[i] > 0)) throw InputError(fmt::format("--M: expected positive masses, got {}", masses[i]));
   }
   validateDribbler(model, options, "--");
-  std::vector<SweepAxis> axes;
-  for (const std::string& s : o.sweeps) axes.push_back(parseSweep(s));
-  if (axes.size() > 2) throw InputError("--sweep: at most two sweeps");
   if (!o.csv.empty() && !axes.empty()) throw InputError("--csv: only without --sweep (one file per run set)");
   if (!o.plot.empty() && axes.size() == 2) {
     bool sweeps_mass = axes[0].name == "M" || axes[1].name == "M";
     if (!sweeps_mass && masses.size() != 1) {
       throw InputError("--plot: a heatmap of two sweeps needs one M: sweep M, or give --M with one value");
     }
+  }
+  // Everything that can refuse the input is checked: the output starts here.
+  if (pivot && !o.json) {
+    fmt::print("pivot bar: I = {:.6g} kg*m^2 about the pivot -> M = {:.6g} kg, k2 = {:.6g} N/m, c2 = {:.6g} N*s/m\n",
+               pivot->inertia, pivot->M, pivot->k2, pivot->c2);
   }
   const bool record = axes.empty() && (!o.csv.empty() || !o.plot.empty());
   options.record = record;

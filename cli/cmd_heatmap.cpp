@@ -32,6 +32,7 @@ struct Options {
   std::string mode = "pursuit";
   std::string backend = "auto";
   int threads = 0;
+  CLI::Option* threads_option = nullptr;
   std::string out = "out/heatmap";
   bool json = false;
 };
@@ -52,20 +53,26 @@ Backends: serial, omp (OpenMP threads) and, in builds with CUDA, cuda (one GPU t
 running the same cell function compiled for the device). --backend auto takes cuda when a CUDA
 device answers (ssltool --version lists them), else omp.)";
 
+// The largest --res [m]: coarser than a metre shows nothing of the field.
+constexpr double kMaxRes = 1.0;
+
 void setup(CLI::App& app, Options& o) {
-  app.add_option("--grid", o.grid, "XMIN:XMAX:YMIN:YMAX of the cell centres [m] (default -2:2:-1.5:3)");
-  app.add_option("--res", o.res, "Cell size [m]")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_flag("--full-field", o.full_field, "The whole field with its boundary (instead of --grid)");
+  CLI::Option* grid =
+      app.add_option("--grid", o.grid, "XMIN:XMAX:YMIN:YMAX of the cell centres [m] (default -2:2:-1.5:3)");
+  app.add_option("--res", o.res, "Cell size [m]")
+      ->transform(numberIn<double>({0.0, kMaxRes, true, false, "m"}))
+      ->capture_default_str();
+  app.add_flag("--full-field", o.full_field, "The whole field with its boundary (instead of --grid)")->excludes(grid);
   app.add_option("--ball-pos", o.ball_pos, "Ball start position X,Y [m]")->capture_default_str();
   app.add_option("--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]; repeat for one map each (default 0,0.5 and 0,1.5)");
   app.add_option("--robot-vel", o.robot_vel, "Robot start velocity VX,VY in every cell [m/s]")->capture_default_str();
   app.add_option("--mode", o.mode, "pursuit | intercept | best")
-      ->check(CLI::IsMember({"pursuit", "intercept", "best"}))
+      ->check(oneOf({"pursuit", "intercept", "best"}))
       ->capture_default_str();
   app.add_option("--backend", o.backend, "auto | serial | omp | cuda (auto: cuda when a device answers, else omp)")
-      ->check(CLI::IsMember({"auto", "serial", "omp", "cuda"}))
+      ->check(oneOf({"auto", "serial", "omp", "cuda"}))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  o.threads_option = addThreadsOption(app, o.threads, "OpenMP threads (0: all cores); with --backend omp or auto");
   app.add_option("--out", o.out, "Directory for the figures and data")->capture_default_str();
   app.add_flag("--json", o.json, "Print the sidecars as JSON on stdout instead of text");
   app.footer(kFooter);
@@ -75,7 +82,11 @@ PredictMode parseMode(const std::string& s) {
   return s == "intercept" ? PredictMode::kIntercept : s == "best" ? PredictMode::kBest : PredictMode::kPursuit;
 }
 
-Backend chooseBackend(const std::string& name) {
+Backend chooseBackend(const std::string& name, bool threads_given) {
+  if (threads_given && (name == "serial" || name == "cuda")) {
+    throw InputError(fmt::format("--threads: not with --backend {} (serial runs one thread, cuda one device thread "
+                                 "a cell); use --backend omp or auto", name));
+  }
   if (name == "serial") return Backend::kSerial;
   if (name == "omp") return Backend::kOmp;
   const BackendInfo info = backendInfo();
@@ -96,7 +107,7 @@ GridSpec parseGrid(const Options& o, const Params& params) {
   }
   if (o.grid.empty()) return makeGrid(-2.0, 2.0, -1.5, 3.0, o.res, "--res");
   const auto v = parseNumbers(o.grid, ':', 4);
-  if (!v) throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
+  if (!v) throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got {}", quotedValue(o.grid)));
   return makeGrid((*v)[0], (*v)[1], (*v)[2], (*v)[3], o.res, "--grid");
 }
 
@@ -126,7 +137,7 @@ void run(const Options& o, const Context& ctx) {
   std::vector<Vec2> velocities;
   for (const std::string& v : o.ball_vel) velocities.push_back(parseVec2("--ball-vel", v));
   if (velocities.empty()) velocities = {{0.0, 0.5}, {0.0, 1.5}};
-  const Backend backend = chooseBackend(o.backend);
+  const Backend backend = chooseBackend(o.backend, given(o.threads_option));
   std::filesystem::create_directories(o.out);
 
   json maps = json::array();

@@ -1,5 +1,6 @@
 // ssltool imu-calib: IMU-to-vision yaw calibration from logs (the paper's eq. (3)) and target-yaw
 // conversion, the trackline experiment (Fig. 5), and generated logs with known truth.
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -9,9 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/world_state.hpp"
 #include "ssltool/formats/text_input.hpp"
 #include "ssltool/synth/synthetic_imu_log.hpp"
 #include "ssltool/imu/trackline_sim.hpp"
@@ -60,24 +63,52 @@ from the 1 kHz IMU yaw corrected by Δθ, with the firmware's own angle planner 
 Reports the maximum lateral offset from the line after first reaching it (JSON: {"vision":
 {"max_offset_m"}, "imu": {"max_offset_m"}}); --plot draws both paths.
 --generate-log FILE writes a synthetic combined log (3 robots, 60 s, noise, flips, misdetections,
-dropouts, a gap; offsets 0.3, pi - 0.02 and -pi + 0.05 rad) and prints its truth.)";
+dropouts, a gap; offsets 0.3, pi - 0.02 and -pi + 0.05 rad) and prints its truth.
+One mode a run: the calibration, --convert-target, --trackline-sim or --generate-log; an option of
+another mode is refused, naming both.)";
 
+// The options of the four modes; an option of one mode given with another's is refused (CLI11's
+// excludes and needs, which name both).
 void setup(CLI::App& app, Options& o) {
-  app.add_option("--input", o.input, "Combined CSV log, a file or - for stdin");
-  app.add_option("--imu", o.imu, "IMU stream CSV (with --vision)");
-  app.add_option("--vision", o.vision, "Vision stream CSV (with --imu)");
-  app.add_option("--vision-latency", o.vision_latency, "Vision latency [s] for --imu/--vision")->capture_default_str();
-  app.add_flag("--estimate-latency", o.estimate_latency, "Find the vision latency from the yaw rates");
-  app.add_option("--max-latency", o.max_latency, "Largest latency tried [s]")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_flag("--json", o.json, "Print JSON");
-  app.add_option("--write-params", o.write_params, "Write the per-robot calibration for flash (JSON)");
-  app.add_option("--plot", o.plot, "Figure FILE.png or FILE.svg: Δθ over time per robot, the fit, the rejected samples");
-  o.convert_option = app.add_option("--convert-target", o.convert_target, "Target yaw in the vision frame [rad]");
-  app.add_option("--robot", o.robot, "Robot id for --convert-target");
-  app.add_option("--calib", o.calib, "Calibration JSON (from --write-params or --json) for --convert-target");
-  app.add_flag("--trackline-sim", o.trackline, "Run the trackline experiment (the paper's Fig. 5)");
-  app.add_option("--generate-log", o.generate_log, "Write a synthetic log with known truth to FILE");
-  app.add_option("--seed", o.seed, "Seed of --generate-log")->capture_default_str();
+  CLI::Option* input = app.add_option("--input", o.input, "Combined CSV log, a file or - for stdin");
+  CLI::Option* imu = app.add_option("--imu", o.imu, "IMU stream CSV (with --vision)")->excludes(input);
+  CLI::Option* vision = app.add_option("--vision", o.vision, "Vision stream CSV (with --imu)")->excludes(input);
+  CLI::Option* estimate = app.add_flag("--estimate-latency", o.estimate_latency, "Find the vision latency from the yaw rates")
+                              ->needs(imu);
+  CLI::Option* latency = app.add_option("--vision-latency", o.vision_latency, "Vision latency [s] for --imu/--vision")
+                             ->transform(numberIn<double>(atLeast(0.0, "s")))
+                             ->capture_default_str()
+                             ->needs(imu)
+                             ->excludes(estimate);
+  CLI::Option* max_latency = app.add_option("--max-latency", o.max_latency, "Largest latency tried [s] by --estimate-latency")
+                                 ->transform(numberIn<double>(positive("s")))
+                                 ->capture_default_str()
+                                 ->needs(estimate);
+  CLI::Option* json_flag = app.add_flag("--json", o.json, "Print JSON");
+  CLI::Option* write_params =
+      app.add_option("--write-params", o.write_params, "Write the per-robot calibration for flash (JSON)");
+  CLI::Option* plot = app.add_option(
+      "--plot", o.plot, "Figure FILE.png or FILE.svg: Δθ over time per robot, the fit, the rejected samples");
+  const std::array calibration = {input, imu, vision, estimate, latency, max_latency, write_params};
+  o.convert_option = app.add_option("--convert-target", o.convert_target, "Target yaw in the vision frame [rad]")
+                         ->transform(numberIn<double>(kAnyNumber));
+  app.add_option("--robot", o.robot, "Robot id for --convert-target")
+      ->transform(numberIn<int>({0.0, static_cast<double>(kMaxRobotId)}))
+      ->needs(o.convert_option);
+  app.add_option("--calib", o.calib, "Calibration JSON (from --write-params or --json) for --convert-target")
+      ->needs(o.convert_option);
+  CLI::Option* trackline = app.add_flag("--trackline-sim", o.trackline, "Run the trackline experiment (the paper's Fig. 5)");
+  CLI::Option* generate = app.add_option("--generate-log", o.generate_log, "Write a synthetic log with known truth to FILE");
+  app.add_option("--seed", o.seed, "Seed of --generate-log")
+      ->transform(numberIn<unsigned>(kAnyNumber))
+      ->capture_default_str()
+      ->needs(generate);
+  for (CLI::Option* option : calibration) {
+    option->excludes(o.convert_option)->excludes(trackline)->excludes(generate);
+  }
+  o.convert_option->excludes(trackline)->excludes(generate)->excludes(plot);
+  trackline->excludes(generate);
+  generate->excludes(plot)->excludes(json_flag);
   app.footer(kFooter);
 }
 
@@ -128,12 +159,11 @@ void writePlot(const std::string& path, const std::vector<YawCalibration>& calib
 void runConvert(const Options& o) {
   if (o.calib.empty()) throw InputError("--convert-target: needs --calib FILE");
   if (o.robot < 0) throw InputError("--convert-target: needs --robot ID");
-  if (!std::isfinite(o.convert_target)) throw InputError("--convert-target: expected a finite angle");
   json doc;
   try {
     doc = json::parse(readTextInput("--calib", o.calib));
   } catch (const json::exception& e) {
-    throw InputError(fmt::format("--calib {}: not valid JSON: {}", o.calib, e.what()));
+    throw InputError(fmt::format("--calib {}: not valid JSON: {}", o.calib, shownJsonError(e.what())));
   }
   const json* robots = nullptr;
   if (doc.contains("imu_calibration") && doc["imu_calibration"].contains("robots")) robots = &doc["imu_calibration"]["robots"];
@@ -214,9 +244,6 @@ void run(const Options& o, const Context& ctx) {
     calibrations = calibrateYaw(samples, options);
   } else {
     if (o.imu.empty() || o.vision.empty()) throw InputError("--imu and --vision go together");
-    if (!std::isfinite(o.vision_latency) || o.vision_latency < 0) {
-      throw InputError(fmt::format("--vision-latency: expected a number >= 0, got {}", o.vision_latency));
-    }
     const std::vector<ImuSample> imu = parseImuCsv(readTextInput("--imu", o.imu), "--imu " + o.imu);
     const std::vector<VisionSample> vision = parseVisionCsv(readTextInput("--vision", o.vision), "--vision " + o.vision);
     if (o.estimate_latency) {

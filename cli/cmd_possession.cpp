@@ -33,6 +33,7 @@ struct Options {
   bool example = false;          // --example: the built-in state
   std::string input;             // --input FILE|-
   std::string output = "-";
+  CLI::Option* output_option = nullptr;  // given: only with --input or --log
   std::string log;               // --log FILE: through the tracker (pipeline/log_world.hpp)
   bool keep_going = false;
   bool json = false;
@@ -106,23 +107,25 @@ constexpr const char* kExampleState = R"({"t": 0, "ours": "blue",
 void setup(CLI::App& app, Options& o) {
   app.add_option("--state", o.state, "One world state (JSON), a file or - for stdin");
   app.add_flag("--example", o.example, "Use the built-in example state (a Fig. 7-like frame, 11 v 11)");
-  app.add_option("--input", o.input, "JSON Lines of world states, a file or - for stdin (batch mode)");
-  app.add_option("--output", o.output, "Where batch verdicts go, a file or - for stdout")->capture_default_str();
+  CLI::Option* input =
+      app.add_option("--input", o.input, "JSON Lines of world states, a file or - for stdin (batch mode)");
+  o.output_option = app.add_option("--output", o.output, "With --input or --log: where the verdicts go, a file or - for stdout")
+                        ->capture_default_str();
   app.add_option("--log", o.log, "An SSL log file, through the tracker (--team says which is ours)");
-  app.add_flag("--keep-going", o.keep_going, "Batch: write {\"line\": N, \"error\": ...} for a bad line and go on");
+  app.add_flag("--keep-going", o.keep_going, "With --input: write {\"line\": N, \"error\": ...} for a bad line and go on")
+      ->needs(input);
   app.add_flag("--json", o.json, "Print JSON instead of text");
   app.add_flag("--all-robots", o.all_robots, "Every robot's pursuit and interception times too");
   app.add_option("--opponent", o.opponent, "Opponent profile: a built-in name or a profile JSON file")
       ->capture_default_str();
-  app.add_option("--goalie", o.goalies, "TEAM:ID, e.g. blue:0, where neither the state nor the referee names one");
+  app.add_option("--goalie", o.goalies,
+                 "TEAM:ID, e.g. blue:0, where neither the state nor the referee names one; once a team");
   app.add_option("--team", o.team, "Which team is ours (overrides the state's \"ours\")")
-      ->check(CLI::IsMember({"blue", "yellow"}));
+      ->check(oneOf({"blue", "yellow"}));
   app.add_option("--method", o.method, "fast (bracket and refine) | scan (the paper's literal loop)")
-      ->check(CLI::IsMember({"fast", "scan"}))
+      ->check(oneOf({"fast", "scan"}))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "Batch: OpenMP threads (0: all cores)")
-      ->check(CLI::Range(0, 1024))
-      ->capture_default_str();
+  addThreadsOption(app, o.threads, "Batch: OpenMP threads (0: all cores)");
   app.add_option("--frame-plot", o.frame_plot, "T FILE.png|.svg: the figure of the frame nearest to time T [s]")
       ->expected(2);
   app.add_option("--timeline", o.timeline, "Batch: FILE.csv of the verdict per frame; prints a summary");
@@ -140,6 +143,8 @@ struct Frames {
 
 GoalieIds parseGoalies(const std::vector<std::string>& specs) {
   GoalieIds ids;
+  const std::string* blue_spec = nullptr;  // the --goalie that named each team's, for a message
+  const std::string* yellow_spec = nullptr;
   for (const std::string& spec : specs) {
     const std::size_t colon = spec.find(':');
     const std::optional<TeamColor> team =
@@ -150,9 +155,15 @@ GoalieIds parseGoalies(const std::vector<std::string>& specs) {
       if (v && (*v)[0] >= 0 && (*v)[0] <= kMaxRobotId && std::floor((*v)[0]) == (*v)[0]) id = static_cast<int>((*v)[0]);
     }
     if (!team || id < 0) {
-      throw InputError(fmt::format("--goalie: expected TEAM:ID with TEAM blue or yellow and ID 0..{}, got '{}'",
-                                   kMaxRobotId, spec));
+      throw InputError(fmt::format("--goalie: expected TEAM:ID with TEAM blue or yellow and ID 0..{}, got {}",
+                                   kMaxRobotId, quotedValue(spec)));
     }
+    const std::string*& first = *team == TeamColor::kBlue ? blue_spec : yellow_spec;
+    if (first != nullptr) {
+      throw InputError(fmt::format("--goalie: two goalies for {}, {} and {}: give one a team", toString(*team),
+                                   quotedValue(*first), quotedValue(spec)));
+    }
+    first = &spec;
     (*team == TeamColor::kBlue ? ids.blue : ids.yellow) = id;
   }
   return ids;
@@ -252,7 +263,7 @@ std::size_t nearestFrame(const Frames& f, double t) {
 
 double parseTime(const std::string& text) {
   const auto v = parseNumbers(text, ',', 1);
-  if (!v) throw InputError(fmt::format("--frame-plot: expected a time T [s] and a file, got T = '{}'", text));
+  if (!v) throw InputError(fmt::format("--frame-plot: expected a time T [s] and a file, got T = {}", quotedValue(text)));
   return (*v)[0];
 }
 
@@ -329,6 +340,9 @@ void run(const Options& o, const Context& ctx) {
                      static_cast<int>(!o.input.empty()) + static_cast<int>(!o.log.empty());
   if (inputs != 1) {
     throw InputError("expected exactly one input: --state FILE, --example, --input FILE or --log FILE");
+  }
+  if (given(o.output_option) && o.input.empty() && o.log.empty()) {
+    throw InputError("--output: only with --input or --log (one state's verdict goes to stdout)");
   }
   const GoalieIds goalies = parseGoalies(o.goalies);
   const OpponentProfile opponent = loadOpponentProfile(o.opponent);  // refused before the input is read

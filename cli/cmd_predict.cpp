@@ -1,4 +1,6 @@
 // ssltool predict: ball pursuit and interception prediction (the paper's Algorithm 1), single or batch.
+#include <array>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -49,24 +51,27 @@ Input lines (--input): {"ball_pos": [x, y], "ball_vel": [vx, vy], "robot_pos": [
 Units: m, s, m/s, field frame (origin at the centre, x along the length).)";
 
 void setup(CLI::App& app, Options& o) {
-  app.add_option("--ball-pos", o.ball_pos, "Ball position X,Y [m]")->capture_default_str();
-  app.add_option("--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]")->capture_default_str();
-  app.add_option("--robot-pos", o.robot_pos, "Robot position X,Y [m]")->capture_default_str();
-  app.add_option("--robot-vel", o.robot_vel, "Robot velocity VX,VY [m/s]")->capture_default_str();
+  const std::array scenario = {
+      app.add_option("--ball-pos", o.ball_pos, "Ball position X,Y [m]")->capture_default_str(),
+      app.add_option("--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]")->capture_default_str(),
+      app.add_option("--robot-pos", o.robot_pos, "Robot position X,Y [m]")->capture_default_str(),
+      app.add_option("--robot-vel", o.robot_vel, "Robot velocity VX,VY [m/s]")->capture_default_str()};
   app.add_option("--mode", o.mode, "pursuit | intercept | best (the smaller time)")
-      ->check(CLI::IsMember({"pursuit", "intercept", "best"}))
+      ->check(oneOf({"pursuit", "intercept", "best"}))
       ->capture_default_str();
   app.add_option("--method", o.method, "fast (bracket and refine) | scan (the paper's literal loop)")
-      ->check(CLI::IsMember({"fast", "scan"}))
+      ->check(oneOf({"fast", "scan"}))
       ->capture_default_str();
   app.add_flag("--json", o.json, "Print JSON instead of text");
   app.add_flag("--trajectory", o.trajectory, "Add the robot's planned motion (samples every 10 ms)");
-  app.add_option("--input", o.input, "JSON Lines of scenarios, a file or - for stdin (batch mode)");
-  app.add_option("--output", o.output, "Where batch results go, a file or - for stdout")->capture_default_str();
-  app.add_flag("--keep-going", o.keep_going, "Batch: write {\"line\": N, \"error\": ...} for a bad line and go on");
-  app.add_option("--threads", o.threads, "Batch: OpenMP threads (0: all cores)")
-      ->check(CLI::Range(0, 1024))
-      ->capture_default_str();
+  CLI::Option* input = app.add_option("--input", o.input, "JSON Lines of scenarios, a file or - for stdin (batch mode)");
+  for (CLI::Option* option : scenario) option->excludes(input);  // one scenario from options, or many from lines
+  app.add_option("--output", o.output, "Batch: where the results go, a file or - for stdout")
+      ->capture_default_str()
+      ->needs(input);
+  app.add_flag("--keep-going", o.keep_going, "Batch: write {\"line\": N, \"error\": ...} for a bad line and go on")
+      ->needs(input);
+  addThreadsOption(app, o.threads, "Batch: OpenMP threads (0: all cores)")->needs(input);
   app.footer(kFooter);
 }
 
@@ -128,7 +133,7 @@ void runBatch(const Options& o, const Context& ctx) {
       try {
         object = json::parse(line.text);
       } catch (const json::exception& e) {
-        throw InputError(fmt::format("{}not valid JSON: {}", line.label, e.what()));
+        throw InputError(fmt::format("{}not valid JSON: {}", line.label, shownJsonError(e.what())));
       }
       PursuitScenario sc = scenarioFromJson(object, line.label);
       validateScenario(sc, ctx.params.field, line.label);

@@ -2,8 +2,9 @@
 //
 // Each subcommand lives in cli/cmd_<name>.cpp with an Options struct, `setup` (declares options on
 // its CLI::App, nothing else) and `run` (library call and printing). main.cpp registers them all
-// from commands() below, adds the options every subcommand shares (--params, --division), loads
-// the parameters and decides the exit code: subcommands never exit.
+// from commands() below, adds the options every subcommand shares (--params, --division) to each
+// subcommand and each of its verbs, makes every option refuse an empty value (cli/options.hpp),
+// loads the parameters and decides the exit code: subcommands never exit.
 #pragma once
 
 #include <functional>

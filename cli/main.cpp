@@ -2,7 +2,11 @@
 //
 // Exit codes are decided here alone: 0 success (and --help, --version); 2 a usage or input error
 // (CLI11's parse errors, ssl::InputError); 1 a failure while running (anything else). Every error
-// is printed once, as `ssltool <cmd>: error: <message>`.
+// is printed once, as `ssltool <cmd>: error: <message>`, and always as one short line: the values
+// in the library's messages are cut and escaped where they are formatted (ssl::quotedValue), the
+// arguments CLI11's own messages repeat are cut and escaped here, and the whole line is held to
+// kMaxMessageChars with its control and non-UTF-8 bytes escaped.
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
@@ -45,9 +50,66 @@ std::string versionText() {
   return text;
 }
 
+// The most characters of an error message, whatever it holds (file names included).
+constexpr std::size_t kMaxMessageChars = 400;
+
 void printError(std::string_view command, std::string_view message) {
-  std::fprintf(stderr, "ssltool%s%s: error: %.*s\n", command.empty() ? "" : " ",
-               std::string(command).c_str(), static_cast<int>(message.size()), message.data());
+  const std::string line = ssl::shownValue(message, kMaxMessageChars);
+  std::fprintf(stderr, "ssltool%s%s: error: %s\n", command.empty() ? "" : " ", std::string(command).c_str(),
+               line.c_str());
+}
+
+// CLI11's message with every argument it repeats that is long or holds bytes a terminal should not
+// get (and the value of a --name=value) shown as ssl::shownValue shows it.
+std::string shownParseMessage(std::string message, int argc, char** argv) {
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    args.push_back(arg);
+    const std::size_t equals = arg.find('=');
+    if (arg.rfind("-", 0) == 0 && equals != std::string::npos) args.push_back(arg.substr(equals + 1));
+  }
+  std::sort(args.begin(), args.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  for (const std::string& arg : args) {
+    const std::string shown = ssl::shownValue(arg);
+    if (arg.empty() || shown == arg) continue;
+    for (std::size_t at = message.find(arg); at != std::string::npos; at = message.find(arg, at + shown.size())) {
+      message.replace(at, arg.size(), shown);
+    }
+  }
+  return message;
+}
+
+// One of the options every subcommand takes, as registered on one (sub)command.
+struct SharedOption {
+  const CLI::App* app;
+  const CLI::Option* option;
+};
+
+// --params and --division, which every subcommand takes, on `sub` and on each of its subcommands
+// (the verbs of `log`), at any depth, all bound to `source`: after whichever word they come, they
+// mean the same.
+void addSharedOptions(CLI::App& sub, ssl::ParamsSource& source, std::vector<SharedOption>& shared) {
+  shared.push_back({&sub, sub.add_option("--params", source.params_file,
+                                         "JSON file overlaid on the default parameters (only the keys it names change)")});
+  shared.push_back({&sub, sub.add_option("--division", source.division,
+                                         "Field of Division A or B, or a field geometry JSON file")
+                              ->capture_default_str()});
+  for (CLI::App* verb : sub.get_subcommands({})) addSharedOptions(*verb, source, shared);
+}
+
+// @throws InputError "--params: given twice, after log and after export" for a shared option given
+// at two levels (CLI11 refuses it twice at one).
+void refuseGivenTwice(const std::vector<SharedOption>& shared) {
+  for (const SharedOption& a : shared) {
+    for (const SharedOption& b : shared) {
+      if (&a == &b || a.option->get_name() != b.option->get_name()) continue;
+      if (a.option->count() > 0 && b.option->count() > 0) {
+        throw ssl::InputError(fmt::format("{}: given twice, after {} and after {}: give it once",
+                                          a.option->get_name(), a.app->get_name(), b.app->get_name()));
+      }
+    }
+  }
 }
 
 struct Registered {
@@ -65,14 +127,13 @@ int main(int argc, char** argv) {
 
   ssl::ParamsSource source;
   std::vector<Registered> registered;
+  std::vector<SharedOption> shared;
   for (const ssl::cli::Command& command : ssl::cli::commands()) {
     CLI::App* sub = app.add_subcommand(std::string(command.name), std::string(command.summary));
-    sub->add_option("--params", source.params_file,
-                    "JSON file overlaid on the default parameters (only the keys it names change)");
-    sub->add_option("--division", source.division, "Field of Division A or B, or a field geometry JSON file")
-        ->capture_default_str();
     registered.push_back({sub, command.attach(*sub)});
+    addSharedOptions(*sub, source, shared);
   }
+  ssl::cli::refuseEmptyValues(app);
 
   auto parsedName = [&]() -> std::string {
     for (const Registered& r : registered) {
@@ -87,10 +148,10 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
       return app.exit(e);  // --help, --help-all, --version
     }
-    std::string message = e.what();
+    std::string message = shownParseMessage(e.what(), argc, argv);
     const std::string name = parsedName();
     if (name.empty() && argc > 1 && argv[1][0] != '-' && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-      message = fmt::format("unknown subcommand '{}' (see 'ssltool --help')", argv[1]);
+      message = fmt::format("unknown subcommand {} (see 'ssltool --help')", ssl::quotedValue(argv[1]));
     }
     printError(name, message);
     return 2;
@@ -100,6 +161,7 @@ int main(int argc, char** argv) {
     if (!r.app->parsed()) continue;
     const std::string name = r.app->get_name();
     try {
+      refuseGivenTwice(shared);
       const ssl::Params params = ssl::loadParams(source);
       r.run(ssl::cli::Context{params, name});
       // Whatever a subcommand printed must have reached stdout: a full disk or a closed pipe is a

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cli/log/verbs.hpp"
+#include "cli/options.hpp"
 #include "ssltool/logfile/log_summary.hpp"
 
 namespace ssl::cli {
@@ -28,8 +29,12 @@ Runner attachLogCut(CLI::App& verb) {
   auto o = std::make_shared<Options>();
   verb.add_option("FILE", o->file, "The log to cut")->required();
   verb.add_option("OUT", o->out, "The new log (gzip when it ends in .gz)")->required();
-  verb.add_option("--from", o->from_s, "Start, seconds after the log's first message")->required();
-  verb.add_option("--to", o->to_s, "End, seconds after the log's first message")->required();
+  verb.add_option("--from", o->from_s, "Start, seconds after the log's first message")
+      ->required()
+      ->transform(numberIn<double>(atLeast(0.0, "s")));
+  verb.add_option("--to", o->to_s, "End, seconds after the log's first message (>= --from)")
+      ->required()
+      ->transform(numberIn<double>(atLeast(0.0, "s")));
   return [o](const Context&) { run(*o); };
 }
 

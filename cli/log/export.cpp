@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/log/verbs.hpp"
+#include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "ssltool/core/world_state_json.hpp"
 #include "ssltool/formats/json_lines.hpp"
@@ -122,9 +123,14 @@ Runner attachLogExport(CLI::App& verb) {
   verb.add_flag("--jsonl", o->jsonl, "JSON Lines output (the one format, required)")->required();
   verb.add_option("--output", o->output, "Where the lines go, a file (written atomically) or - for stdout")
       ->capture_default_str();
-  verb.add_option("--every", o->every, "Keep one state (or raw frame) in N")->capture_default_str();
-  verb.add_option("--from", o->from_s, "Start, seconds after the log's first message")->capture_default_str();
-  verb.add_option("--to", o->to_s, "End, seconds after the log's first message (default: the end)");
+  verb.add_option("--every", o->every, "Keep one state (or raw frame) in N")
+      ->transform(numberIn<std::size_t>(atLeast(1)))
+      ->capture_default_str();
+  verb.add_option("--from", o->from_s, "Start, seconds after the log's first message")
+      ->transform(numberIn<double>(atLeast(0.0, "s")))
+      ->capture_default_str();
+  verb.add_option("--to", o->to_s, "End, seconds after the log's first message (default: the end; >= --from)")
+      ->transform(numberIn<double>(atLeast(0.0, "s")));
   verb.add_flag("--raw", o->raw, "Export the detection frames untracked");
   verb.footer(kFooter);
   return [o](const Context& ctx) { run(*o, ctx.params); };

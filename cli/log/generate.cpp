@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/log/verbs.hpp"
+#include "cli/options.hpp"
 #include "ssltool/synth/sample_log.hpp"
 
 namespace ssl::cli {
@@ -38,8 +39,13 @@ void run(const Options& o, const Params& params) {
 Runner attachLogGenerate(CLI::App& verb) {
   auto o = std::make_shared<Options>();
   verb.add_option("OUT", o->out, "The log to write (gzip when it ends in .gz)")->required();
-  verb.add_option("--seed", o->seed, "The camera model's seed")->capture_default_str();
-  verb.add_option("--duration", o->duration, "Seconds of scene, in (0, 3600]")->capture_default_str();
+  verb.add_option("--seed", o->seed, "The camera model's seed")
+      ->transform(numberIn<std::uint64_t>(kAnyNumber))
+      ->capture_default_str();
+  // Its range, (0, 3600] s, is writeSampleLog's to check (lib/synth/sample_log.hpp).
+  verb.add_option("--duration", o->duration, "Seconds of scene, in (0, 3600]")
+      ->transform(numberIn<double>(kAnyNumber))
+      ->capture_default_str();
   verb.footer(kFooter);
   return [o](const Context& ctx) { run(*o, ctx.params); };
 }

@@ -74,8 +74,9 @@ Runner attachLogRecord(CLI::App& verb) {
   verb.add_option("FILE", o->file, "The log to write (gzip when it ends in .gz)")->required();
   verb.add_option("--vision", o->vision, "Vision group ADDR:PORT[@IFACE]")->capture_default_str();
   verb.add_option("--referee", o->referee, "Referee group ADDR:PORT[@IFACE]")->capture_default_str();
-  verb.add_option("--tracker", o->tracker, "Tracker group ADDR:PORT[@IFACE]")->capture_default_str();
-  verb.add_flag("--no-tracker", o->no_tracker, "Do not join the tracker group");
+  CLI::Option* tracker =
+      verb.add_option("--tracker", o->tracker, "Tracker group ADDR:PORT[@IFACE]")->capture_default_str();
+  verb.add_flag("--no-tracker", o->no_tracker, "Do not join the tracker group")->excludes(tracker);
   verb.add_option("--interface", o->interface_name, "Network interface (name or IPv4 address) for all groups");
   return [o](const Context&) { run(*o); };
 }

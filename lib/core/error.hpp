@@ -7,8 +7,10 @@
 // it on input.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace ssl {
 
@@ -25,6 +27,25 @@ class NotLandedError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The most characters of one value that a message shows (shownValue, quotedValue).
+inline constexpr std::size_t kShownValueChars = 80;
+
+/// How a message shows a value that came from input (an option's text, a JSON value, a CSV field),
+/// so that a message stays one short line whatever the input holds: control bytes (0x00-0x1f,
+/// 0x7f) and bytes that are not part of valid UTF-8 are written as \xNN (so escaping twice changes
+/// nothing more), and past `max_chars` characters (an escape counts as its 4) the text is cut and
+/// followed by "…" and the value's full size: `AAAA…(10485760 bytes)`. A value that is short and
+/// clean comes back as it is.
+std::string shownValue(std::string_view value, std::size_t max_chars = kShownValueChars);
+
+/// shownValue between single quotes, the marker after the closing one: `'abc'`, `'AAAA'…(900 bytes)`.
+std::string quotedValue(std::string_view value);
+
+/// A JSON reader's message (nlohmann::json's what()) with the input it repeats at its end (`last
+/// read: '…'`, `number overflow parsing '…'`) shown as quotedValue shows a value; any other text is
+/// shownValue'd whole with room for the reader's own words (kShownValueChars * 3).
+std::string shownJsonError(std::string_view what);
 
 namespace detail {
 [[noreturn]] void demandFailed(const char* condition, const char* file, int line);

@@ -21,11 +21,11 @@ namespace ssl {
 ///         not finite (JSON text cannot hold one; a json built in code can).
 inline Vec2 vec2FromJson(const nlohmann::json& value, std::string_view label, std::string_view key) {
   if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) {
-    throw InputError(fmt::format("{}{}: expected [x, y], two numbers, got {}", label, key, value.dump()));
+    throw InputError(fmt::format("{}{}: expected [x, y], two numbers, got {}", label, key, shownValue(value.dump())));
   }
   for (const nlohmann::json& number : value) {
     if (!std::isfinite(number.get<double>())) {
-      throw InputError(fmt::format("{}{}: expected a finite number, got {}", label, key, number.dump()));
+      throw InputError(fmt::format("{}{}: expected a finite number, got {}", label, key, shownValue(number.dump())));
     }
   }
   return {value[0].get<double>(), value[1].get<double>()};

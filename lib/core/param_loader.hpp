@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ssltool/core/error.hpp"
 #include "ssltool/core/param_section.hpp"
 
 namespace ssl {
@@ -72,7 +73,7 @@ void applySection(S& s, const ParamSection<S>& section, const nlohmann::json& ob
       continue;
     }
     if (!value.is_array() || value.empty()) {
-      failParam(label, found->key, "expected " + std::string(ruleText(found->rule)) + ", got " + value.dump());
+      failParam(label, found->key, "expected " + std::string(ruleText(found->rule)) + ", got " + shownValue(value.dump()));
     }
     std::vector<double> list;
     for (const nlohmann::json& item : value) {

@@ -53,10 +53,10 @@ json parseParamJson(std::string_view text, std::string_view label) {
     return json::parse(text);
   } catch (const json::parse_error& e) {
     // nlohmann's message carries the line and column of the problem.
-    throw InputError(fmt::format("{}: not valid JSON: {}", label, e.what()));
+    throw InputError(fmt::format("{}: not valid JSON: {}", label, shownJsonError(e.what())));
   } catch (const json::exception& e) {
     // out_of_range.406: a number too large for a double (1e999), which would be infinite.
-    throw InputError(fmt::format("{}: not a finite number: {}", label, e.what()));
+    throw InputError(fmt::format("{}: not a finite number: {}", label, shownJsonError(e.what())));
   }
 }
 
@@ -86,7 +86,7 @@ namespace detail {
 
 double readParamNumber(const json& value, std::string_view label, std::string_view key, ParamRule rule) {
   if (!value.is_number()) {
-    failParam(label, key, fmt::format("expected {}, got {}", ruleText(rule), value.dump()));
+    failParam(label, key, fmt::format("expected {}, got {}", ruleText(rule), shownValue(value.dump())));
   }
   return value.get<double>();
 }
@@ -109,7 +109,7 @@ void checkParamList(const std::vector<double>& list, std::string_view label, std
 
 void checkSectionObject(const json& object, std::string_view label, std::string_view section) {
   if (!object.is_object()) {
-    failParam(label, section, fmt::format("expected an object, got {}", object.dump()));
+    failParam(label, section, fmt::format("expected an object, got {}", shownValue(object.dump())));
   }
 }
 

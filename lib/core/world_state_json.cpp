@@ -24,9 +24,9 @@ const json* find(const json& object, const char* key) {
 }
 
 double readNumber(const json& value, std::string_view label, std::string_view key) {
-  if (!value.is_number()) fail(label, key, fmt::format("expected a number, got {}", value.dump()));
+  if (!value.is_number()) fail(label, key, fmt::format("expected a number, got {}", shownValue(value.dump())));
   const double v = value.get<double>();
-  if (!std::isfinite(v)) fail(label, key, fmt::format("expected a finite number, got {}", value.dump()));
+  if (!std::isfinite(v)) fail(label, key, fmt::format("expected a finite number, got {}", shownValue(value.dump())));
   return v;
 }
 
@@ -38,19 +38,19 @@ const json& required(const json& object, const char* key, std::string_view label
 
 TeamColor readTeam(const json& value, std::string_view label, std::string_view key) {
   const std::optional<TeamColor> team = value.is_string() ? teamFromString(value.get<std::string>()) : std::nullopt;
-  if (!team) fail(label, key, fmt::format("expected \"blue\" or \"yellow\", got {}", value.dump()));
+  if (!team) fail(label, key, fmt::format("expected \"blue\" or \"yellow\", got {}", shownValue(value.dump())));
   return *team;
 }
 
 int readInt(const json& value, std::string_view label, std::string_view key, int lo, int hi) {
   if (!value.is_number_integer() || value.get<long long>() < lo || value.get<long long>() > hi) {
-    fail(label, key, fmt::format("expected an integer in {}..{}, got {}", lo, hi, value.dump()));
+    fail(label, key, fmt::format("expected an integer in {}..{}, got {}", lo, hi, shownValue(value.dump())));
   }
   return value.get<int>();
 }
 
 BallState readBall(const json& value, std::string_view label) {
-  if (!value.is_object()) fail(label, "ball", fmt::format("expected an object or null, got {}", value.dump()));
+  if (!value.is_object()) fail(label, "ball", fmt::format("expected an object or null, got {}", shownValue(value.dump())));
   BallState ball;
   ball.pos = vec2FromJson(required(value, "pos", label, "ball.pos"), label, "ball.pos");
   if (const json* vel = find(value, "vel")) ball.vel = vec2FromJson(*vel, label, "ball.vel");
@@ -60,7 +60,7 @@ BallState readBall(const json& value, std::string_view label) {
 RobotState readRobot(const json& value, std::string_view label, std::size_t index) {
   const std::string at = fmt::format("robots[{}]", index);
   const auto key = [&](const char* name) { return fmt::format("{}.{}", at, name); };
-  if (!value.is_object()) fail(label, at, fmt::format("expected an object, got {}", value.dump()));
+  if (!value.is_object()) fail(label, at, fmt::format("expected an object, got {}", shownValue(value.dump())));
   RobotState robot;
   robot.team = readTeam(required(value, "team", label, key("team")), label, key("team"));
   robot.id = readInt(required(value, "id", label, key("id")), label, key("id"), 0, kMaxRobotId);
@@ -70,18 +70,18 @@ RobotState readRobot(const json& value, std::string_view label, std::size_t inde
       wrapAngle(readNumber(required(value, "orientation", label, key("orientation")), label, key("orientation")));
   if (const json* w = find(value, "angular_velocity")) robot.angular_velocity = readNumber(*w, label, key("angular_velocity"));
   if (const json* g = find(value, "goalie")) {
-    if (!g->is_boolean()) fail(label, key("goalie"), fmt::format("expected true or false, got {}", g->dump()));
+    if (!g->is_boolean()) fail(label, key("goalie"), fmt::format("expected true or false, got {}", shownValue(g->dump())));
     robot.goalie = g->get<bool>();
   }
   return robot;
 }
 
 RefereeInfo readReferee(const json& value, std::string_view label) {
-  if (!value.is_object()) fail(label, "referee", fmt::format("expected an object, got {}", value.dump()));
+  if (!value.is_object()) fail(label, "referee", fmt::format("expected an object, got {}", shownValue(value.dump())));
   RefereeInfo referee;
   const auto text = [&](const char* name, std::string& out) {
     if (const json* v = find(value, name)) {
-      if (!v->is_string()) fail(label, fmt::format("referee.{}", name), fmt::format("expected a string, got {}", v->dump()));
+      if (!v->is_string()) fail(label, fmt::format("referee.{}", name), fmt::format("expected a string, got {}", shownValue(v->dump())));
       out = v->get<std::string>();
     }
   };
@@ -106,14 +106,14 @@ std::optional<TeamColor> teamFromString(std::string_view text) {
 
 WorldState worldStateFromJson(const json& object, std::string_view label) {
   if (!object.is_object()) {
-    throw InputError(fmt::format("{}expected a JSON object (a world state), got {}", label, object.dump()));
+    throw InputError(fmt::format("{}expected a JSON object (a world state), got {}", label, shownValue(object.dump())));
   }
   WorldState state;
   if (const json* t = find(object, "t")) state.t = readNumber(*t, label, "t");
   if (const json* ours = find(object, "ours")) state.ours = readTeam(*ours, label, "ours");
   if (const json* ball = find(object, "ball"); ball != nullptr && !ball->is_null()) state.ball = readBall(*ball, label);
   const json& robots = required(object, "robots", label, "robots");
-  if (!robots.is_array()) fail(label, "robots", fmt::format("expected an array, got {}", robots.dump()));
+  if (!robots.is_array()) fail(label, "robots", fmt::format("expected an array, got {}", shownValue(robots.dump())));
   state.robots.reserve(robots.size());
   // Where each (team, id) was first seen, to name both robots of a duplicate.
   std::array<std::array<int, kMaxRobotId + 1>, 2> seen{};
@@ -139,9 +139,9 @@ WorldState parseWorldState(std::string_view text, std::string_view label) {
   try {
     object = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}not valid JSON: {}", label, e.what()));
+    throw InputError(fmt::format("{}not valid JSON: {}", label, shownJsonError(e.what())));
   } catch (const json::exception& e) {
-    throw InputError(fmt::format("{}not a finite number: {}", label, e.what()));
+    throw InputError(fmt::format("{}not a finite number: {}", label, shownJsonError(e.what())));
   }
   return worldStateFromJson(object, label);
 }

@@ -35,7 +35,7 @@ bool parseNumber(std::string_view text, double& value) {
 }  // namespace
 
 SweepAxis parseSweep(const std::string& text) {
-  const std::string label = fmt::format("--sweep {}", text);
+  const std::string label = fmt::format("--sweep {}", shownValue(text));
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos) throw InputError(fmt::format("{}: expected NAME=START:STOP:N", label));
   SweepAxis axis;
@@ -43,8 +43,8 @@ SweepAxis parseSweep(const std::string& text) {
   bool known = false;
   for (std::string_view n : kNames) known = known || n == axis.name;
   if (!known) {
-    throw InputError(fmt::format("{}: unknown parameter '{}' (expected m, M, k1, k2, c1, c2, v0, f or dt)", label,
-                                 axis.name));
+    throw InputError(fmt::format("{}: unknown parameter {} (expected m, M, k1, k2, c1, c2, v0, f or dt)", label,
+                                 quotedValue(axis.name)));
   }
   const std::string_view rest = std::string_view(text).substr(eq + 1);
   const std::size_t c1 = rest.find(':');

@@ -95,7 +95,7 @@ class CsvReader {
     throw InputError(fmt::format("{}: line {}: {}", label_, line, message));
   }
   [[noreturn]] void fail(const Row& row, Column c, std::string_view rule) const {
-    fail(row.line, fmt::format("{}: {}, got '{}'", kColumnNames[c], rule, row.field[c]));
+    fail(row.line, fmt::format("{}: {}, got {}", kColumnNames[c], rule, quotedValue(row.field[c])));
   }
 
   double number(const Row& row, Column c) const {
@@ -141,13 +141,13 @@ class CsvReader {
       bool known = false;
       for (Column c : wanted_) {
         if (fields[i] != kColumnNames[c]) continue;
-        if (found[c]) fail(line_no, fmt::format("column '{}' appears twice", fields[i]));
+        if (found[c]) fail(line_no, fmt::format("column {} appears twice", quotedValue(fields[i])));
         found[c] = true;
         position[c] = i;
         known = true;
       }
       if (!known) {
-        fail(line_no, fmt::format("unknown column '{}', expected {}", fields[i], joinColumns(wanted_)));
+        fail(line_no, fmt::format("unknown column {}, expected {}", quotedValue(fields[i]), joinColumns(wanted_)));
       }
     }
     for (Column c : wanted_) {

@@ -100,12 +100,12 @@ Interface resolveInterface(const UdpEndpoint& endpoint) {
   }
   if (!isInterfaceName(name)) {
     throw InputError(fmt::format("{}: interface: expected an IPv4 address or an interface name, got \"{}\"",
-                                 toString(endpoint), name));
+                                 toString(endpoint), shownValue(name)));
   }
   const unsigned index = ::if_nametoindex(name.c_str());
   if (index == 0) {
     throw InputError(fmt::format("{}: interface \"{}\": no such interface (this machine has: {})",
-                                 toString(endpoint), name, knownInterfaces()));
+                                 toString(endpoint), shownValue(name), knownInterfaces()));
   }
   result.index = static_cast<int>(index);
   struct ifaddrs* list = nullptr;
@@ -129,7 +129,7 @@ in_addr endpointAddress(const UdpEndpoint& endpoint) {
   address.s_addr = htonl(INADDR_ANY);
   if (!endpoint.address.empty() && !parseIpv4(endpoint.address, address)) {
     throw InputError(fmt::format("udp endpoint: expected an IPv4 address such as 224.5.23.2, got \"{}\"",
-                                 endpoint.address));
+                                 shownValue(endpoint.address)));
   }
   return address;
 }
@@ -323,7 +323,7 @@ bool isMulticast(std::string_view address) {
 
 UdpEndpoint parseEndpoint(std::string_view text, const UdpEndpoint& defaults, std::string_view label) {
   const auto fail = [&](std::string_view rule) {
-    return InputError(fmt::format("{}: {}, got \"{}\"", label, rule, text));
+    return InputError(fmt::format("{}: {}, got \"{}\"", label, rule, shownValue(text)));
   };
   if (text.empty()) {
     throw fail("expected ADDRESS:PORT such as 224.5.23.2:10006");

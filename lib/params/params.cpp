@@ -47,7 +47,7 @@ void validateParams(const Params& params, std::string_view label) {
 
 Params overlayParams(const Params& base, const json& overlay, std::string_view label) {
   if (!overlay.is_object()) {
-    throw InputError(std::string(label) + ": expected a JSON object at the top level, got " + overlay.dump());
+    throw InputError(std::string(label) + ": expected a JSON object at the top level, got " + shownValue(overlay.dump()));
   }
   Params params = base;
   for (const auto& [name, object] : overlay.items()) {

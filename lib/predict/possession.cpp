@@ -177,10 +177,10 @@ double profileNumber(const json& object, const char* key, std::string_view label
   const auto it = object.find(key);
   if (it == object.end()) failProfile(label, key, "missing key");
   const char* rule = positive ? "a positive number" : "a number >= 0";
-  if (!it->is_number()) failProfile(label, key, fmt::format("expected {}, got {}", rule, it->dump()));
+  if (!it->is_number()) failProfile(label, key, fmt::format("expected {}, got {}", rule, shownValue(it->dump())));
   const double v = it->get<double>();
   if (!std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0))) {
-    failProfile(label, key, fmt::format("expected {}, got {}", rule, it->dump()));
+    failProfile(label, key, fmt::format("expected {}, got {}", rule, shownValue(it->dump())));
   }
   return v;
 }
@@ -208,7 +208,7 @@ std::vector<std::string_view> opponentProfileNames() {
 
 OpponentProfile opponentProfileFromJson(const json& object, std::string name, std::string_view label) {
   if (!object.is_object()) {
-    throw InputError(fmt::format("{}expected a JSON object (an opponent profile), got {}", label, object.dump()));
+    throw InputError(fmt::format("{}expected a JSON object (an opponent profile), got {}", label, shownValue(object.dump())));
   }
   for (const auto& [key, value] : object.items()) {
     if (key != "description" && key != "robot" && key != "reaction_delay" && key != "mode") {
@@ -218,12 +218,12 @@ OpponentProfile opponentProfileFromJson(const json& object, std::string name, st
   OpponentProfile p;
   p.name = std::move(name);
   if (const auto it = object.find("description"); it != object.end()) {
-    if (!it->is_string()) failProfile(label, "description", fmt::format("expected a string, got {}", it->dump()));
+    if (!it->is_string()) failProfile(label, "description", fmt::format("expected a string, got {}", shownValue(it->dump())));
     p.description = it->get<std::string>();
   }
   const auto robot = object.find("robot");
   if (robot == object.end()) failProfile(label, "robot", "missing key");
-  if (!robot->is_object()) failProfile(label, "robot", fmt::format("expected an object, got {}", robot->dump()));
+  if (!robot->is_object()) failProfile(label, "robot", fmt::format("expected an object, got {}", shownValue(robot->dump())));
   for (const auto& [key, value] : robot->items()) {
     if (key != "v_max" && key != "a_max") failProfile(label, "robot." + key, "unknown key (robot has: v_max, a_max)");
   }
@@ -241,7 +241,7 @@ OpponentProfile opponentProfileFromJson(const json& object, std::string name, st
   } else if (m == "intercept") {
     p.mode = PredictMode::kIntercept;
   } else {
-    failProfile(label, "mode", fmt::format("expected \"best\", \"pursuit\" or \"intercept\", got {}", mode->dump()));
+    failProfile(label, "mode", fmt::format("expected \"best\", \"pursuit\" or \"intercept\", got {}", shownValue(mode->dump())));
   }
   return p;
 }
@@ -251,7 +251,7 @@ OpponentProfile loadOpponentProfile(const std::string& name_or_path) {
     try {
       return json::parse(text);
     } catch (const json::exception& e) {
-      throw InputError(fmt::format("{}not valid JSON: {}", label, e.what()));
+      throw InputError(fmt::format("{}not valid JSON: {}", label, shownJsonError(e.what())));
     }
   };
   for (const detail::EmbeddedProfile& p : detail::kOpponentProfiles) {
@@ -265,7 +265,7 @@ OpponentProfile loadOpponentProfile(const std::string& name_or_path) {
   if (!is_file) {
     std::string names;
     for (std::string_view n : opponentProfileNames()) names += fmt::format("{}{}", names.empty() ? "" : ", ", n);
-    throw InputError(fmt::format("--opponent {}: unknown profile (built in: {}; or a profile .json file)", name_or_path, names));
+    throw InputError(fmt::format("--opponent {}: unknown profile (built in: {}; or a profile .json file)", shownValue(name_or_path), names));
   }
   const std::string label = fmt::format("--opponent {}: ", name_or_path);
   std::ifstream in(name_or_path, std::ios::binary);

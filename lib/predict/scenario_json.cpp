@@ -22,7 +22,7 @@ Vec2 requiredVec2(const json& object, const char* key, std::string_view label) {
 
 PursuitScenario scenarioFromJson(const json& object, std::string_view label) {
   if (!object.is_object()) {
-    throw InputError(fmt::format("{}expected a JSON object, got {}", label, object.dump()));
+    throw InputError(fmt::format("{}expected a JSON object, got {}", label, shownValue(object.dump())));
   }
   PursuitScenario sc;
   sc.ball_pos = requiredVec2(object, "ball_pos", label);

@@ -181,10 +181,10 @@ std::string encodeReferee(const RefereeMessage& message) {
   Referee_Stage stage{};
   Referee_Command command{};
   if (!Referee_Stage_Parse(message.info.stage, &stage)) {
-    throw InputError(fmt::format("referee: unknown stage '{}'", message.info.stage));
+    throw InputError(fmt::format("referee: unknown stage {}", quotedValue(message.info.stage)));
   }
   if (!Referee_Command_Parse(message.info.command, &command)) {
-    throw InputError(fmt::format("referee: unknown command '{}'", message.info.command));
+    throw InputError(fmt::format("referee: unknown command {}", quotedValue(message.info.command)));
   }
   referee.set_packet_timestamp(message.packet_timestamp_us);
   referee.set_stage(stage);
