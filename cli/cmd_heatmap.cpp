@@ -38,7 +38,8 @@ struct Options {
 };
 
 constexpr const char* kFooter = R"(Files per map, under --out: NAME.png, NAME.svg (the map), NAME.csv (x,y,time; time empty
-where no time), NAME.json (sidecar). NAME = MODE_vxVX_vyVY, e.g. pursuit_vx0.00_vy1.50.
+where no time), NAME.json (sidecar). NAME = MODE_vxVX_vyVY, e.g. pursuit_vx0.00_vy1.50 (two
+--ball-vel of one NAME are refused). --threads only with --backend omp or auto.
 JSON sidecar fields (and --json on stdout: {"maps": [ ... ]}):
   grid              {x_min, x_max, y_min, y_max, res, nx, ny} [m]
   ball_pos          [x, y] [m];  ball_vel [vx, vy] [m/s];  robot_vel [vx, vy] [m/s]
@@ -111,6 +112,11 @@ GridSpec parseGrid(const Options& o, const Params& params) {
   return makeGrid((*v)[0], (*v)[1], (*v)[2], (*v)[3], o.res, "--grid");
 }
 
+// The name of a map's files (kFooter): MODE_vxVX_vyVY, velocities to the centimetre per second.
+std::string mapName(const std::string& mode, const Vec2& ball_vel) {
+  return fmt::format("{}_vx{:.2f}_vy{:.2f}", mode, ball_vel.x(), ball_vel.y());
+}
+
 // The cells row by row (y, then x), an empty time where the robot never gets the ball.
 void writeCsv(const std::string& path, const GridSpec& grid, const std::vector<double>& time) {
   CsvWriter csv(TextOutput::file(path), {{"x", "{:.4f}"}, {"y", "{:.4f}"}, {"time", "{:.6f}"}});
@@ -135,7 +141,17 @@ void run(const Options& o, const Context& ctx) {
                                  request.ball_pos.y()));
   }
   std::vector<Vec2> velocities;
-  for (const std::string& v : o.ball_vel) velocities.push_back(parseVec2("--ball-vel", v));
+  for (std::size_t i = 0; i < o.ball_vel.size(); ++i) {
+    velocities.push_back(parseVec2("--ball-vel", o.ball_vel[i]));
+    for (std::size_t k = 0; k < i; ++k) {
+      // Two maps of one name would write the same files, the second over the first.
+      if (mapName(o.mode, velocities[k]) == mapName(o.mode, velocities[i])) {
+        throw InputError(fmt::format("--ball-vel: {} and {} give the same map, {}: give each velocity once",
+                                     quotedValue(o.ball_vel[k]), quotedValue(o.ball_vel[i]),
+                                     mapName(o.mode, velocities[i])));
+      }
+    }
+  }
   if (velocities.empty()) velocities = {{0.0, 0.5}, {0.0, 1.5}};
   const Backend backend = chooseBackend(o.backend, given(o.threads_option));
   std::filesystem::create_directories(o.out);
@@ -143,7 +159,7 @@ void run(const Options& o, const Context& ctx) {
   json maps = json::array();
   for (const Vec2& vel : velocities) {
     request.ball_vel = vel;
-    const std::string name = fmt::format("{}_vx{:.2f}_vy{:.2f}", o.mode, vel.x(), vel.y());
+    const std::string name = mapName(o.mode, vel);
     // Only for a map that takes more than a second, at most five times a second.
     ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::seconds(1), std::chrono::milliseconds(200)});
     ProgressFn update;

@@ -237,6 +237,7 @@ TEST_CASE("conflicting options are refused with both named", "[cli][options]") {
       {"possession --example --goalie blue:1 --goalie blue:2", "'blue:1'", "'blue:2'"},
       {"heatmap --grid 0:1:0:1 --full-field", "--grid", "--full-field"},
       {"heatmap --grid 0:1:0:1 --backend serial --threads 2", "--threads", "--backend serial"},
+      {"heatmap --grid 0:1:0:1 --ball-vel 0,1 --ball-vel 0,1.001 --out " + dir + "/h", "'0,1'", "'0,1.001'"},
       {"dribbler-sim --pivot --M 0.1", "--pivot", "--M"},
       {"dribbler-sim --pivot --k2 100", "--pivot", "--k2"},
       {"dribbler-sim --pivot --c2 10", "--pivot", "--c2"},
