@@ -186,7 +186,7 @@ TEST_CASE("control bytes and bytes that are not UTF-8 are escaped as \\xNN", "[c
   CHECK(runSsltool("\"$(printf 'f\\033ly')\"").err == "ssltool: error: unknown subcommand 'f\\x1bly' (see 'ssltool --help')\n");
 }
 
-TEST_CASE("--params and --division are taken after any verb, with one meaning", "[cli][options][params]") {
+TEST_CASE("the shared --params and --division are taken after any verb, with one meaning", "[cli][options][params]") {
   const TempDir tmp("options_params");
   const std::string bad = tmp.string() + "/bad.json";
   std::ofstream(bad) << R"({"robot": {"v_max": "fast"}})";
