@@ -32,12 +32,14 @@ struct Options {
   std::string mode = "pursuit";
   std::string backend = "auto";
   int threads = 0;
+  CLI::Option* threads_option = nullptr;
   std::string out = "out/heatmap";
   bool json = false;
 };
 
 constexpr const char* kFooter = R"(Files per map, under --out: NAME.png, NAME.svg (the map), NAME.csv (x,y,time; time empty
-where no time), NAME.json (sidecar). NAME = MODE_vxVX_vyVY, e.g. pursuit_vx0.00_vy1.50.
+where no time), NAME.json (sidecar). NAME = MODE_vxVX_vyVY, e.g. pursuit_vx0.00_vy1.50 (two
+--ball-vel of one NAME are refused). --threads only with --backend omp or auto.
 JSON sidecar fields (and --json on stdout: {"maps": [ ... ]}):
   grid              {x_min, x_max, y_min, y_max, res, nx, ny} [m]
   ball_pos          [x, y] [m];  ball_vel [vx, vy] [m/s];  robot_vel [vx, vy] [m/s]
@@ -52,20 +54,26 @@ Backends: serial, omp (OpenMP threads) and, in builds with CUDA, cuda (one GPU t
 running the same cell function compiled for the device). --backend auto takes cuda when a CUDA
 device answers (ssltool --version lists them), else omp.)";
 
+// The largest --res [m]: coarser than a metre shows nothing of the field.
+constexpr double kMaxRes = 1.0;
+
 void setup(CLI::App& app, Options& o) {
-  app.add_option("--grid", o.grid, "XMIN:XMAX:YMIN:YMAX of the cell centres [m] (default -2:2:-1.5:3)");
-  app.add_option("--res", o.res, "Cell size [m]")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_flag("--full-field", o.full_field, "The whole field with its boundary (instead of --grid)");
+  CLI::Option* grid =
+      app.add_option("--grid", o.grid, "XMIN:XMAX:YMIN:YMAX of the cell centres [m] (default -2:2:-1.5:3)");
+  app.add_option("--res", o.res, "Cell size [m]")
+      ->transform(numberIn<double>({0.0, kMaxRes, true, false, "m"}))
+      ->capture_default_str();
+  app.add_flag("--full-field", o.full_field, "The whole field with its boundary (instead of --grid)")->excludes(grid);
   app.add_option("--ball-pos", o.ball_pos, "Ball start position X,Y [m]")->capture_default_str();
   app.add_option("--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]; repeat for one map each (default 0,0.5 and 0,1.5)");
   app.add_option("--robot-vel", o.robot_vel, "Robot start velocity VX,VY in every cell [m/s]")->capture_default_str();
   app.add_option("--mode", o.mode, "pursuit | intercept | best")
-      ->check(CLI::IsMember({"pursuit", "intercept", "best"}))
+      ->check(oneOf({"pursuit", "intercept", "best"}))
       ->capture_default_str();
   app.add_option("--backend", o.backend, "auto | serial | omp | cuda (auto: cuda when a device answers, else omp)")
-      ->check(CLI::IsMember({"auto", "serial", "omp", "cuda"}))
+      ->check(oneOf({"auto", "serial", "omp", "cuda"}))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  o.threads_option = addThreadsOption(app, o.threads, "OpenMP threads (0: all cores); with --backend omp or auto");
   app.add_option("--out", o.out, "Directory for the figures and data")->capture_default_str();
   app.add_flag("--json", o.json, "Print the sidecars as JSON on stdout instead of text");
   app.footer(kFooter);
@@ -75,7 +83,11 @@ PredictMode parseMode(const std::string& s) {
   return s == "intercept" ? PredictMode::kIntercept : s == "best" ? PredictMode::kBest : PredictMode::kPursuit;
 }
 
-Backend chooseBackend(const std::string& name) {
+Backend chooseBackend(const std::string& name, bool threads_given) {
+  if (threads_given && (name == "serial" || name == "cuda")) {
+    throw InputError(fmt::format("--threads: not with --backend {} (serial runs one thread, cuda one device thread "
+                                 "a cell); use --backend omp or auto", name));
+  }
   if (name == "serial") return Backend::kSerial;
   if (name == "omp") return Backend::kOmp;
   const BackendInfo info = backendInfo();
@@ -96,8 +108,13 @@ GridSpec parseGrid(const Options& o, const Params& params) {
   }
   if (o.grid.empty()) return makeGrid(-2.0, 2.0, -1.5, 3.0, o.res, "--res");
   const auto v = parseNumbers(o.grid, ':', 4);
-  if (!v) throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got '{}'", o.grid));
+  if (!v) throw InputError(fmt::format("--grid: expected XMIN:XMAX:YMIN:YMAX, got {}", quotedValue(o.grid)));
   return makeGrid((*v)[0], (*v)[1], (*v)[2], (*v)[3], o.res, "--grid");
+}
+
+// The name of a map's files (kFooter): MODE_vxVX_vyVY, velocities to the centimetre per second.
+std::string mapName(const std::string& mode, const Vec2& ball_vel) {
+  return fmt::format("{}_vx{:.2f}_vy{:.2f}", mode, ball_vel.x(), ball_vel.y());
 }
 
 // The cells row by row (y, then x), an empty time where the robot never gets the ball.
@@ -124,15 +141,25 @@ void run(const Options& o, const Context& ctx) {
                                  request.ball_pos.y()));
   }
   std::vector<Vec2> velocities;
-  for (const std::string& v : o.ball_vel) velocities.push_back(parseVec2("--ball-vel", v));
+  for (std::size_t i = 0; i < o.ball_vel.size(); ++i) {
+    velocities.push_back(parseVec2("--ball-vel", o.ball_vel[i]));
+    for (std::size_t k = 0; k < i; ++k) {
+      // Two maps of one name would write the same files, the second over the first.
+      if (mapName(o.mode, velocities[k]) == mapName(o.mode, velocities[i])) {
+        throw InputError(fmt::format("--ball-vel: {} and {} give the same map, {}: give each velocity once",
+                                     quotedValue(o.ball_vel[k]), quotedValue(o.ball_vel[i]),
+                                     mapName(o.mode, velocities[i])));
+      }
+    }
+  }
   if (velocities.empty()) velocities = {{0.0, 0.5}, {0.0, 1.5}};
-  const Backend backend = chooseBackend(o.backend);
+  const Backend backend = chooseBackend(o.backend, given(o.threads_option));
   std::filesystem::create_directories(o.out);
 
   json maps = json::array();
   for (const Vec2& vel : velocities) {
     request.ball_vel = vel;
-    const std::string name = fmt::format("{}_vx{:.2f}_vy{:.2f}", o.mode, vel.x(), vel.y());
+    const std::string name = mapName(o.mode, vel);
     // Only for a map that takes more than a second, at most five times a second.
     ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::seconds(1), std::chrono::milliseconds(200)});
     ProgressFn update;
