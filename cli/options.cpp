@@ -164,7 +164,7 @@ void addPrecisionOption(CLI::App& app, NumberPrecision& precision) {
            precision = value == "full" ? NumberPrecision::kFull : NumberPrecision::kRounded;
          },
          "Numbers written: rounded (0.1 mm, 1 mrad, 1 mm/s, 1 us) or full (every digit) [rounded]")
-      ->check(CLI::IsMember({"rounded", "full"}));
+      ->check(oneOf({"rounded", "full"}));
 }
 
 }  // namespace ssl::cli
