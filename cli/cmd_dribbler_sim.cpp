@@ -6,6 +6,7 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/dribbler/sweep.hpp"
 #include "ssltool/formats/csv_writer.hpp"
@@ -82,7 +83,7 @@ void setup(CLI::App& app, Options& o) {
   app.add_option("--contact-distance", o.bar.contact_distance, "--pivot: pivot to the ball contact point L [m]")->capture_default_str();
   app.add_option("--k-theta", o.bar.k_theta, "--pivot: mount stiffness [N*m/rad]")->capture_default_str();
   app.add_option("--c-theta", o.bar.c_theta, "--pivot: mount damping [N*m*s/rad]")->capture_default_str();
-  app.footer(kFooter);
+  app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
 bool given(const Options& o, std::string_view flag) {
@@ -208,10 +209,11 @@ void run(const Options& o, const Context& ctx) {
                  eq.inertia, eq.M, eq.k2, eq.c2);
     }
   }
-  for (std::size_t i = 0; i < masses.size(); ++i) {
-    if (!(masses[i] > 0)) throw InputError(fmt::format("--M: expected positive masses, got {}", masses[i]));
+  for (double M : masses) {  // every mass, as --M names it
+    DribblerModel with_mass = model;
+    with_mass.M = M;
+    validateDribbler(with_mass, options, "--");
   }
-  validateDribbler(model, options, "--");
   std::vector<SweepAxis> axes;
   for (const std::string& s : o.sweeps) axes.push_back(parseSweep(s));
   if (axes.size() > 2) throw InputError("--sweep: at most two sweeps");

@@ -13,6 +13,7 @@
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/compute/heatmap.hpp"
 #include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/formats/csv_writer.hpp"
 #include "ssltool/plot/figure.hpp"
@@ -68,7 +69,7 @@ void setup(CLI::App& app, Options& o) {
   app.add_option("--threads", o.threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   app.add_option("--out", o.out, "Directory for the figures and data")->capture_default_str();
   app.add_flag("--json", o.json, "Print the sidecars as JSON on stdout instead of text");
-  app.footer(kFooter);
+  app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
 PredictMode parseMode(const std::string& s) {
@@ -119,13 +120,13 @@ void run(const Options& o, const Context& ctx) {
   request.ball_pos = parseVec2("--ball-pos", o.ball_pos);
   request.robot_vel = parseVec2("--robot-vel", o.robot_vel);
   request.mode = parseMode(o.mode);
-  if (!isInsideBoundary(ctx.params.field, request.ball_pos)) {
-    throw InputError(fmt::format("--ball-pos: {},{} is outside the field and its boundary", request.ball_pos.x(),
-                                 request.ball_pos.y()));
-  }
   std::vector<Vec2> velocities;
   for (const std::string& v : o.ball_vel) velocities.push_back(parseVec2("--ball-vel", v));
   if (velocities.empty()) velocities = {{0.0, 0.5}, {0.0, 1.5}};
+  for (const Vec2& vel : velocities) {  // every map's request, before anything is computed
+    request.ball_vel = vel;
+    validateHeatmapRequest(request, ctx.params.field);
+  }
   const Backend backend = chooseBackend(o.backend);
   std::filesystem::create_directories(o.out);
 

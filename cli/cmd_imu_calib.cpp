@@ -11,7 +11,9 @@
 #include "cli/command.hpp"
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "ssltool/formats/text_input.hpp"
 #include "ssltool/synth/synthetic_imu_log.hpp"
 #include "ssltool/imu/trackline_sim.hpp"
@@ -78,7 +80,7 @@ void setup(CLI::App& app, Options& o) {
   app.add_flag("--trackline-sim", o.trackline, "Run the trackline experiment (the paper's Fig. 5)");
   app.add_option("--generate-log", o.generate_log, "Write a synthetic log with known truth to FILE");
   app.add_option("--seed", o.seed, "Seed of --generate-log")->capture_default_str();
-  app.footer(kFooter);
+  app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
 json calibrationJson(const YawCalibration& c) {
@@ -129,12 +131,7 @@ void runConvert(const Options& o) {
   if (o.calib.empty()) throw InputError("--convert-target: needs --calib FILE");
   if (o.robot < 0) throw InputError("--convert-target: needs --robot ID");
   if (!std::isfinite(o.convert_target)) throw InputError("--convert-target: expected a finite angle");
-  json doc;
-  try {
-    doc = json::parse(readTextInput("--calib", o.calib));
-  } catch (const json::exception& e) {
-    throw InputError(fmt::format("--calib {}: not valid JSON: {}", o.calib, e.what()));
-  }
+  json doc = parseJsonText(readTextInput("--calib", o.calib), fmt::format("--calib {}: ", o.calib));
   const json* robots = nullptr;
   if (doc.contains("imu_calibration") && doc["imu_calibration"].contains("robots")) robots = &doc["imu_calibration"]["robots"];
   if (doc.contains("robots")) robots = &doc["robots"];

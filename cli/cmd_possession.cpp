@@ -12,6 +12,7 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/formats/json_lines.hpp"
 #include "ssltool/formats/text_input.hpp"
@@ -127,7 +128,7 @@ void setup(CLI::App& app, Options& o) {
       ->expected(2);
   app.add_option("--timeline", o.timeline, "Batch: FILE.csv of the verdict per frame; prints a summary");
   app.add_option("--timeline-plot", o.timeline_plot, "Batch: FILE.png|.svg, the verdicts over time and both best times");
-  app.footer(kFooter);
+  app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
 /// The states of one run, in input order, and the lines that could not be read (--keep-going).
@@ -159,42 +160,43 @@ GoalieIds parseGoalies(const std::vector<std::string>& specs) {
 }
 
 // Applies --team and the goalies, then validates: what every input goes through.
-void prepare(WorldState& state, const Options& o, const GoalieIds& goalies, std::string_view label) {
+void prepare(WorldState& state, const Options& o, const GoalieIds& goalies, const FieldGeometry& field,
+             std::string_view label) {
   if (!o.team.empty()) state.ours = teamFromString(o.team);
   markGoalies(state, goalies);
-  validatePossessionState(state, label);
+  validatePossessionState(state, field, label);
 }
 
 // Frames from states another reader made: the log input passes the tracker's WorldStates here
 // (batch, labels "--log FILE: frame N: "), as --state passes its one state.
 Frames framesFromStates(std::vector<WorldState> states, const Options& o, const GoalieIds& goalies,
-                        std::string_view source, bool batch) {
+                        const FieldGeometry& field, std::string_view source, bool batch) {
   Frames f;
   f.batch = batch;
   for (std::size_t i = 0; i < states.size(); ++i) {
-    prepare(states[i], o, goalies, batch ? fmt::format("{}frame {}: ", source, i + 1) : std::string(source));
+    prepare(states[i], o, goalies, field, batch ? fmt::format("{}frame {}: ", source, i + 1) : std::string(source));
     f.order.push_back(static_cast<int>(i));
   }
   f.states = std::move(states);
   return f;
 }
 
-Frames readState(const Options& o, const GoalieIds& goalies) {
+Frames readState(const Options& o, const GoalieIds& goalies, const FieldGeometry& field) {
   const std::string label = o.example ? "--example: " : fmt::format("--state {}: ", o.state);
   std::vector<WorldState> states;
   states.push_back(parseWorldState(o.example ? std::string(kExampleState) : readTextInput("--state", o.state), label));
-  return framesFromStates(std::move(states), o, goalies, label, /*batch=*/false);
+  return framesFromStates(std::move(states), o, goalies, field, label, /*batch=*/false);
 }
 
 // Batch: every line read and validated first, so that a bad line refuses the run before anything
 // is written (or, with --keep-going, becomes an error line).
-Frames readLines(const Options& o, const GoalieIds& goalies) {
+Frames readLines(const Options& o, const GoalieIds& goalies, const FieldGeometry& field) {
   Frames f;
   f.batch = true;
   readJsonLines("--input", o.input, [&](const JsonLine& line) {
     try {
       WorldState s = parseWorldState(line.text, line.label);
-      prepare(s, o, goalies, line.label);
+      prepare(s, o, goalies, field, line.label);
       f.order.push_back(static_cast<int>(f.states.size()));
       f.states.push_back(std::move(s));
     } catch (const InputError& e) {
@@ -337,12 +339,14 @@ void run(const Options& o, const Context& ctx) {
     std::vector<WorldState> states;
     const LogWorldStats stats = forEachWorldState(o.log, ctx.params.tracker, ctx.params.ball, LogWorldOptions{},
                                                   [&](const WorldState& state) { states.push_back(state); });
-    runFrames(o, ctx, opponent, framesFromStates(std::move(states), o, goalies, fmt::format("--log {}: ", o.log), true));
+    runFrames(o, ctx, opponent,
+              framesFromStates(std::move(states), o, goalies, ctx.params.field, fmt::format("--log {}: ", o.log), true));
     // Damage after a valid start: the verdicts of the states before it are out; then exit 1.
     if (stats.damage) throw std::runtime_error(stats.damage->message);
     return;
   }
-  runFrames(o, ctx, opponent, o.input.empty() ? readState(o, goalies) : readLines(o, goalies));
+  const FieldGeometry& field = ctx.params.field;
+  runFrames(o, ctx, opponent, o.input.empty() ? readState(o, goalies, field) : readLines(o, goalies, field));
 }
 
 }  // namespace

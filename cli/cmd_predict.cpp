@@ -4,7 +4,9 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "ssltool/formats/json_lines.hpp"
 #include "ssltool/predict/scenario_json.hpp"
 #include "ssltool/predict/pursuit.hpp"
@@ -67,7 +69,7 @@ void setup(CLI::App& app, Options& o) {
   app.add_option("--threads", o.threads, "Batch: OpenMP threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  app.footer(kFooter);
+  app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
 PredictMode parseMode(const std::string& s) {
@@ -124,12 +126,7 @@ void runBatch(const Options& o, const Context& ctx) {
   std::vector<int> kind;                    // per output line: index into scenarios or -1 - error index
   readJsonLines("--input", o.input, [&](const JsonLine& line) {
     try {
-      json object;
-      try {
-        object = json::parse(line.text);
-      } catch (const json::exception& e) {
-        throw InputError(fmt::format("{}not valid JSON: {}", line.label, e.what()));
-      }
+      const json object = parseJsonText(line.text, line.label);
       PursuitScenario sc = scenarioFromJson(object, line.label);
       validateScenario(sc, ctx.params.field, line.label);
       kind.push_back(static_cast<int>(scenarios.size()));

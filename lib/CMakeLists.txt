@@ -41,8 +41,8 @@ endfunction()
 add_subdirectory(protocol/proto)  # ssl_proto: the league's protobuf messages, for lib/protocol only
 
 ssl_module(core
-  SOURCES error.cpp angles.cpp field.cpp param_section.cpp field_params.cpp atomic_file.cpp world_state.cpp
-          world_state_json.cpp
+  SOURCES error.cpp angles.cpp field.cpp bounds.cpp json_text.cpp text_file.cpp param_section.cpp field_params.cpp
+          atomic_file.cpp world_state.cpp world_state_json.cpp
   LINK Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX)
 ssl_embed_params(core kFieldAJson=data/params/field-a.json kFieldBJson=data/params/field-b.json)
 

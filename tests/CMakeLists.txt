@@ -39,8 +39,10 @@ function(ssl_add_test name)
                        PROPERTIES TIMEOUT 120 ${SSL_TEST_PROPERTIES} ${SSL_TEST_ENVIRONMENT})
 endfunction()
 
-ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/param_section_test.cpp core/field_params_test.cpp
-             core/atomic_file_test.cpp core/world_state_json_test.cpp core/json_vec2_test.cpp core/parallel_for_test.cpp)
+ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/bounds_test.cpp core/json_text_test.cpp
+             core/text_file_test.cpp core/param_section_test.cpp core/field_params_test.cpp core/atomic_file_test.cpp
+             core/world_state_test.cpp core/world_state_json_test.cpp core/json_vec2_test.cpp
+             core/parallel_for_test.cpp)
 ssl_add_test(formats_test formats/text_input_test.cpp formats/text_output_test.cpp formats/json_lines_test.cpp
              formats/csv_writer_test.cpp)
 ssl_add_test(model_test model/ball_params_test.cpp model/robot_params_test.cpp model/ball_model_test.cpp
@@ -67,7 +69,7 @@ ssl_add_test(world_test world/tracker_params_test.cpp world/tracker_test.cpp wor
 ssl_add_test(sim_test sim/camera_model_test.cpp)
 ssl_add_test(params_test params/params_test.cpp)
 ssl_add_test(synth_test synth/scripted_scene_test.cpp)
-ssl_add_test(cli_test cli/ssltool_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp support/run_ssltool.cpp)
+ssl_add_test(cli_test cli/ssltool_test.cpp cli/bounds_cli_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(cli_test ssltool)
 ssl_add_test(log_cli_test cli/log_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_cli_test ssltool)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 
 namespace ssl {
@@ -17,8 +18,9 @@ GridSpec makeGrid(double x_min, double x_max, double y_min, double y_max, double
   }
   const double cols = std::floor((x_max - x_min) / res + 1e-9) + 1;
   const double rows = std::floor((y_max - y_min) / res + 1e-9) + 1;
-  if (cols * rows > 1e8) {
-    throw InputError(fmt::format("{}: {} x {} cells is more than 100 million", label, cols, rows));
+  if (cols * rows > kMaxGridCells) {
+    throw InputError(fmt::format("{}: {} x {} cells is more than 100 million, the cap (docs/bounds.md)", label, cols,
+                                 rows));
   }
   return GridSpec{x_min, y_min, res, static_cast<std::size_t>(cols), static_cast<std::size_t>(rows)};
 }

@@ -43,7 +43,7 @@ struct GridSpec {
 /// Cells centred on x_min, x_min + res, …, up to x_max (both ends included when (x_max − x_min) is
 /// a whole number of res, to 1e-9 of a cell); likewise in y.
 /// @throws InputError naming `label` when a bound is not finite, res ≤ 0, a max below its min, or the
-///         grid would exceed 100 million cells.
+///         grid would exceed kMaxGridCells (100 million, core/bounds.hpp).
 GridSpec makeGrid(double x_min, double x_max, double y_min, double y_max, double res, std::string_view label);
 
 enum class Backend { kSerial, kOmp, kCuda };

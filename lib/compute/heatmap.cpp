@@ -3,12 +3,25 @@
 #include <chrono>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "ssltool/core/bounds.hpp"
+#include "ssltool/core/error.hpp"
 #include "ssltool/core/parallel_for.hpp"
 #ifdef SSL_HAVE_CUDA
 #include "ssltool/compute/cuda_backend.hpp"
 #endif
 
 namespace ssl {
+
+void validateHeatmapRequest(const HeatmapRequest& request, const FieldGeometry& field) {
+  if (!allFinite(request.ball_pos) || !isInsideBoundary(field, request.ball_pos)) {
+    throw InputError(fmt::format("--ball-pos: {},{} is outside the field and its boundary", request.ball_pos.x(),
+                                 request.ball_pos.y()));
+  }
+  checkSpeed(request.ball_vel, "", "--ball-vel");
+  checkSpeed(request.robot_vel, "", "--robot-vel");
+}
 
 HeatmapResult computeHeatmap(const PredictParams& params, const HeatmapRequest& request, Backend backend, int threads,
                              const ProgressFn& progress) {

@@ -50,8 +50,15 @@ SSL_HD inline double heatmapCell(const PredictParams& params, const HeatmapReque
   return predict(params, sc, request.mode, SearchMethod::kFast).time;
 }
 
+/// Refuses a request that predict could not take: a ball outside the field and its boundary, or a
+/// ball or robot velocity that is not finite or faster than kMaxSpeed_mps (core/bounds.hpp). The
+/// grid's own bounds are makeGrid's. Messages name the options: "--ball-vel: 1e+200,0 m/s is faster
+/// than 20 m/s (docs/bounds.md)". @throws InputError.
+void validateHeatmapRequest(const HeatmapRequest& request, const FieldGeometry& field);
+
 /// Evaluates every cell on `backend` (`threads` 0 = all; ignored by kCuda, which runs one device
 /// thread per cell).
+/// @pre validateHeatmapRequest(request) passes.
 /// @throws std::runtime_error for kCuda when this build has no CUDA backend, or with the CUDA
 ///         runtime's error when the device fails (no device, out of memory, a failed kernel).
 HeatmapResult computeHeatmap(const PredictParams& params, const HeatmapRequest& request, Backend backend, int threads,

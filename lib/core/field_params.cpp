@@ -14,20 +14,20 @@ constexpr ParamRule kPositive = ParamRule::kPositive, kNonNegative = ParamRule::
 
 // Default values are the SSL rules' (ssl-facts.md §1e, in brackets).
 constexpr FieldKey kKeys[] = {
-    {"field.length", kPositive, "m", "between the goal lines (rules: A 12, B 9) [1e]", &FieldGeometry::length},
-    {"field.width", kPositive, "m", "between the touch lines (rules: A 9, B 6) [1e]", &FieldGeometry::width},
-    {"field.goal_width", kPositive, "m", "goal inner width (A 1.8, B 1.0) [1e]", &FieldGeometry::goal_width},
-    {"field.goal_depth", kPositive, "m", "goal inner depth (0.18) [1e]", &FieldGeometry::goal_depth},
-    {"field.defense_depth", kPositive, "m", "defense area along x (A 1.8, B 1.0) [1e]", &FieldGeometry::defense_depth},
-    {"field.defense_width", kPositive, "m", "defense area along y (A 3.6, B 2.0) [1e]", &FieldGeometry::defense_width},
-    {"field.boundary_width_touch", kNonNegative, "m", "carpet beyond the touch lines (0.3) [1e]",
+    {"field.length", kPositive, kLengthRange_m, "m", "between the goal lines (rules: A 12, B 9) [1e]", &FieldGeometry::length},
+    {"field.width", kPositive, kLengthRange_m, "m", "between the touch lines (rules: A 9, B 6) [1e]", &FieldGeometry::width},
+    {"field.goal_width", kPositive, kLengthRange_m, "m", "goal inner width (A 1.8, B 1.0) [1e]", &FieldGeometry::goal_width},
+    {"field.goal_depth", kPositive, kLengthRange_m, "m", "goal inner depth (0.18) [1e]", &FieldGeometry::goal_depth},
+    {"field.defense_depth", kPositive, kLengthRange_m, "m", "defense area along x (A 1.8, B 1.0) [1e]", &FieldGeometry::defense_depth},
+    {"field.defense_width", kPositive, kLengthRange_m, "m", "defense area along y (A 3.6, B 2.0) [1e]", &FieldGeometry::defense_width},
+    {"field.boundary_width_touch", kNonNegative, kLengthRange_m, "m", "carpet beyond the touch lines (0.3) [1e]",
      &FieldGeometry::boundary_width_touch},
-    {"field.boundary_width_goal", kNonNegative, "m", "carpet beyond the goal lines (A 0.6, B 0.3) [1e]",
+    {"field.boundary_width_goal", kNonNegative, kLengthRange_m, "m", "carpet beyond the goal lines (A 0.6, B 0.3) [1e]",
      &FieldGeometry::boundary_width_goal},
-    {"field.center_circle_radius", kPositive, "m", "centre circle radius (0.5) [1e]",
+    {"field.center_circle_radius", kPositive, kLengthRange_m, "m", "centre circle radius (0.5) [1e]",
      &FieldGeometry::center_circle_radius},
-    {"field.ball_radius", kPositive, "m", "ball radius (0.0215) [1e]", &FieldGeometry::ball_radius},
-    {"field.robot_radius", kPositive, "m", "assumed robot radius (0.09) [1e]", &FieldGeometry::robot_radius},
+    {"field.ball_radius", kPositive, kLengthRange_m, "m", "ball radius (0.0215) [1e]", &FieldGeometry::ball_radius},
+    {"field.robot_radius", kPositive, kLengthRange_m, "m", "assumed robot radius (0.09) [1e]", &FieldGeometry::robot_radius},
 };
 
 // The goal and the defense area fit in the field.

@@ -20,10 +20,12 @@
 
 namespace ssl {
 
-/// Parses `text`. @throws InputError "LABEL: not valid JSON: ..." (or "not a finite number").
+/// Parses `text` (core/json_text.hpp: nesting bounded). @throws InputError "LABEL: not valid JSON: ..."
+/// (or "not a finite number", or "JSON nested deeper than 64 levels").
 nlohmann::json parseParamJson(std::string_view text, std::string_view label);
 
-/// Reads and parses the file `path`. @throws InputError "LABEL: cannot read the file" or as parseParamJson.
+/// Reads (core/text_file.hpp: size bounded, no directory) and parses the file `path`.
+/// @throws InputError "LABEL: cannot read the file: <reason>", or as readTextFile and parseParamJson.
 nlohmann::json readParamFile(const std::string& path, std::string_view label);
 
 /// "a, b, c or d": how "unknown section" messages list the sections.
@@ -32,10 +34,13 @@ std::string joinWithOr(std::span<const std::string_view> names);
 namespace detail {
 /// A number of key `key`: `value` must be a JSON number. @throws InputError naming the rule.
 double readParamNumber(const nlohmann::json& value, std::string_view label, std::string_view key, ParamRule rule);
-/// `number` must satisfy `rule`. @throws InputError naming the key, the rule and the value.
-void checkParamNumber(double number, std::string_view label, std::string_view key, ParamRule rule);
-/// `list` must be non-empty and each element satisfy `rule`. @throws InputError naming the index.
-void checkParamList(const std::vector<double>& list, std::string_view label, std::string_view key, ParamRule rule);
+/// `number` must satisfy `rule`, then lie in `range`. @throws InputError naming the key, the rule or
+/// the bound (with `unit`), and the value.
+void checkParamNumber(double number, std::string_view label, std::string_view key, ParamRule rule, const Range& range,
+                      std::string_view unit);
+/// `list` must be non-empty and each element satisfy `rule` and lie in `range`. @throws InputError naming the index.
+void checkParamList(const std::vector<double>& list, std::string_view label, std::string_view key, ParamRule rule,
+                    const Range& range, std::string_view unit);
 /// @throws InputError when `object` is not a JSON object.
 void checkSectionObject(const nlohmann::json& object, std::string_view label, std::string_view section);
 }  // namespace detail
@@ -99,9 +104,11 @@ void checkSection(const S& s, const ParamSection<S>& section, std::string_view l
   }
   for (const ParamKey<S>& k : section.keys) {
     if (check == ParamCheck::kNumbers && k.number != nullptr) {
-      detail::checkParamNumber(s.*(k.number), label, k.key, k.rule);
+      detail::checkParamNumber(s.*(k.number), label, k.key, k.rule, k.range, k.unit);
     }
-    if (check == ParamCheck::kLists && k.list != nullptr) detail::checkParamList(s.*(k.list), label, k.key, k.rule);
+    if (check == ParamCheck::kLists && k.list != nullptr) {
+      detail::checkParamList(s.*(k.list), label, k.key, k.rule, k.range, k.unit);
+    }
   }
 }
 

@@ -1,13 +1,13 @@
 #include "ssltool/core/param_section.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "ssltool/core/param_loader.hpp"
+#include "ssltool/core/text_file.hpp"
 
 namespace ssl {
 
@@ -49,28 +49,12 @@ std::string showParamNumber(double value) {
 }
 
 json parseParamJson(std::string_view text, std::string_view label) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message carries the line and column of the problem.
-    throw InputError(fmt::format("{}: not valid JSON: {}", label, e.what()));
-  } catch (const json::exception& e) {
-    // out_of_range.406: a number too large for a double (1e999), which would be infinite.
-    throw InputError(fmt::format("{}: not a finite number: {}", label, e.what()));
-  }
+  return parseJsonText(text, fmt::format("{}: ", label));
 }
 
 json readParamFile(const std::string& path, std::string_view label) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(fmt::format("{}: cannot read the file", label));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    throw InputError(fmt::format("{}: cannot read the file", label));
-  }
-  return parseParamJson(text.str(), label);
+  const std::string prefix = fmt::format("{}: ", label);
+  return parseJsonText(readTextFile(path, prefix), prefix);
 }
 
 std::string joinWithOr(std::span<const std::string_view> names) {
@@ -91,19 +75,23 @@ double readParamNumber(const json& value, std::string_view label, std::string_vi
   return value.get<double>();
 }
 
-void checkParamNumber(double number, std::string_view label, std::string_view key, ParamRule rule) {
+void checkParamNumber(double number, std::string_view label, std::string_view key, ParamRule rule, const Range& range,
+                      std::string_view unit) {
   if (!satisfiesRule(rule, number)) {
     failParam(label, key, fmt::format("expected {}, got {}", ruleText(rule), showParamNumber(number)));
   }
+  if (!range.contains(number)) failParam(label, key, rangeMessage(number, range, unit));
 }
 
-void checkParamList(const std::vector<double>& list, std::string_view label, std::string_view key, ParamRule rule) {
+void checkParamList(const std::vector<double>& list, std::string_view label, std::string_view key, ParamRule rule,
+                    const Range& range, std::string_view unit) {
   if (list.empty()) failParam(label, key, fmt::format("expected {}, got []", ruleText(rule)));
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (!satisfiesRule(rule, list[i])) {
       failParam(label, fmt::format("{}[{}]", key, i),
                 fmt::format("expected a positive number, got {}", showParamNumber(list[i])));
     }
+    if (!range.contains(list[i])) failParam(label, fmt::format("{}[{}]", key, i), rangeMessage(list[i], range, unit));
   }
 }
 

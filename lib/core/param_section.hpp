@@ -15,9 +15,12 @@
 #include <string_view>
 #include <vector>
 
+#include "ssltool/core/bounds.hpp"
+
 namespace ssl {
 
-/// What a key's value must be. Every rule refuses NaN and ±∞.
+/// What a key's value must be. Every rule refuses NaN and ±∞. Besides its rule every key has a
+/// range (core/bounds.hpp), its plausibility bounds: a positive time step is also at least 1e-9 s.
 enum class ParamRule { kPositive, kNegative, kNonNegative, kUnitInterval, kFinite, kPositiveList };
 
 /// The rule in words, as error messages write it: "a positive number".
@@ -26,12 +29,13 @@ std::string_view ruleText(ParamRule rule);
 /// True when `value` satisfies `rule` (for kPositiveList: one element of the list).
 bool satisfiesRule(ParamRule rule, double value);
 
-/// One tunable key: its dotted name, unit and rule, for documentation and --help.
+/// One tunable key: its dotted name, unit, rule and range, for documentation and --help.
 struct ParamSpec {
   std::string_view key;   ///< e.g. "robot.v_max"
   std::string_view unit;  ///< e.g. "m/s"; "" for dimensionless
   std::string_view rule;  ///< e.g. "a positive number"
   std::string_view doc;   ///< what it means and where its default comes from
+  Range range;            ///< the plausible values (of each element, for a list), ends included
 };
 
 /// One key of the section of struct S, bound to a number member or (rule kPositiveList) to a list
@@ -40,23 +44,24 @@ template <class S>
 struct ParamKey {
   std::string_view key;                     ///< dotted: "ball.acc_slide"
   ParamRule rule = ParamRule::kFinite;
+  Range range;                              ///< plausibility bounds, checked after the rule
   std::string_view unit;                    ///< "" for dimensionless
   std::string_view doc;                     ///< what it means and where its default comes from
   double S::*number = nullptr;              ///< the member of a number key, else null
   std::vector<double> S::*list = nullptr;   ///< the member of a list key, else null
 
   /// A number key.
-  constexpr ParamKey(std::string_view key_, ParamRule rule_, std::string_view unit_, std::string_view doc_,
-                     double S::*member)
-      : key(key_), rule(rule_), unit(unit_), doc(doc_), number(member) {}
-  /// A list key: a non-empty list of positive numbers.
-  constexpr ParamKey(std::string_view key_, std::string_view unit_, std::string_view doc_,
+  constexpr ParamKey(std::string_view key_, ParamRule rule_, Range range_, std::string_view unit_,
+                     std::string_view doc_, double S::*member)
+      : key(key_), rule(rule_), range(range_), unit(unit_), doc(doc_), number(member) {}
+  /// A list key: a non-empty list of positive numbers, each within `range_`.
+  constexpr ParamKey(std::string_view key_, Range range_, std::string_view unit_, std::string_view doc_,
                      std::vector<double> S::*member)
-      : key(key_), rule(ParamRule::kPositiveList), unit(unit_), doc(doc_), list(member) {}
+      : key(key_), rule(ParamRule::kPositiveList), range(range_), unit(unit_), doc(doc_), list(member) {}
 
   /// The key within its section: "acc_slide".
   constexpr std::string_view name() const { return key.substr(key.find('.') + 1); }
-  ParamSpec spec() const { return ParamSpec{key, unit, ruleText(rule), doc}; }
+  ParamSpec spec() const { return ParamSpec{key, unit, ruleText(rule), doc, range}; }
 };
 
 /// The section of struct S: what a module declares so that its parameters are loaded, overlaid by

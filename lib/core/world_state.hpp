@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ssltool/core/field.hpp"
 #include "ssltool/core/vec2.hpp"
 
 namespace ssl {
@@ -58,5 +59,14 @@ struct WorldState {
   std::vector<RobotState> robots;     ///< robots present, both teams
   std::optional<RefereeInfo> referee;
 };
+
+/// Refuses a state outside the bounds of core/bounds.hpp, whichever reader made it: t not within
+/// ±kMaxTimestamp_s; a ball or robot position not finite or outside kFieldMultiple × `field` and its
+/// boundary; a velocity faster than kMaxSpeed_mps; an orientation beyond kMaxAngle_rad; an angular
+/// velocity beyond kMaxAngularSpeed_radps; a robot id outside 0..kMaxRobotId; two robots with the
+/// same team and id. `ours` is not required (possession's validation adds that).
+/// @throws InputError starting with `label`, naming the key with its index, e.g.
+///         "line 3: robots[2].pos: 1e+308,0 m is outside 10 x the field and its boundary (...)".
+void validateWorldState(const WorldState& state, const FieldGeometry& field, std::string_view label);
 
 }  // namespace ssl

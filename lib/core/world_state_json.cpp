@@ -7,6 +7,7 @@
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "ssltool/core/json_vec2.hpp"
 
 namespace ssl {
@@ -135,15 +136,7 @@ WorldState worldStateFromJson(const json& object, std::string_view label) {
 }
 
 WorldState parseWorldState(std::string_view text, std::string_view label) {
-  json object;
-  try {
-    object = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}not valid JSON: {}", label, e.what()));
-  } catch (const json::exception& e) {
-    throw InputError(fmt::format("{}not a finite number: {}", label, e.what()));
-  }
-  return worldStateFromJson(object, label);
+  return worldStateFromJson(parseJsonText(text, label), label);
 }
 
 json toJson(const WorldState& state) {

@@ -3,15 +3,25 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
+
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 
 namespace ssl {
 namespace {
 
 using Y = std::array<double, 4>;  // x1, v1, x2, v2
+
+// The adaptive method's per-step error bound [m, m/s]: above the rounding of millimetre positions,
+// at most 1.
+constexpr Range kToleranceRange{1e-15, 1.0};
+// A fixed step may be at most this times the model's fastest time scale (validateDribbler).
+constexpr double kMaxStepRate = 1.0;
 
 Y derivative(const DribblerModel& mdl, const Y& y, bool contact) {
   const double spring2 = -mdl.k2 * y[2] - mdl.c2 * y[3];
@@ -118,7 +128,19 @@ DribblerRun simulateDribbler(const DribblerModel& model, const DribblerRunOption
 
   const bool rk4 = options.method == DribblerMethod::kRk4;
   double h_adaptive = std::min(options.dt, 1e-5);
+  double attempts = 0;  // steps tried, the rejected ones too
   while (t < options.t_end - 1e-15) {
+    // The fixed-step count is checked before the run (validateDribbler); the adaptive one only here.
+    if (++attempts > kMaxSimulationSteps) {
+      throw InputError(fmt::format("--tolerance: the adaptive run takes more than {:g} steps, the cap "
+                                   "(docs/bounds.md): a larger --tolerance or --dt",
+                                   kMaxSimulationSteps));
+    }
+    if (static_cast<double>(run.states.size()) > kMaxRecordedSamples) {
+      throw InputError(fmt::format("--dt: the run records more than {:g} samples, the cap on --csv and --plot "
+                                   "(docs/bounds.md): a larger --dt or a shorter --t-end",
+                                   kMaxRecordedSamples));
+    }
     double h = rk4 ? std::min(options.dt, options.t_end - t) : std::min({h_adaptive, options.dt, options.t_end - t});
     Y next;
     if (rk4) {
@@ -177,48 +199,85 @@ DribblerRun simulateDribbler(const DribblerModel& model, const DribblerRunOption
     record(t);
   }
   run.metrics = tracker.m;
+  const DribblerMetrics& r = run.metrics;
+  for (const auto& [name, value] : {std::pair{"max_gap", r.max_gap}, {"x1_peak", r.x1_peak},
+                                    {"x1_steady", r.x1_steady}, {"settle_time", r.settle_time}}) {
+    // Within validateDribbler's bounds this does not happen; if it does, no null is reported.
+    if (!std::isfinite(value)) {
+      throw InputError(fmt::format("the run with M = {} kg, dt = {} s diverged ({} is {}): a smaller --dt", model.M,
+                                   options.dt, name, value));
+    }
+  }
   return run;
 }
 
+double dribblerFastestRate(const DribblerModel& model) {
+  // The linear system y' = A·y of each mode, y = (x1, v1, x2, v2) (eqs. (1)-(2) without f, which
+  // only shifts the equilibrium): the largest |eigenvalue| of either.
+  const auto largest = [](const Eigen::Matrix4d& a) {
+    return Eigen::EigenSolver<Eigen::Matrix4d>(a, false).eigenvalues().cwiseAbs().maxCoeff();
+  };
+  const double m = model.m, M = model.M;
+  Eigen::Matrix4d contact;
+  contact << 0, 1, 0, 0,                                                    //
+      -model.k1 / m, -model.c1 / m, model.k1 / m, model.c1 / m,             //
+      0, 0, 0, 1,                                                           //
+      model.k1 / M, model.c1 / M, -(model.k1 + model.k2) / M, -(model.c1 + model.c2) / M;
+  Eigen::Matrix4d separated = Eigen::Matrix4d::Zero();
+  separated(0, 1) = 1;
+  separated(2, 3) = 1;
+  separated(3, 2) = -model.k2 / M;
+  separated(3, 3) = -model.c2 / M;
+  return std::max(largest(contact), largest(separated));
+}
+
 void validateDribbler(const DribblerModel& m, const DribblerRunOptions& o, std::string_view label) {
-  auto positive = [&](const char* name, double v) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw InputError(fmt::format("{}{}: expected a positive number, got {}", label, name, v));
+  const auto check = [&](const char* name, double v, const Range& range, bool positive, std::string_view unit) {
+    if (!std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0))) {
+      throw InputError(
+          fmt::format("{}{}: expected {}, got {}", label, name, positive ? "a positive number" : "a number >= 0", v));
     }
+    checkRange(v, range, unit, label, name);
   };
-  auto nonNegative = [&](const char* name, double v) {
-    if (!(v >= 0) || !std::isfinite(v)) {
-      throw InputError(fmt::format("{}{}: expected a number >= 0, got {}", label, name, v));
+  check("m", m.m, kMassRange_kg, true, "kg");
+  check("M", m.M, kMassRange_kg, true, "kg");
+  check("k1", m.k1, kStiffnessRange_Npm, true, "N/m");
+  check("k2", m.k2, kStiffnessRange_Npm, true, "N/m");
+  check("c1", m.c1, kDampingRange_Nspm, false, "N*s/m");
+  check("c2", m.c2, kDampingRange_Nspm, false, "N*s/m");
+  checkRange(m.v0, kVelocityRange_mps, "m/s", label, "v0");
+  check("f", m.f, kForceRange_N, false, "N");
+  check("dt", o.dt, kTimeStepRange_s, true, "s");
+  check("t-end", o.t_end, kDurationRange_s, true, "s");
+  check("tolerance", o.tolerance, kToleranceRange, true, "");
+  checkCap(o.t_end / o.dt, kMaxSimulationSteps, fmt::format("{}dt: ", label), "steps (t-end / dt)");
+  if (o.method == DribblerMethod::kRk4) {
+    // Case: fixed steps. Classical RK4 is stable only for h·|λ| within about 2.8; a step longer
+    // than the model's fastest time scale 1/|λ| also misses the contact's oscillation. Beyond it
+    // the run diverges (a bounce of kilometres), so it is refused.
+    const double rate = dribblerFastestRate(m);
+    if (o.dt * rate > kMaxStepRate) {
+      throw InputError(fmt::format("{}dt: {} s is longer than the model's fastest time scale, {:.3g} s (1 over the "
+                                   "largest |eigenvalue| of eqs. (1)-(2), {:.4g} 1/s): RK4 diverges beyond it",
+                                   label, o.dt, kMaxStepRate / rate, rate));
     }
-  };
-  positive("m", m.m);
-  positive("M", m.M);
-  positive("k1", m.k1);
-  positive("k2", m.k2);
-  nonNegative("c1", m.c1);
-  nonNegative("c2", m.c2);
-  if (!std::isfinite(m.v0)) throw InputError(fmt::format("{}v0: expected a finite number, got {}", label, m.v0));
-  nonNegative("f", m.f);
-  positive("dt", o.dt);
-  positive("t-end", o.t_end);
-  if (o.t_end / o.dt > 1e9) {
-    throw InputError(fmt::format("{}dt: {} s over {} s is more than 10^9 steps", label, o.dt, o.t_end));
   }
 }
 
 PivotEquivalent pivotEquivalent(const PivotBar& bar, std::string_view label) {
-  auto check = [&](const char* name, double v, bool allow_zero) {
+  auto check = [&](const char* name, double v, bool allow_zero, const Range& range, std::string_view unit) {
     if (!std::isfinite(v) || v < 0 || (!allow_zero && v == 0)) {
       throw InputError(fmt::format("{}{}: expected {}, got {}", label, name,
                                    allow_zero ? "a number >= 0" : "a positive number", v));
     }
+    checkRange(v, range, unit, label, name);
   };
-  check("bar-mass", bar.bar_mass, false);
-  check("bar-length", bar.bar_length, false);
-  check("pivot-offset", bar.pivot_offset, true);
-  check("contact-distance", bar.contact_distance, false);
-  check("k-theta", bar.k_theta, false);
-  check("c-theta", bar.c_theta, true);
+  check("bar-mass", bar.bar_mass, false, kMassRange_kg, "kg");
+  check("bar-length", bar.bar_length, false, kLengthRange_m, "m");
+  check("pivot-offset", bar.pivot_offset, true, kLengthRange_m, "m");
+  check("contact-distance", bar.contact_distance, false, kLengthRange_m, "m");
+  check("k-theta", bar.k_theta, false, kStiffnessRange_Npm, "N*m/rad");
+  check("c-theta", bar.c_theta, true, kDampingRange_Nspm, "N*m*s/rad");
   PivotEquivalent eq;
   // Slender bar about its centre, moved to the pivot (parallel axes).
   eq.inertia = bar.bar_mass * bar.bar_length * bar.bar_length / 12.0 + bar.bar_mass * bar.pivot_offset * bar.pivot_offset;
@@ -226,6 +285,15 @@ PivotEquivalent pivotEquivalent(const PivotBar& bar, std::string_view label) {
   eq.M = eq.inertia / l2;
   eq.k2 = bar.k_theta / l2;
   eq.c2 = bar.c_theta / l2;
+  // The 1-DOF model's own bounds (validateDribbler), named after what gave them.
+  for (const auto& [name, value, range, unit] :
+       {std::tuple{"M", eq.M, kMassRange_kg, "kg"}, {"k2", eq.k2, kStiffnessRange_Npm, "N/m"},
+        {"c2", eq.c2, kDampingRange_Nspm, "N*s/m"}}) {
+    if (!range.contains(value)) {
+      throw InputError(fmt::format("{}pivot: the bar gives {} = {} {}: {}", label, name, value, unit,
+                                   rangeMessage(value, range, unit)));
+    }
+  }
   return eq;
 }
 

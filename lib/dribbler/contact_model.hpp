@@ -39,10 +39,10 @@ enum class DribblerMethod {
 };
 
 struct DribblerRunOptions {
-  double t_end = 2.0;     ///< [s], > 0
+  double t_end = 2.0;     ///< [s], > 0, at most a day
   double dt = 1e-4;       ///< fixed step (RK4) or largest step (adaptive) [s], > 0
   DribblerMethod method = DribblerMethod::kRk4;
-  double tolerance = 1e-10;  ///< adaptive: per-step error bound on positions [m] and speeds [m/s]
+  double tolerance = 1e-10;  ///< adaptive: per-step error bound on positions [m] and speeds [m/s], in [1e-15, 1]
   bool record = false;       ///< keep every state (for CSV and plots)
 };
 
@@ -65,12 +65,23 @@ struct DribblerRun {
 };
 
 /// Integrates one run from the paper's initial state. @pre model and options validated.
+/// @throws InputError when an adaptive run takes more than kMaxSimulationSteps steps, a recording
+///         one more than kMaxRecordedSamples samples (core/bounds.hpp), or a metric is not finite
+///         (so that no run reports one).
 DribblerRun simulateDribbler(const DribblerModel& model, const DribblerRunOptions& options);
 
 /// The accelerations (ẍ1, ẍ2) in the given contact mode [m/s²].
 void dribblerAccelerations(const DribblerModel& model, const DribblerState& s, bool contact, double& a1, double& a2);
 
-/// Refuses non-positive masses, stiffnesses, step or end time, and negative damping or force.
+/// The largest |eigenvalue| of the model's linear system in either mode [1/s]: 1 over its fastest
+/// time scale (the contact's oscillation or damping, with the defaults 408 1/s at M = 0.05 kg).
+double dribblerFastestRate(const DribblerModel& model);
+
+/// Refuses non-positive masses, stiffnesses, step, end time or tolerance, negative damping or force,
+/// any of them outside its bounds (core/bounds.hpp: masses 1e-4..100 kg, stiffnesses 0.01..1e7 N/m,
+/// damping <= 1e5 N*s/m, |v0| <= 20 m/s, f <= 1000 N, t_end <= a day), more than
+/// kMaxSimulationSteps steps (t_end / dt), and, for RK4, a step longer than the model's fastest time
+/// scale 1/dribblerFastestRate (RK4 diverges beyond it).
 /// @throws InputError "<label>k1: expected a positive number, got -3" (label e.g. "--").
 void validateDribbler(const DribblerModel& model, const DribblerRunOptions& options, std::string_view label);
 

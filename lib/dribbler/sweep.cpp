@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/core/parallel_for.hpp"
 
@@ -85,6 +86,9 @@ std::vector<DribblerCase> sweepCases(const DribblerModel& base, const DribblerRu
   std::vector<DribblerCase> cases = {{base, options}};
   bool sweeps_mass = false;
   for (const SweepAxis& axis : axes) sweeps_mass = sweeps_mass || axis.name == "M";
+  double count = sweeps_mass ? 1.0 : static_cast<double>(masses.size());
+  for (const SweepAxis& axis : axes) count *= static_cast<double>(axis.values.size());
+  checkCap(count, kMaxRuns, "--sweep: ", "runs (masses x sweep values)");
   if (!sweeps_mass) {
     cases.clear();
     for (double M : masses) {
@@ -105,7 +109,13 @@ std::vector<DribblerCase> sweepCases(const DribblerModel& base, const DribblerRu
     }
     cases = std::move(next);
   }
-  for (const DribblerCase& c : cases) validateDribbler(c.model, c.options, "--sweep: ");
+  double steps = 0;  // fixed-step counts; an adaptive run takes at least as many
+  for (const DribblerCase& c : cases) {
+    validateDribbler(c.model, c.options, "--sweep: ");
+    steps += c.options.t_end / c.options.dt;
+  }
+  checkCap(steps, kMaxTotalSimulationSteps, "--sweep: ", "steps of every run together (t-end / dt each)");
+  if (options.record) checkCap(steps, kMaxRecordedSamples, "--dt: ", "samples to record for --csv or --plot (t-end / dt each)");
   return cases;
 }
 

@@ -31,7 +31,9 @@ struct DribblerCase {
 };
 
 /// Every combination of `axes` applied to `base` (the first axis varies slowest), once per mass of
-/// `masses` unless an axis sweeps M. @throws InputError when a combination fails validateDribbler.
+/// `masses` unless an axis sweeps M. @throws InputError when a combination fails validateDribbler,
+/// or past a cap of core/bounds.hpp: kMaxRuns runs, kMaxTotalSimulationSteps steps of them all, and
+/// kMaxRecordedSamples samples with options.record.
 std::vector<DribblerCase> sweepCases(const DribblerModel& base, const DribblerRunOptions& options,
                                      const std::vector<double>& masses, const std::vector<SweepAxis>& axes);
 

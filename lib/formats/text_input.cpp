@@ -1,29 +1,17 @@
 #include "ssltool/formats/text_input.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <fmt/format.h>
 
-#include "ssltool/core/error.hpp"
+#include "ssltool/core/text_file.hpp"
 
 namespace ssl {
 
-std::string readTextInput(std::string_view option, const std::string& path) {
-  std::ostringstream text;
-  if (path == "-") {
-    text << std::cin.rdbuf();
-    return text.str();
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(fmt::format("{} {}: cannot read the file: {}", option, path, std::strerror(errno)));
-  }
-  text << in.rdbuf();
-  return text.str();
+std::string readTextInput(std::string_view option, const std::string& path, std::size_t cap) {
+  const std::string prefix = fmt::format("{} {}: ", option, path);
+  if (path == "-") return readStreamText(std::cin, prefix, cap);
+  return readTextFile(path, prefix, cap);
 }
 
 }  // namespace ssl

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/formats/csv_writer.hpp"
 
@@ -98,12 +99,18 @@ class CsvReader {
     fail(row.line, fmt::format("{}: {}, got '{}'", kColumnNames[c], rule, row.field[c]));
   }
 
+  /// A finite number within the bounds of its column (core/bounds.hpp): a time stamp or an angle.
   double number(const Row& row, Column c) const {
     const std::string_view text = row.field[c];
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || ec != std::errc() || end != text.data() + text.size()) fail(row, c, "expected a number");
     if (!std::isfinite(value)) fail(row, c, "expected a finite number");
+    const bool time = c == kTime;
+    const Range range = time ? Range{-kMaxTimestamp_s, kMaxTimestamp_s} : kAngleRange_rad;
+    if (!range.contains(value)) {
+      fail(row.line, fmt::format("{}: {}", kColumnNames[c], rangeMessage(value, range, time ? "s" : "rad")));
+    }
     return value;
   }
 

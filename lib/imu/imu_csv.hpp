@@ -1,7 +1,7 @@
 // CSV logs of the IMU yaw calibration: matched samples, or the IMU and vision streams apart.
 //
 // Formats (comma-separated, one header line naming the columns in any order, then one row per
-// sample; times in s, yaw in rad, robot ids non-negative integers; blank lines and a CR before
+// sample; times in s (|t| <= 1e10), yaw in rad (|yaw| <= 1e6), robot ids non-negative integers; blank lines and a CR before
 // each newline are ignored, spaces around a field are trimmed):
 //   matched:  t,robot_id,imu_yaw,vision_yaw   (vision_yaw empty where vision did not see the robot)
 //   IMU:      t,robot_id,imu_yaw
@@ -23,7 +23,8 @@ namespace ssl {
 /// Parses a matched log; an empty vision_yaw gives vision_seen = false, vision_yaw_rad = NaN.
 /// @throws InputError `<label>: line <n>: <column>: <rule>, got '<text>'` for a missing, unknown or
 ///         repeated column, a row with the wrong number of fields, a field that is not a finite
-///         number (robot_id: not a non-negative integer), or a time not after the robot's previous.
+///         number (robot_id: not a non-negative integer), a time or yaw outside its bounds (|t| <=
+///         1e10 s, |yaw| <= 1e6 rad, core/bounds.hpp), or a time not after the robot's previous.
 std::vector<YawSample> parseYawCsv(std::string_view text, std::string_view label);
 
 /// Parses an IMU stream. @throws InputError as parseYawCsv().

@@ -6,11 +6,9 @@
 #include <limits>
 #include <numbers>
 #include <random>
-#include <string_view>
-
-#include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/param_loader.hpp"
 #include "ssl_fw/angle_planner.hpp"
 #include "ssl_fw/velocity_pid.hpp"
 #include "ssl_fw/yaw_correction.hpp"
@@ -19,7 +17,6 @@ namespace ssl {
 namespace {
 
 constexpr double kOnLine_m = 0.01;            // the robot has reached the line at |y| < 1 cm
-constexpr double kMaxSteps = 1.0e7;           // duration × imu_rate
 constexpr float kPidIntegratorLimit = 1.0f;   // m/s: the PID's integrator share of the drive command
 constexpr float kPidOutputLimit = 6.0f;       // m/s: the drive command's limit (twice robot.v_max)
 
@@ -31,37 +28,6 @@ enum class Case { kVision, kImu };
 double wrap(double a) {
   const double r = std::remainder(a, kTwoPi);
   return r <= -std::numbers::pi ? r + kTwoPi : r;
-}
-
-void require(bool ok, std::string_view key, double value, std::string_view rule) {
-  if (!ok) throw InputError(fmt::format("trackline.{}: expected {}, got {}", key, rule, value));
-}
-
-void check(const TracklineParams& p) {
-  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0; };
-  auto finite = [](double v) { return std::isfinite(v); };
-  require(positive(p.speed), "speed", p.speed, "a positive number");
-  require(positive(p.lateral_gain), "lateral_gain", p.lateral_gain, "a positive number");
-  require(finite(p.start_x), "start_x", p.start_x, "a finite number");
-  require(finite(p.start_y), "start_y", p.start_y, "a finite number");
-  require(finite(p.start_yaw), "start_yaw", p.start_yaw, "a finite number");
-  require(positive(p.duration), "duration", p.duration, "a positive number");
-  require(positive(p.vision_rate), "vision_rate", p.vision_rate, "a positive number");
-  require(nonNegative(p.vision_latency), "vision_latency", p.vision_latency, "a number >= 0");
-  require(nonNegative(p.vision_noise), "vision_noise", p.vision_noise, "a number >= 0");
-  require(positive(p.imu_rate), "imu_rate", p.imu_rate, "a positive number");
-  require(nonNegative(p.imu_noise), "imu_noise", p.imu_noise, "a number >= 0");
-  require(finite(p.imu_bias_drift), "imu_bias_drift", p.imu_bias_drift, "a finite number");
-  require(finite(p.imu_offset), "imu_offset", p.imu_offset, "a finite number");
-  require(positive(p.omega_max), "omega_max", p.omega_max, "a positive number");
-  require(positive(p.alpha_max), "alpha_max", p.alpha_max, "a positive number");
-  require(positive(p.actuator_tau), "actuator_tau", p.actuator_tau, "a positive number");
-  require(nonNegative(p.velocity_kp), "velocity_kp", p.velocity_kp, "a number >= 0");
-  require(nonNegative(p.velocity_ki), "velocity_ki", p.velocity_ki, "a number >= 0");
-  require(nonNegative(p.seed) && p.seed < 1.8e19, "seed", p.seed, "a number >= 0");
-  require(p.duration * p.imu_rate <= kMaxSteps, "duration", p.duration,
-          fmt::format("at most {} s at imu_rate {} Hz (10^7 steps)", kMaxSteps / p.imu_rate, p.imu_rate));
 }
 
 // v_F rotated into a frame at yaw `yaw_rad`: R(−yaw)·v.
@@ -190,7 +156,7 @@ TracklineResult run(const TracklineParams& p, Case which) {
 }  // namespace
 
 TracklineComparison simulateTrackline(const TracklineParams& params) {
-  check(params);
+  validateSection(params, tracklineParamsSection(), "trackline");
   return TracklineComparison{run(params, Case::kVision), run(params, Case::kImu)};
 }
 

@@ -52,8 +52,8 @@ struct TracklineComparison {
 
 /// Both cases from the same start, deterministic for a given `params.seed`.
 /// @pre params satisfies the trackline section's rules (validateParams checks them).
-/// @throws InputError if a key is outside its range or the run would exceed 10^7 steps
-///         (duration × imu_rate).
+/// @throws InputError "trackline: KEY: ..." if a key breaks its rule or range, or the run would
+///         exceed kMaxSimulationSteps (duration × imu_rate, or its vision frames).
 TracklineComparison simulateTrackline(const TracklineParams& params);
 
 }  // namespace ssl

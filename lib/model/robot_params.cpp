@@ -7,9 +7,9 @@ namespace {
 
 // The docs say where each default (data/params/robot.json) comes from (ssl-facts.md sections in brackets).
 constexpr ParamKey<RobotParams> kKeys[] = {
-    {"robot.v_max", ParamRule::kPositive, "m/s", "translation speed limit; default 3.0, ZJUNlict velMax [3]",
+    {"robot.v_max", ParamRule::kPositive, kSpeedLimitRange_mps, "m/s", "translation speed limit; default 3.0, ZJUNlict velMax [3]",
      &RobotParams::v_max},
-    {"robot.a_max", ParamRule::kPositive, "m/s^2",
+    {"robot.a_max", ParamRule::kPositive, kAccelerationRange_mps2, "m/s^2",
      "one acceleration limit for speeding up and braking; default 3.5, ZJUNlict accMax [3]",
      &RobotParams::a_max},
 };

@@ -9,6 +9,7 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/core/field_params.hpp"
 #include "ssltool/core/param_loader.hpp"
+#include "ssltool/predict/pursuit.hpp"
 
 namespace ssl {
 namespace {
@@ -43,6 +44,8 @@ void validateParams(const Params& params, std::string_view label) {
   for (ParamCheck check : {ParamCheck::kNumbers, ParamCheck::kLists, ParamCheck::kRelations}) {
     forEachSection(params, [&](const auto& s, const auto& section) { checkSection(s, section, label, check); });
   }
+  // Between sections, once each is within its own rules: the pursuit search's steps (ball and pursuit).
+  validatePredictParams(params, label);
 }
 
 Params overlayParams(const Params& base, const json& overlay, std::string_view label) {

@@ -2,16 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "ssltool/core/angles.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "ssltool/core/parallel_for.hpp"
+#include "ssltool/core/text_file.hpp"
 #include "ssltool/predict/embedded_params.hpp"
 
 namespace ssl {
@@ -20,6 +21,9 @@ namespace {
 using nlohmann::json;
 
 constexpr std::size_t kMaxRobotsPerTeam = kMaxRobotId + 1;
+// An opponent's reaction delay [s]: during it the robot keeps its velocity, so that at
+// kMaxSpeed_mps it stays within a few fields of where it was.
+constexpr Range kReactionDelayRange_s{0.0, 10.0};
 // A robot is skipped only when its lower bound exceeds its team's best time by more than this [s],
 // so that rounding in the bound never drops a robot that ties.
 constexpr double kBoundSlack_s = 1e-9;
@@ -173,7 +177,9 @@ PossessionVerdict verdictOf(const PossessionResult& r) {
   throw InputError(fmt::format("{}{}: {}", label, key, message));
 }
 
-double profileNumber(const json& object, const char* key, std::string_view label, bool positive) {
+// A number of the profile: positive (or >= 0), then within `range` (core/bounds.hpp).
+double profileNumber(const json& object, const char* key, std::string_view label, bool positive, const Range& range,
+                     std::string_view unit) {
   const auto it = object.find(key);
   if (it == object.end()) failProfile(label, key, "missing key");
   const char* rule = positive ? "a positive number" : "a number >= 0";
@@ -182,6 +188,7 @@ double profileNumber(const json& object, const char* key, std::string_view label
   if (!std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0))) {
     failProfile(label, key, fmt::format("expected {}, got {}", rule, it->dump()));
   }
+  if (!range.contains(v)) failProfile(label, key, rangeMessage(v, range, unit));
   return v;
 }
 
@@ -228,9 +235,9 @@ OpponentProfile opponentProfileFromJson(const json& object, std::string name, st
     if (key != "v_max" && key != "a_max") failProfile(label, "robot." + key, "unknown key (robot has: v_max, a_max)");
   }
   const std::string robot_label = fmt::format("{}robot.", label);
-  p.robot.v_max = profileNumber(*robot, "v_max", robot_label, true);
-  p.robot.a_max = profileNumber(*robot, "a_max", robot_label, true);
-  p.reaction_delay = profileNumber(object, "reaction_delay", label, false);
+  p.robot.v_max = profileNumber(*robot, "v_max", robot_label, true, kSpeedLimitRange_mps, "m/s");
+  p.robot.a_max = profileNumber(*robot, "a_max", robot_label, true, kAccelerationRange_mps2, "m/s^2");
+  p.reaction_delay = profileNumber(object, "reaction_delay", label, false, kReactionDelayRange_s, "s");
   const auto mode = object.find("mode");
   if (mode == object.end()) failProfile(label, "mode", "missing key");
   const std::string m = mode->is_string() ? mode->get<std::string>() : "";
@@ -247,17 +254,10 @@ OpponentProfile opponentProfileFromJson(const json& object, std::string name, st
 }
 
 OpponentProfile loadOpponentProfile(const std::string& name_or_path) {
-  const auto parse = [](std::string_view text, std::string_view label) {
-    try {
-      return json::parse(text);
-    } catch (const json::exception& e) {
-      throw InputError(fmt::format("{}not valid JSON: {}", label, e.what()));
-    }
-  };
   for (const detail::EmbeddedProfile& p : detail::kOpponentProfiles) {
     if (p.name == name_or_path) {
       const std::string label = fmt::format("--opponent {} (data/params/opponents/{}.json): ", p.name, p.name);
-      return opponentProfileFromJson(parse(p.json, label), std::string(p.name), label);
+      return opponentProfileFromJson(parseJsonText(p.json, label), std::string(p.name), label);
     }
   }
   const bool is_file = name_or_path.find('/') != std::string::npos ||
@@ -268,13 +268,10 @@ OpponentProfile loadOpponentProfile(const std::string& name_or_path) {
     throw InputError(fmt::format("--opponent {}: unknown profile (built in: {}; or a profile .json file)", name_or_path, names));
   }
   const std::string label = fmt::format("--opponent {}: ", name_or_path);
-  std::ifstream in(name_or_path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}cannot read the file", label));
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = readTextFile(name_or_path, label);
   std::string stem = name_or_path.substr(name_or_path.find_last_of('/') + 1);
   if (stem.ends_with(".json")) stem.resize(stem.size() - 5);
-  return opponentProfileFromJson(parse(text.str(), label), stem, label);
+  return opponentProfileFromJson(parseJsonText(text, label), stem, label);
 }
 
 void markGoalies(WorldState& state, const GoalieIds& fallback) {
@@ -289,31 +286,11 @@ void markGoalies(WorldState& state, const GoalieIds& fallback) {
   }
 }
 
-void validatePossessionState(const WorldState& state, std::string_view label) {
+void validatePossessionState(const WorldState& state, const FieldGeometry& field, std::string_view label) {
   if (!state.ours) {
     throw InputError(fmt::format("{}ours: missing key (which team is ours: \"blue\" or \"yellow\"; or give --team)", label));
   }
-  if (!std::isfinite(state.t)) throw InputError(fmt::format("{}t: expected a finite number, got {}", label, state.t));
-  if (state.ball && (!allFinite(state.ball->pos) || !allFinite(state.ball->vel))) {
-    throw InputError(fmt::format("{}ball: expected finite numbers", label));
-  }
-  std::array<std::array<int, kMaxRobotsPerTeam>, 2> seen{};
-  for (auto& team : seen) team.fill(-1);
-  for (std::size_t i = 0; i < state.robots.size(); ++i) {
-    const RobotState& r = state.robots[i];
-    if (r.id < 0 || r.id > kMaxRobotId) {
-      throw InputError(fmt::format("{}robots[{}].id: expected an integer in 0..{}, got {}", label, i, kMaxRobotId, r.id));
-    }
-    if (!allFinite(r.pos) || !allFinite(r.vel) || !std::isfinite(r.orientation) || !std::isfinite(r.angular_velocity)) {
-      throw InputError(fmt::format("{}robots[{}]: expected finite numbers", label, i));
-    }
-    int& first = seen[r.team == TeamColor::kBlue ? 1 : 0][static_cast<std::size_t>(r.id)];
-    if (first >= 0) {
-      throw InputError(fmt::format("{}robots[{}]: {} robot {} appears twice (also robots[{}])", label, i,
-                                   toString(r.team), r.id, first));
-    }
-    first = static_cast<int>(i);
-  }
+  validateWorldState(state, field, label);
 }
 
 bool holdsBall(const PossessionParams& possession, const FieldGeometry& field, const RobotState& robot,

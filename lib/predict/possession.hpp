@@ -56,8 +56,9 @@ std::string_view toString(PossessionVerdict verdict);
 struct OpponentProfile {
   std::string name;          ///< the profile's name (its file name without .json)
   std::string description;   ///< one line for people
-  RobotParams robot;         ///< their translation limits (v_max [m/s] > 0, a_max [m/s²] > 0)
-  double reaction_delay = 0; ///< [s], ≥ 0, finite
+  RobotParams robot;         ///< their translation limits: v_max [m/s] in kSpeedLimitRange_mps, a_max
+                             ///< [m/s²] in kAccelerationRange_mps2 (core/bounds.hpp)
+  double reaction_delay = 0; ///< [s], in [0, 10] (a robot keeps its velocity that long)
   PredictMode mode = PredictMode::kBest;  ///< kBest (the smaller of the two), kPursuit or kIntercept
 };
 
@@ -83,10 +84,11 @@ struct GoalieIds {
 /// `fallback`'s (--goalie). Robots already flagged stay flagged.
 void markGoalies(WorldState& state, const GoalieIds& fallback);
 
-/// Refuses a state that possession cannot read: `ours` unset, a non-finite number, a robot id
-/// outside 0..15, two robots with the same team and id.
-/// @throws InputError starting with `label` and naming the robot by its index.
-void validatePossessionState(const WorldState& state, std::string_view label);
+/// Refuses a state that possession cannot read: `ours` unset, or what validateWorldState refuses
+/// (core/world_state.hpp: a number outside the bounds, positions beyond 10 × `field`, a robot id
+/// outside 0..15, two robots with the same team and id).
+/// @throws InputError starting with `label` and naming the key, the robot by its index.
+void validatePossessionState(const WorldState& state, const FieldGeometry& field, std::string_view label);
 
 /// True when `robot` holds `ball` at its dribbler: the ball's surface at most hold_distance beyond
 /// the robot's front (field.robot_radius from its centre), within hold_angle of its heading, and

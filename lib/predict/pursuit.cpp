@@ -4,7 +4,9 @@
 
 #include <fmt/format.h>
 
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/param_section.hpp"
 #include "ssltool/core/parallel_for.hpp"
 #include "ssltool/model/robot_motion_2d.hpp"
 
@@ -27,11 +29,23 @@ void validateScenario(const PursuitScenario& sc, const FieldGeometry& field, std
     if (!item.v.allFinite()) {
       throw InputError(fmt::format("{}{}: expected finite numbers, got {},{}", label, item.name, item.v.x(), item.v.y()));
     }
+    if (!item.on_field) checkSpeed(item.v, label, item.name);
     if (item.on_field && !isInsideBoundary(field, item.v)) {
       throw InputError(fmt::format("{}{}: {},{} is outside the field and its boundary ({} x {} m)", label, item.name,
                                    item.v.x(), item.v.y(), field.length + 2 * field.boundary_width_goal,
                                    field.width + 2 * field.boundary_width_touch));
     }
+  }
+}
+
+void validatePredictParams(const PredictParams& params, std::string_view label) {
+  const double horizon = ballPhases(params.ball, kMaxSpeed_mps).stop_time;
+  const double steps = horizon / params.pursuit.dt;
+  if (!(steps <= kMaxScanSteps)) {
+    failParam(label, "pursuit.dt",
+              fmt::format("{} s makes {:.6g} search steps over the ball's longest path ({:.4g} s from {} m/s to rest), "
+                          "more than the cap of {:g} (docs/bounds.md)",
+                          showParamNumber(params.pursuit.dt), steps, horizon, kMaxSpeed_mps, kMaxScanSteps));
   }
 }
 
@@ -59,7 +73,7 @@ std::string_view toString(SearchMethod method) { return method == SearchMethod::
 namespace ssl {
 
 std::vector<TrajectorySample> robotTrajectory(const PredictParams& params, const PursuitScenario& scenario,
-                                              const PursuitResult& result, double dt) {
+                                              const PursuitResult& result, double dt, std::string_view label) {
   SSL_DEMAND(dt > 0);
   const Profile2D profile =
       planMotion2D(scenario.robot_pos, scenario.robot_vel, result.point, result.robot_velocity, params.robot);
@@ -71,8 +85,15 @@ std::vector<TrajectorySample> robotTrajectory(const PredictParams& params, const
     samples.push_back({t, p.x(), p.y(), v.x(), v.y()});
   };
   if (!std::isfinite(t_end)) return samples;
-  const long steps = static_cast<long>(std::floor(t_end / dt + 1e-9));
-  for (long k = 0; k <= steps; ++k) add(static_cast<double>(k) * dt);
+  const double steps = std::floor(t_end / dt + 1e-9);
+  if (!(steps + 2 <= kMaxTrajectorySamples)) {
+    throw InputError(fmt::format("{}the robot's motion of {:.6g} s is {:.6g} samples at {} s, more than the cap of {:g} "
+                                 "(docs/bounds.md)",
+                                 label, t_end, steps + 2, dt, kMaxTrajectorySamples));
+  }
+  const long last = static_cast<long>(steps);
+  samples.reserve(static_cast<std::size_t>(last) + 2);
+  for (long k = 0; k <= last; ++k) add(static_cast<double>(k) * dt);
   if (samples.back().t < t_end - 1e-12) add(t_end);
   return samples;
 }

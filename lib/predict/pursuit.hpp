@@ -86,10 +86,17 @@ SSL_HD inline PursuitResult predict(const PredictParams& params, const PursuitSc
 /// How validateScenario names the four quantities: JSON keys (ball_pos) or CLI options (--ball-pos).
 enum class ScenarioNames { kJsonKeys, kOptions };
 
-/// Refuses a scenario with a non-finite number, or a ball or robot outside the field and its
-/// boundary. @throws InputError starting with `label` and naming the offending quantity.
+/// Refuses a scenario with a non-finite number, a ball or robot outside the field and its boundary,
+/// or a velocity faster than kMaxSpeed_mps (core/bounds.hpp).
+/// @throws InputError starting with `label` and naming the offending quantity.
 void validateScenario(const PursuitScenario& scenario, const FieldGeometry& field, std::string_view label,
                       ScenarioNames names = ScenarioNames::kJsonKeys);
+
+/// The prediction's parameters as a whole: the pursuit search over the ball's longest path (its stop
+/// time from kMaxSpeed_mps, core/bounds.hpp) at pursuit.dt takes at most kMaxScanSteps steps. Each
+/// key's own rule and range are the parameter loader's (Params validates both).
+/// @throws InputError "{label}: pursuit.dt: ..." naming the steps and the cap.
+void validatePredictParams(const PredictParams& params, std::string_view label);
 
 /// Predictions for many scenarios on `threads` OpenMP threads (0: all); the same results whatever
 /// the thread count. @pre every scenario validated.
@@ -111,8 +118,11 @@ struct TrajectorySample {
 /// The robot's planned motion to `result.point`, arriving with `result.robot_velocity` at
 /// `result.robot_motion_time`: samples every `dt` from its start state, plus the arrival itself.
 /// @pre dt > 0; result computed for `scenario`.
+/// @throws InputError "{label}the robot's motion of 2000 s is 200001 samples at 0.01 s, more than the
+///         cap of 100000 (docs/bounds.md)" past kMaxTrajectorySamples (`label` e.g. "--trajectory: ").
 std::vector<TrajectorySample> robotTrajectory(const PredictParams& params, const PursuitScenario& scenario,
-                                              const PursuitResult& result, double dt = 0.01);
+                                              const PursuitResult& result, double dt = 0.01,
+                                              std::string_view label = "--trajectory: ");
 
 }  // namespace ssl
 

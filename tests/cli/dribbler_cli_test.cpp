@@ -64,7 +64,7 @@ TEST_CASE("dribbler-sim --pivot reduces the bar and runs it", "[cli][dribbler]")
 TEST_CASE("dribbler-sim refuses bad input with exit 2", "[cli][dribbler]") {
   const RunResult mass = runSsltool("dribbler-sim --M 0.1,-0.2");
   CHECK(mass.exit_code == 2);
-  CHECK(mass.err == "ssltool dribbler-sim: error: --M: expected positive masses, got -0.2\n");
+  CHECK(mass.err == "ssltool dribbler-sim: error: --M: expected a positive number, got -0.2\n");
   const RunResult k = runSsltool("dribbler-sim --k2 0");
   CHECK(k.exit_code == 2);
   CHECK(k.err == "ssltool dribbler-sim: error: --k2: expected a positive number, got 0\n");

@@ -83,7 +83,7 @@ TEST_CASE("a bad --params file is refused the same way by every subcommand", "[c
   }
   const RunResult missing = runSsltool("heatmap --params " + dir + "/absent.json");
   CHECK(missing.exit_code == 2);
-  CHECK(missing.err == "ssltool heatmap: error: --params " + dir + "/absent.json: cannot read the file\n");
+  CHECK(missing.err == "ssltool heatmap: error: --params " + dir + "/absent.json: cannot read the file: No such file or directory\n");
   const RunResult division = runSsltool("possession --division C");
   CHECK(division.exit_code == 2);
   CHECK_THAT(division.err, Catch::StartsWith("ssltool possession: error: --division C"));

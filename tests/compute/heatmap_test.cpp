@@ -48,7 +48,26 @@ TEST_CASE("makeGrid includes both ends and refuses bad grids", "[compute][grid]"
   CHECK_THROWS_AS(makeGrid(1.0, 0.0, 0.0, 1.0, 0.1, "--grid"), InputError);
   CHECK_THROWS_AS(makeGrid(0.0, 1.0, 0.0, 1.0, 0.0, "--grid"), InputError);
   CHECK_THROWS_AS(makeGrid(0.0, 1.0, 0.0, std::nan(""), 0.1, "--grid"), InputError);
-  CHECK_THROWS_AS(makeGrid(-6.0, 6.0, -4.5, 4.5, 1e-4, "--res"), InputError);  // 10^10 cells
+  CHECK_THROWS_WITH(makeGrid(-6.0, 6.0, -4.5, 4.5, 1e-4, "--res"),  // 10^10 cells
+                    "--res: 120001 x 90001 cells is more than 100 million, the cap (docs/bounds.md)");
+}
+
+TEST_CASE("a heatmap request outside the bounds is refused, naming the option", "[compute][heatmap][bounds]") {
+  const FieldGeometry field = Params::defaults().field;
+  HeatmapRequest request;
+  request.ball_vel = {0, 20};
+  request.robot_vel = {-20, 0};
+  CHECK_NOTHROW(validateHeatmapRequest(request, field));
+  request.ball_vel = {1e200, 0};  // used to reach the ball model's SSL_DEMAND in every cell
+  CHECK_THROWS_WITH(validateHeatmapRequest(request, field),
+                    "--ball-vel: 1e+200,0 m/s is faster than 20 m/s (docs/bounds.md)");
+  request.ball_vel = {0, 0};
+  request.robot_vel = {0, 20.5};
+  CHECK_THROWS_WITH(validateHeatmapRequest(request, field),
+                    "--robot-vel: 0,20.5 m/s is faster than 20 m/s (docs/bounds.md)");
+  request.robot_vel = {0, 0};
+  request.ball_pos = {7, 0};
+  CHECK_THROWS_WITH(validateHeatmapRequest(request, field), "--ball-pos: 7,0 is outside the field and its boundary");
 }
 
 TEST_CASE("the heatmap is the predict time per cell", "[compute][heatmap]") {

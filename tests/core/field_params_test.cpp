@@ -27,7 +27,8 @@ TEST_CASE("divisionField gives A, B or a venue's file", "[core][params][field]")
   CHECK(b.goal_width == 1.0);
   CHECK_THROWS_WITH(divisionField(""), "--division: expected A, B or a field JSON file, got ''");
   CHECK_THROWS_WITH(divisionField("/nonexistent/f.json"),
-                    "--division /nonexistent/f.json (expected A, B or a field JSON file): cannot read the file");
+                    "--division /nonexistent/f.json (expected A, B or a field JSON file): cannot read the file: No such file "
+                    "or directory");
 }
 
 TEST_CASE("the field's keys fit in one another", "[core][params][field]") {

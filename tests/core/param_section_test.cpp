@@ -22,15 +22,15 @@ namespace {
 using nlohmann::json;
 
 struct Toy {
-  double a = 0;           // [m], > 0
-  double b = 0;           // [-], finite, at most a
-  std::vector<double> l;  // [kg], each > 0
+  double a = 0;           // [m], > 0, at most 10
+  double b = 0;           // [-], finite, at most a, at least -5
+  std::vector<double> l;  // [kg], each > 0, at most 100
 };
 
 constexpr ParamKey<Toy> kToyKeys[] = {
-    {"toy.a", ParamRule::kPositive, "m", "a length", &Toy::a},
-    {"toy.b", ParamRule::kFinite, "", "a ratio", &Toy::b},
-    {"toy.l", "kg", "masses", &Toy::l},
+    {"toy.a", ParamRule::kPositive, Range{0, 10}, "m", "a length", &Toy::a},
+    {"toy.b", ParamRule::kFinite, Range{-5, 5}, "", "a ratio", &Toy::b},
+    {"toy.l", Range{0, 100}, "kg", "masses", &Toy::l},
 };
 
 void toyRelations(const Toy& t, std::string_view label) {
@@ -69,6 +69,16 @@ TEST_CASE("a section's defaults are read whole and written back", "[core][params
   CHECK(kToyKeys[2].name() == "l");
   CHECK(kToyKeys[0].spec().rule == "a positive number");
   CHECK(kToyKeys[2].spec().rule == "a non-empty list of positive numbers");
+  CHECK(kToyKeys[0].spec().range.hi == 10.0);
+}
+
+TEST_CASE("every key's range is checked after its rule, naming the bound with its unit", "[core][params]") {
+  // The rule's message comes first (a is positive), then the range's (at most 10 m).
+  CHECK(overlayError(R"({"a": -1})") == "f.json: toy.a: expected a positive number, got -1");
+  CHECK(overlayError(R"({"a": 1e200})") == "f.json: toy.a: expected at most 10 m, got 1e+200");
+  CHECK(overlayError(R"({"a": 10})") == "(no error)");  // the ends are in
+  CHECK(overlayError(R"({"b": -6})") == "f.json: toy.b: expected at least -5, got -6");
+  CHECK(overlayError(R"({"l": [1, 101]})") == "f.json: toy.l[1]: expected at most 100 kg, got 101");
 }
 
 TEST_CASE("an overlay sets only the keys it names, with the shared messages", "[core][params]") {

@@ -156,6 +156,82 @@ TEST_CASE("bad dribbler input is refused", "[dribbler]") {
   CHECK_THROWS_WITH(validateDribbler(m, o, "--"), "--dt: expected a positive number, got 0");
 }
 
+TEST_CASE("dribbler input outside its bounds is refused, naming the bound", "[dribbler][bounds]") {
+  const DribblerModel table = tableOne(0.05);
+  DribblerRunOptions o;
+  DribblerModel m = table;
+  m.f = 1e308;  // used to run and report x1_steady = 1e306 and settle_time null
+  CHECK_THROWS_WITH(validateDribbler(m, o, "--"), "--f: expected at most 1000 N, got 1e+308");
+  m = table;
+  m.M = 1e-300;
+  CHECK_THROWS_WITH(validateDribbler(m, o, "--"), "--M: expected at least 0.0001 kg, got 1e-300");
+  m = table;
+  m.v0 = -21;
+  CHECK_THROWS_WITH(validateDribbler(m, o, "--"), "--v0: expected at least -20 m/s, got -21");
+  o.t_end = 1e5;  // used to run for tens of minutes
+  CHECK_THROWS_WITH(validateDribbler(table, o, "--"), "--t-end: expected at most 86400 s, got 100000");
+  o = DribblerRunOptions{};
+  o.dt = 1e-8;  // 2e8 steps: used to grow past 3 GB
+  CHECK_THROWS_WITH(validateDribbler(table, o, "--"),
+                    "--dt: steps (t-end / dt): 2e+08, more than the cap of 1e+07 (docs/bounds.md)");
+  o.dt = 2e-7;  // 1e7 steps: the cap itself
+  CHECK_NOTHROW(validateDribbler(table, o, "--"));
+  o = DribblerRunOptions{};
+  o.tolerance = 0;
+  CHECK_THROWS_WITH(validateDribbler(table, o, "--"), "--tolerance: expected a positive number, got 0");
+}
+
+TEST_CASE("an RK4 step longer than the model's fastest time scale is refused", "[dribbler][bounds]") {
+  // Hand case: m = M = 1 kg, k1 = 4 N/m, no damping, k2 = 0.01 N/m (nearly free): in contact the
+  // two masses oscillate against each other at omega^2 = k1 (1/m + 1/M) = 8, |lambda| = 2.828 1/s.
+  const DribblerModel hand{1.0, 1.0, 4.0, 0.01, 0.0, 0.0, 1.0, 0.0};
+  CHECK(dribblerFastestRate(hand) == Approx(std::sqrt(8.0 + 0.01)).margin(1e-3));
+  // Table 1 at M = 0.05 kg: the contact mode's |lambda| is about 395 1/s, so dt <= 2.5 ms.
+  const DribblerModel table = tableOne(0.05);
+  CHECK(dribblerFastestRate(table) == Approx(394.9).margin(0.1));
+  DribblerRunOptions o;
+  o.dt = 0.05;  // used to report a 23 km bounce
+  CHECK_THROWS_WITH(validateDribbler(table, o, "--"),
+                    Catch::StartsWith("--dt: 0.05 s is longer than the model's fastest time scale, 0.00253 s"));
+  o.dt = 0.0025;
+  CHECK_NOTHROW(validateDribbler(table, o, "--"));
+  // At the largest step taken every metric is finite and the bounce stays on the millimetre scale.
+  const DribblerRun run = simulateDribbler(table, o);
+  CHECK(std::isfinite(run.metrics.settle_time));
+  CHECK(run.metrics.max_gap < 0.1);
+  // The adaptive method controls its own steps: dt is only its largest.
+  o.dt = 0.05;
+  o.method = DribblerMethod::kAdaptive;
+  CHECK_NOTHROW(validateDribbler(table, o, "--"));
+}
+
+TEST_CASE("sweeps are capped in runs, steps and recorded samples", "[dribbler][sweep][bounds]") {
+  const DribblerModel base = tableOne(0.05);
+  DribblerRunOptions o;
+  CHECK_THROWS_WITH(sweepCases(base, o, {0.05}, {parseSweep("k1=1000:4000:1000000"), parseSweep("c1=1:2:1000000")}),
+                    "--sweep: runs (masses x sweep values): 1e+12, more than the cap of 1e+06 (docs/bounds.md)");
+  // 2 s at 1e-4 s is 2e4 steps a run: 10^4 runs are 2e8 steps.
+  CHECK_THROWS_WITH(sweepCases(base, o, {0.05}, {parseSweep("k1=1000:4000:10000")}),
+                    "--sweep: steps of every run together (t-end / dt each): 2e+08, more than the cap of 1e+08 "
+                    "(docs/bounds.md)");
+  o.record = true;
+  o.dt = 1e-6;  // 2e6 samples of one run to write
+  CHECK_THROWS_WITH(sweepCases(base, o, {0.05}, {}),
+                    "--dt: samples to record for --csv or --plot (t-end / dt each): 2e+06, more than the cap of 1e+06 "
+                    "(docs/bounds.md)");
+}
+
+TEST_CASE("the pivot's inputs and the model it gives are bounded", "[dribbler][pivot][bounds]") {
+  CHECK_THROWS_WITH(pivotEquivalent({1e3, 0.06, 0.03, 0.04, 0.16, 0.032}, "--"),
+                    "--bar-mass: expected at most 100 kg, got 1000");
+  // I = 1.2e-4 kg m^2 (the hand case above) over L^2 = 1e-8 m^2: M = 12000 kg.
+  CHECK_THROWS_WITH(pivotEquivalent({0.1, 0.06, 0.03, 1e-4, 0.16, 0.032}, "--"),
+                    Catch::StartsWith("--pivot: the bar gives M = 1") &&
+                        Catch::Contains(" kg: expected at most 100 kg, got 1"));
+  CHECK_THROWS_WITH(pivotEquivalent({0.1, 0.06, 0.03, 1e-300, 0.16, 0.032}, "--"),
+                    "--pivot: the bar gives M = inf kg: expected a finite number, got inf");
+}
+
 TEST_CASE("sweeps include both ends and refuse bad ranges", "[dribbler][sweep]") {
   const SweepAxis a = parseSweep("k1=1000:4000:4");
   CHECK(a.name == "k1");

@@ -29,4 +29,18 @@ TEST_CASE("readTextInput names the option and the path of a file it cannot read"
   CHECK_THROWS_WITH(readTextInput("--calib", path), "--calib " + path + ": cannot read the file: No such file or directory");
 }
 
+TEST_CASE("readTextInput refuses a directory and stops past its cap", "[formats][text_input][bounds]") {
+  const test::TempDir temp("text_input_bounds");
+  const std::string dir = temp.path().string();
+  CHECK_THROWS_WITH(readTextInput("--input", dir), "--input " + dir + ": cannot read the file: it is a directory");
+  const std::string path = (temp.path() / "big.jsonl").string();
+  std::ofstream(path, std::ios::binary) << std::string(2048, 'x');
+  CHECK(readTextInput("--input", path, 2048).size() == 2048);
+  CHECK_THROWS_WITH(readTextInput("--input", path, 2047),
+                    "--input " + path + ": larger than the cap of 2047 bytes on a whole-text input (docs/bounds.md)");
+  // A device without end stops at the cap (a small one here; 256 MiB by default).
+  CHECK_THROWS_WITH(readTextInput("--state", "/dev/zero", 4096),
+                    "--state /dev/zero: larger than the cap of 4096 bytes on a whole-text input (docs/bounds.md)");
+}
+
 }  // namespace ssl

@@ -69,6 +69,28 @@ TEST_CASE("parseYawCsv errors name the label line and column", "[imu][csv]") {
                                       "got '0.2'"));
 }
 
+TEST_CASE("times and yaws outside their bounds are refused", "[imu][csv][bounds]") {
+  // t = -1e308 then 1e308: their difference overflowed and reached wrapAngle's SSL_DEMAND.
+  CHECK_THROWS_MATCHES(parseYawCsv("t,robot_id,imu_yaw,vision_yaw\n-1e308,1,0,0\n1e308,1,0,0\n", "--input m.csv"),
+                       InputError, Catch::Message("--input m.csv: line 2: t: expected at least -1e+10 s, got -1e+308"));
+  CHECK_THROWS_MATCHES(parseImuCsv("t,robot_id,imu_yaw\n0,1,1e7\n", "--imu i.csv"), InputError,
+                       Catch::Message("--imu i.csv: line 2: imu_yaw: expected at most 1e+06 rad, got 10000000"));
+  CHECK_THROWS_MATCHES(parseVisionCsv("t,robot_id,vision_yaw\n2e10,1,0\n", "v"), InputError,
+                       Catch::Message("v: line 2: t: expected at most 1e+10 s, got 20000000000"));
+  // At the bounds themselves the rows are read, and a calibration over them is finite.
+  const std::vector<YawSample> rows =
+      parseYawCsv("t,robot_id,imu_yaw,vision_yaw\n-1e10,1,1e6,0.5\n0,1,0.1,0\n1e10,1,-1e6,0\n", "x");
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0].t_s == -1e10);
+  CHECK(rows[2].imu_yaw_rad == -1e6);
+  YawCalibrationOptions options;
+  options.min_inliers = 2;
+  for (const YawCalibration& c : calibrateYaw(rows, options)) {
+    CHECK(std::isfinite(c.offset_rad));
+    CHECK(std::isfinite(c.drift_rad_per_s));
+  }
+}
+
 TEST_CASE("parseYawCsv errors on the header", "[imu][csv]") {
   CHECK_THROWS_MATCHES(parseYawCsv("t,robot_id,imu_yaw\n0,1,0\n", "--input log.csv"), InputError,
                        Catch::Message("--input log.csv: line 1: missing column 'vision_yaw', expected "

@@ -65,8 +65,11 @@ TEST_CASE("trackline vision case comes closer to the IMU case without latency an
 
 TEST_CASE("trackline refuses a run that is too long", "[imu][trackline]") {
   TracklineParams p = defaults();
-  p.duration = 1e5;  // 10^8 steps at 1 kHz
-  CHECK_THROWS_AS(simulateTrackline(p), InputError);
+  p.duration = 1e5;  // 10^8 steps at 1 kHz, and more than a day
+  CHECK_THROWS_WITH(simulateTrackline(p), "trackline: trackline.duration: expected at most 86400 s, got 100000");
+  p.duration = 2e4;  // 2 x 10^7 steps
+  CHECK_THROWS_WITH(simulateTrackline(p), "trackline: trackline.duration: duration x imu_rate (the simulation steps) "
+                                          "is 2e+07, more than the cap of 1e+07 (docs/bounds.md)");
   p = defaults();
   p.imu_rate = 0;
   CHECK_THROWS_AS(simulateTrackline(p), InputError);

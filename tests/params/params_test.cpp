@@ -9,7 +9,10 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "ssltool/core/error.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ssl {
@@ -115,7 +118,8 @@ TEST_CASE("loadParams reads files and reports unreadable ones", "[params]") {
   const Params p = loadParams({"B", file.path.string()});
   CHECK(p.pursuit.w1 == 0.25);
   CHECK(p.field.length == 9.0);
-  CHECK_THROWS_WITH(loadParams({"A", "/nonexistent/p.json"}), "--params /nonexistent/p.json: cannot read the file");
+  CHECK_THROWS_WITH(loadParams({"A", "/nonexistent/p.json"}),
+                    "--params /nonexistent/p.json: cannot read the file: No such file or directory");
   const TempFile broken("{\"robot\": ", "broken.json");
   CHECK_THROWS_WITH(loadParams({"A", broken.path.string()}), Catch::StartsWith("--params " + broken.path.string() + ": not valid JSON"));
 }
@@ -167,6 +171,51 @@ TEST_CASE("every key is documented with a unit and a rule", "[params]") {
   CHECK(paramSpecs().front().key == "ball.acc_slide");
   CHECK(paramSpecs()[paramSpecs().size() - 2].key == "tracker.robot_timeout");
   CHECK(paramSpecs().back().key == "dribbler.M");
+}
+
+TEST_CASE("every key has a range, and docs/bounds.md lists each as the library has it", "[params][bounds]") {
+  const std::string docs = test::readFile(std::filesystem::path(SSL_SOURCE_DIR) / "docs" / "bounds.md");
+  REQUIRE_FALSE(docs.empty());
+  for (const ParamSpec& spec : paramSpecs()) {
+    const std::string row = fmt::format("| `{}` | {} | {} | [{:g}, {:g}] |", spec.key, spec.unit.empty() ? "1" : spec.unit,
+                                        spec.rule, spec.range.lo, spec.range.hi);
+    INFO("the row docs/bounds.md needs: " << row);
+    CHECK_THAT(docs, Catch::Contains(row + "\n"));
+  }
+}
+
+TEST_CASE("parameters outside their bounds are refused, naming the bound", "[params][bounds]") {
+  // The issue's cases: a step of 1e-17 s ran for tens of minutes, tracker noises of 1e200 gave
+  // states at [null, null], limits near 0 made every time infinite.
+  CHECK(overlayError(json::parse(R"({"pursuit": {"dt": 1e-17}})")) ==
+        "--params p.json: pursuit.dt: expected at least 1e-09 s, got 1e-17");
+  CHECK_THAT(overlayError(json::parse(R"({"pursuit": {"dt": 1e-6}})")),
+             Catch::StartsWith("--params p.json: pursuit.dt: 1e-06 s makes 5.16308e+07 search steps"));
+  CHECK(overlayError(json::parse(R"({"tracker": {"ball_accel_noise": 1e200}})")) ==
+        "--params p.json: tracker.ball_accel_noise: expected at most 1000 m/s^1.5, got 1e+200");
+  CHECK(overlayError(json::parse(R"({"tracker": {"robot_pos_noise": 1e-300}})")) ==
+        "--params p.json: tracker.robot_pos_noise: expected at least 1e-06 m, got 1e-300");
+  CHECK(overlayError(json::parse(R"({"robot": {"v_max": 1e-300}})")) ==
+        "--params p.json: robot.v_max: expected at least 0.01 m/s, got 1e-300");
+  CHECK(overlayError(json::parse(R"({"field": {"length": 1e9}})")) ==
+        "--params p.json: field.length: expected at most 100 m, got 1000000000");
+  CHECK(overlayError(json::parse(R"({"dribbler": {"M": [0.05, 1e308]}})")) ==
+        "--params p.json: dribbler.M[1]: expected at most 100 kg, got 1e+308");
+  CHECK(overlayError(json::parse(R"({"trackline": {"duration": 86400}})")) ==
+        "--params p.json: trackline.duration: duration x imu_rate (the simulation steps) is 8.64e+07, more than the "
+        "cap of 1e+07 (docs/bounds.md)");
+  // At the ends of the ranges the parameters are taken.
+  CHECK(overlayError(json::parse(R"({"robot": {"v_max": 20, "a_max": 0.01}, "ball": {"acc_roll": -0.01}})")) ==
+        "(no error)");
+}
+
+TEST_CASE("a parameter file nested too deep is refused before it is parsed", "[params][bounds]") {
+  const TempFile deep(std::string(100000, '[') + std::string(100000, ']'));
+  CHECK_THROWS_WITH(loadParams({"A", deep.path.string()}),
+                    "--params " + deep.path.string() + ": JSON nested deeper than 64 levels (line 1, column 65)");
+  CHECK_THROWS_WITH(loadParams({deep.path.string(), ""}),
+                    "--division " + deep.path.string() +
+                        " (expected A, B or a field JSON file): JSON nested deeper than 64 levels (line 1, column 65)");
 }
 
 TEST_CASE("a Params is the prediction's parameters with the other sections", "[params]") {

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
 #include "support/property.hpp"
@@ -296,11 +297,21 @@ TEST_CASE("the built-in opponent profiles load and bad profiles are refused", "[
   CHECK(error(R"({"robot": {"v_max": 0, "a_max": 3}, "reaction_delay": 0, "mode": "best"})") ==
         "p.json: robot.v_max: expected a positive number, got 0");
   CHECK(error(R"({"robot": {"v_max": 3, "a_max": 3}, "mode": "best"})") == "p.json: reaction_delay: missing key");
+  // The bounds of core/bounds.hpp: limits near 0 made every time infinite (an SSL_DEMAND).
+  CHECK(error(R"({"robot": {"v_max": 1e-300, "a_max": 1e-300}, "reaction_delay": 0, "mode": "best"})") ==
+        "p.json: robot.v_max: expected at least 0.01 m/s, got 1e-300");
+  CHECK(error(R"({"robot": {"v_max": 3, "a_max": 1e-300}, "reaction_delay": 0, "mode": "best"})") ==
+        "p.json: robot.a_max: expected at least 0.01 m/s^2, got 1e-300");
+  CHECK(error(R"({"robot": {"v_max": 21, "a_max": 3}, "reaction_delay": 0, "mode": "best"})") ==
+        "p.json: robot.v_max: expected at most 20 m/s, got 21");
+  CHECK(error(R"({"robot": {"v_max": 3, "a_max": 3}, "reaction_delay": 11, "mode": "best"})") ==
+        "p.json: reaction_delay: expected at most 10 s, got 11");
   CHECK(error(R"({"robot": {"v_max": 3, "a_max": 3}, "reaction_delay": 0, "mode": "best", "speed": 1})") ==
         "p.json: speed: unknown key (a profile has: description, robot, reaction_delay, mode)");
   CHECK_THROWS_WITH(loadOpponentProfile("nobody"),
                     Catch::StartsWith("--opponent nobody: unknown profile (built in: default, fast, slow-intercept"));
-  CHECK_THROWS_WITH(loadOpponentProfile("/nonexistent/p.json"), "--opponent /nonexistent/p.json: cannot read the file");
+  CHECK_THROWS_WITH(loadOpponentProfile("/nonexistent/p.json"),
+                    "--opponent /nonexistent/p.json: cannot read the file: No such file or directory");
 }
 
 TEST_CASE("goalies come from the referee else from the fallback", "[predict][possession]") {
@@ -320,18 +331,49 @@ TEST_CASE("goalies come from the referee else from the fallback", "[predict][pos
 }
 
 TEST_CASE("validatePossessionState refuses what possession cannot read", "[predict][possession]") {
+  const FieldGeometry field = Params::defaults().field;
   WorldState s = stateWith({0, 0}, {0, 0}, {robot(TeamColor::kBlue, 1, {0, 1}), robot(TeamColor::kBlue, 1, {1, 1})});
-  CHECK_THROWS_WITH(validatePossessionState(s, "s: "), "s: robots[1]: blue robot 1 appears twice (also robots[0])");
+  CHECK_THROWS_WITH(validatePossessionState(s, field, "s: "), "s: robots[1]: blue robot 1 appears twice (also robots[0])");
   s.robots[1].team = TeamColor::kYellow;
-  CHECK_NOTHROW(validatePossessionState(s, "s: "));
+  CHECK_NOTHROW(validatePossessionState(s, field, "s: "));
   s.robots[1].id = 16;
-  CHECK_THROWS_WITH(validatePossessionState(s, "s: "), "s: robots[1].id: expected an integer in 0..15, got 16");
+  CHECK_THROWS_WITH(validatePossessionState(s, field, "s: "), "s: robots[1].id: expected an integer in 0..15, got 16");
   s.robots[1].id = 2;
   s.robots[1].vel.x() = std::nan("");
-  CHECK_THROWS_WITH(validatePossessionState(s, "s: "), "s: robots[1]: expected finite numbers");
+  CHECK_THROWS_WITH(validatePossessionState(s, field, "s: "), "s: robots[1].vel: expected finite numbers, got nan,0");
   s.robots[1].vel.x() = 0;
+  // Checked against the field as predict is, with the world state's 10 x the field: a robot at
+  // 1e308 m used to give "theirs" at a -nan time.
+  s.robots[1].pos = {1e308, 0};
+  CHECK_THROWS_WITH(validatePossessionState(s, field, "s: "), Catch::StartsWith("s: robots[1].pos: 1e+308,0 m is outside"));
+  s.robots[1].pos = {1, 1};
   s.ours.reset();
-  CHECK_THROWS_WITH(validatePossessionState(s, "s: "), Catch::StartsWith("s: ours: missing key"));
+  CHECK_THROWS_WITH(validatePossessionState(s, field, "s: "), Catch::StartsWith("s: ours: missing key"));
+}
+
+TEST_CASE("possession at the corners of the bounds is finite", "[predict][possession][bounds]") {
+  // Robots at the far corners of 10 x the field, at 20 m/s, an opponent at the slowest limits and
+  // the longest delay: every time finite.
+  const Params params = Params::defaults();
+  OpponentProfile slow = loadOpponentProfile("default");
+  slow.robot = RobotParams{kSpeedLimitRange_mps.lo, kAccelerationRange_mps2.lo};
+  slow.reaction_delay = 10;
+  const WorldState s = stateWith({6.5, 4.7}, {-12, 16},
+                                 {RobotState{TeamColor::kBlue, 1, {-66, -48}, {20, 0}, 0, 1000, false},
+                                  RobotState{TeamColor::kBlue, 2, {66, 48}, {0, -20}, 0, 0, false},
+                                  RobotState{TeamColor::kYellow, 1, {-66, 48}, {-20, 0}, 0, 0, false},
+                                  RobotState{TeamColor::kYellow, 2, {0, 0}, {0, 20}, 0, 0, false}});
+  REQUIRE_NOTHROW(validatePossessionState(s, params.field, ""));
+  for (bool all : {false, true}) {
+    PossessionOptions options;
+    options.all_robots = all;
+    const PossessionResult r = predictPossession(params, params.possession, slow, s, options);
+    REQUIRE(r.our_best);
+    REQUIRE(r.their_best);
+    CHECK(std::isfinite(r.our_best->time));
+    CHECK(std::isfinite(r.their_best->time));
+    CHECK(allFinite(r.their_best->result.point));
+  }
 }
 
 TEST_CASE("the lower bound never exceeds a prediction (seeded sweep)", "[predict][possession][property]") {

@@ -9,6 +9,8 @@
 #include "support/property.hpp"
 #include "support/random_scenarios.hpp"
 
+#include "ssltool/core/angles.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/model/ball_model.hpp"
 #include "ssltool/model/robot_motion_2d.hpp"
@@ -233,6 +235,96 @@ TEST_CASE("scenarios outside the field or not finite are refused", "[predict][pu
   sc.robot_vel = {std::nan(""), 0};
   CHECK_THROWS_AS(validateScenario(sc, field, ""), InputError);
   CHECK_THROWS_WITH(validateScenario(sc, field, "", ScenarioNames::kOptions), Catch::StartsWith("--robot-vel: "));
+}
+
+TEST_CASE("scenarios faster than the speed bound are refused", "[predict][pursuit][bounds]") {
+  const FieldGeometry field = Params::defaults().field;
+  PursuitScenario sc;
+  sc.ball_vel = {12, -16};  // 20 m/s, the bound itself
+  sc.robot_vel = {0, 20};
+  CHECK_NOTHROW(validateScenario(sc, field, ""));
+  sc.ball_vel = {1e200, 0};  // its norm overflows: it used to reach the ball model's SSL_DEMAND
+  CHECK_THROWS_WITH(validateScenario(sc, field, "line 1: "),
+                    "line 1: ball_vel: 1e+200,0 m/s is faster than 20 m/s (docs/bounds.md)");
+  sc.ball_vel = {0, 0};
+  sc.robot_vel = {1e160, 0};
+  CHECK_THROWS_WITH(validateScenario(sc, field, "", ScenarioNames::kOptions),
+                    "--robot-vel: 1e+160,0 m/s is faster than 20 m/s (docs/bounds.md)");
+}
+
+TEST_CASE("the pursuit search's steps over the ball's longest path are capped", "[predict][pursuit][bounds]") {
+  Params params = Params::defaults();
+  CHECK_NOTHROW(validatePredictParams(params, "p"));
+  // The longest path: 20 m/s sliding at -3 m/s^2 to 0.64 x 20 = 12.8 m/s (2.4 s), then rolling at
+  // -0.26 m/s^2 to rest (49.23 s): 51.63 s, which at 1e-6 s is 5.2e7 steps.
+  params.pursuit.dt = 1e-6;
+  CHECK_THROWS_WITH(validatePredictParams(params, "--params p.json"),
+                    "--params p.json: pursuit.dt: 1e-06 s makes 5.16308e+07 search steps over the ball's longest path "
+                    "(51.63 s from 20 m/s to rest), more than the cap of 1e+06 (docs/bounds.md)");
+  params.pursuit.dt = 51.63077 / 1e6 * 1.001;  // just within the cap
+  CHECK_NOTHROW(validatePredictParams(params, "p"));
+}
+
+TEST_CASE("a trajectory longer than its sample cap is refused, not written", "[predict][pursuit][bounds]") {
+  // A robot at 20 m/s that brakes at 0.01 m/s^2 needs 2000 s to stop: 200,001 samples at 10 ms.
+  Params params = Params::defaults();
+  params.robot = RobotParams{3.0, 0.01};
+  PursuitScenario sc;
+  sc.ball_pos = {0, 0};
+  sc.robot_pos = {-1, 0};
+  sc.robot_vel = {20, 0};
+  const PursuitResult r = predictInterception(params, sc, SearchMethod::kFast);
+  REQUIRE(std::isfinite(r.robot_motion_time));
+  REQUIRE(r.robot_motion_time > 2000.0);
+  CHECK_THROWS_WITH(robotTrajectory(params, sc, r),
+                    Catch::StartsWith("--trajectory: the robot's motion of ") &&
+                        Catch::EndsWith("more than the cap of 100000 (docs/bounds.md)"));
+  CHECK(robotTrajectory(params, sc, r, 0.1).size() > 20000);  // at 0.1 s it fits
+}
+
+TEST_CASE("predictions at the corners of the bounds are finite (seeded sweep)", "[predict][pursuit][property][bounds]") {
+  // Every combination of the extremes that parameters and scenarios may take: no abort, no NaN.
+  std::mt19937_64 rng(propertySeed());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto pick = [&](double lo, double hi) { return unit(rng) < 0.5 ? (unit(rng) < 0.5 ? lo : hi) : lo + (hi - lo) * unit(rng); };
+  const int count = propertyCount(60);
+  for (int i = 0; i < count; ++i) {
+    Params params = Params::defaults();
+    params.robot.v_max = pick(kSpeedLimitRange_mps.lo, kSpeedLimitRange_mps.hi);
+    params.robot.a_max = pick(kAccelerationRange_mps2.lo, kAccelerationRange_mps2.hi);
+    params.ball.acc_slide = pick(kDecelerationRange_mps2.lo, kDecelerationRange_mps2.hi);
+    params.ball.acc_roll = pick(kDecelerationRange_mps2.lo, kDecelerationRange_mps2.hi);
+    params.ball.k_switch = pick(0, 1);
+    const double hx = 0.5 * params.field.length + params.field.boundary_width_goal;
+    const double hy = 0.5 * params.field.width + params.field.boundary_width_touch;
+    const double angle_b = 2 * kPi * unit(rng), angle_r = 2 * kPi * unit(rng);
+    const double speed_b = pick(0, kMaxSpeed_mps), speed_r = pick(0, kMaxSpeed_mps);
+    PursuitScenario sc;
+    sc.ball_pos = {pick(-hx, hx), pick(-hy, hy)};
+    sc.robot_pos = {pick(-hx, hx), pick(-hy, hy)};
+    sc.ball_vel = speed_b * Vec2(std::cos(angle_b), std::sin(angle_b));
+    sc.robot_vel = speed_r * Vec2(std::cos(angle_r), std::sin(angle_r));
+    REQUIRE_NOTHROW(validateScenario(sc, params.field, ""));
+    if (!([&] {
+          try {
+            validatePredictParams(params, "p");
+            return true;
+          } catch (const InputError&) {
+            return false;  // a slow ball path at 10 ms steps past the cap: refused, as it should be
+          }
+        }())) {
+      continue;
+    }
+    for (SearchMethod method : {SearchMethod::kFast, SearchMethod::kScan}) {
+      const PursuitResult r = predict(params, sc, PredictMode::kBest, method);
+      CAPTURE(i, params.robot.v_max, params.robot.a_max, params.ball.acc_slide, params.ball.acc_roll, sc.ball_pos,
+              sc.ball_vel, sc.robot_pos, sc.robot_vel);
+      CHECK(std::isfinite(r.time));
+      CHECK(r.time >= 0);
+      CHECK(allFinite(r.point));
+      CHECK(allFinite(r.robot_velocity));
+    }
+  }
 }
 
 }  // namespace ssl

@@ -1,8 +1,10 @@
 // What every module's parameter section (core/param_section.hpp) must satisfy, checked by the
-// modules' *_params_test.cpp: its compiled-in defaults are complete and within their rules, every
-// key is documented and named "SECTION.name", and the keys bind every member of the struct once.
+// modules' *_params_test.cpp: its compiled-in defaults are complete and within their rules and
+// ranges, every key is documented and named "SECTION.name", every range is finite and leaves values
+// its rule allows, and the keys bind every member of the struct once.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -32,6 +34,11 @@ void checkParamSection(const ParamSection<S>& section) {
     CHECK_FALSE(k.doc.empty());
     CHECK((k.number == nullptr) != (k.list == nullptr));
     CHECK((k.list != nullptr) == (k.rule == ParamRule::kPositiveList));
+    // A finite range with values the rule allows: its upper end, or its lower one (negative rules).
+    CHECK(std::isfinite(k.range.lo));
+    CHECK(std::isfinite(k.range.hi));
+    CHECK(k.range.lo < k.range.hi);
+    CHECK((satisfiesRule(k.rule, k.range.hi) || satisfiesRule(k.rule, k.range.lo)));
     for (std::size_t j = 0; j < i; ++j) {
       CHECK(section.keys[j].name() != k.name());
       if (k.number != nullptr) CHECK(section.keys[j].number != k.number);
