@@ -73,7 +73,8 @@ TEST_CASE("predict --input refuses a line beyond the bounds; --keep-going goes o
   std::string first, second;
   std::getline(lines, first);
   std::getline(lines, second);
-  CHECK(json::parse(first)["error"] == "line 1: ball_vel: 1e+200,0 m/s is faster than 20 m/s (docs/bounds.md)");
+  CHECK(json::parse(first)["error"] ==
+        "--input " + in.string() + ": line 1: ball_vel: 1e+200,0 m/s is faster than 20 m/s (docs/bounds.md)");
   CHECK(json::parse(second).contains("time"));
 }
 
@@ -99,7 +100,7 @@ TEST_CASE("possession refuses a robot at 1e308 m and a profile at 1e-300 m/s", "
                "--input " + dir + "/s.jsonl: line 1: " + outside);
   const RunResult kept = runSsltool("possession --keep-going --input " + dir + "/s.jsonl");
   CHECK(kept.exit_code == 0);
-  CHECK_THAT(kept.out, Catch::StartsWith("{\"error\":\"line 1: " + outside + "\",\"line\":1}\n"));
+  CHECK_THAT(kept.out, Catch::StartsWith("{\"error\":\"--input " + dir + "/s.jsonl: line 1: " + outside + "\",\"line\":1}\n"));
   CHECK(kept.out.find("nan") == std::string::npos);
   writeFile(tmp.path() / "p.json", R"({"robot": {"v_max": 1e-300, "a_max": 1e-300}, "reaction_delay": 0, "mode": "best"})");
   checkRefused(runSsltool("possession --example --opponent " + dir + "/p.json"), "possession",

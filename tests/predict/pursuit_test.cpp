@@ -298,7 +298,9 @@ TEST_CASE("predictions at the corners of the bounds are finite (seeded sweep)", 
     const double hx = 0.5 * params.field.length + params.field.boundary_width_goal;
     const double hy = 0.5 * params.field.width + params.field.boundary_width_touch;
     const double angle_b = 2 * kPi * unit(rng), angle_r = 2 * kPi * unit(rng);
-    const double speed_b = pick(0, kMaxSpeed_mps), speed_r = pick(0, kMaxSpeed_mps);
+    // Just within the speed bound: 20 m/s times a unit vector can round a bit above 20.
+    const double top = kMaxSpeed_mps * (1 - 1e-12);
+    const double speed_b = pick(0, top), speed_r = pick(0, top);
     PursuitScenario sc;
     sc.ball_pos = {pick(-hx, hx), pick(-hy, hy)};
     sc.robot_pos = {pick(-hx, hx), pick(-hy, hy)};
