@@ -79,6 +79,16 @@ Y stepDormandPrince(const DribblerModel& mdl, const Y& y, double h, bool contact
   return y5;
 }
 
+// A quantity of the model or the pivot bar: positive (or >= 0), then within `range`.
+void checkQuantity(double v, bool positive, const Range& range, std::string_view unit, std::string_view label,
+                   std::string_view name) {
+  if (!std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0))) {
+    throw InputError(
+        fmt::format("{}{}: expected {}, got {}", label, name, positive ? "a positive number" : "a number >= 0", v));
+  }
+  checkRange(v, range, unit, label, name);
+}
+
 double gap(const Y& y) { return y[0] - y[2]; }  // x1 − x2: ≥ 0 in contact
 
 // The metrics, updated at every sample (step ends and switch instants).
@@ -233,11 +243,7 @@ double dribblerFastestRate(const DribblerModel& model) {
 
 void validateDribbler(const DribblerModel& m, const DribblerRunOptions& o, std::string_view label) {
   const auto check = [&](const char* name, double v, const Range& range, bool positive, std::string_view unit) {
-    if (!std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0))) {
-      throw InputError(
-          fmt::format("{}{}: expected {}, got {}", label, name, positive ? "a positive number" : "a number >= 0", v));
-    }
-    checkRange(v, range, unit, label, name);
+    checkQuantity(v, positive, range, unit, label, name);
   };
   check("m", m.m, kMassRange_kg, true, "kg");
   check("M", m.M, kMassRange_kg, true, "kg");
@@ -266,11 +272,7 @@ void validateDribbler(const DribblerModel& m, const DribblerRunOptions& o, std::
 
 PivotEquivalent pivotEquivalent(const PivotBar& bar, std::string_view label) {
   auto check = [&](const char* name, double v, bool allow_zero, const Range& range, std::string_view unit) {
-    if (!std::isfinite(v) || v < 0 || (!allow_zero && v == 0)) {
-      throw InputError(fmt::format("{}{}: expected {}, got {}", label, name,
-                                   allow_zero ? "a number >= 0" : "a positive number", v));
-    }
-    checkRange(v, range, unit, label, name);
+    checkQuantity(v, !allow_zero, range, unit, label, name);
   };
   check("bar-mass", bar.bar_mass, false, kMassRange_kg, "kg");
   check("bar-length", bar.bar_length, false, kLengthRange_m, "m");

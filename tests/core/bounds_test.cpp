@@ -9,22 +9,12 @@
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "support/input_error.hpp"
 #include "ssltool/core/field_params.hpp"
 
 namespace ssl {
-namespace {
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-}  // namespace
+using test::inputErrorOf;
 
 TEST_CASE("a speed is plausible up to 20 m/s, whatever its direction", "[core][bounds]") {
   CHECK(isPlausibleSpeed({20.0, 0.0}));
@@ -32,11 +22,11 @@ TEST_CASE("a speed is plausible up to 20 m/s, whatever its direction", "[core][b
   CHECK_FALSE(isPlausibleSpeed({12.0, 16.1}));
   CHECK_FALSE(isPlausibleSpeed({1e200, 0.0}));  // its square would overflow: refused, not infinite
   CHECK_FALSE(isPlausibleSpeed({std::nan(""), 0.0}));
-  CHECK(errorOf([] { checkSpeed({1e200, 0}, "", "--ball-vel"); }) ==
+  CHECK(inputErrorOf([] { checkSpeed({1e200, 0}, "", "--ball-vel"); }) ==
         "--ball-vel: 1e+200,0 m/s is faster than 20 m/s (docs/bounds.md)");
-  CHECK(errorOf([] { checkSpeed({std::numeric_limits<double>::infinity(), 0}, "line 2: ", "ball_vel"); }) ==
+  CHECK(inputErrorOf([] { checkSpeed({std::numeric_limits<double>::infinity(), 0}, "line 2: ", "ball_vel"); }) ==
         "line 2: ball_vel: expected finite numbers, got inf,0");
-  CHECK(errorOf([] { checkSpeed({0, -20}, "", "v"); }) == "(no error)");
+  CHECK(inputErrorOf([] { checkSpeed({0, -20}, "", "v"); }) == "(no error)");
 }
 
 TEST_CASE("a world state's position lies within 10 x the field and its boundary", "[core][bounds]") {
@@ -48,7 +38,7 @@ TEST_CASE("a world state's position lies within 10 x the field and its boundary"
   CHECK_FALSE(isPlausiblePosition(field, {66.01, 0.0}));
   CHECK_FALSE(isPlausiblePosition(field, {0.0, -48.01}));
   CHECK_FALSE(isPlausiblePosition(field, {1e308, 0.0}));
-  CHECK(errorOf([&] { checkPosition(field, {1e308, 0}, "s: ", "robots[0].pos"); }) ==
+  CHECK(inputErrorOf([&] { checkPosition(field, {1e308, 0}, "s: ", "robots[0].pos"); }) ==
         "s: robots[0].pos: 1e+308,0 m is outside 10 x the field and its boundary (|x| <= 66, |y| <= 48 m; "
         "docs/bounds.md)");
 }
@@ -62,16 +52,16 @@ TEST_CASE("a range includes its ends and names the bound it breaks", "[core][bou
   CHECK(rangeMessage(1e5, kDay, "s") == "expected at most 86400 s, got 100000");
   CHECK(rangeMessage(-1e308, Range{-1e10, 1e10}, "s") == "expected at least -1e+10 s, got -1e+308");
   CHECK(rangeMessage(std::numeric_limits<double>::infinity(), kDay, "") == "expected a finite number, got inf");
-  CHECK(errorOf([&] { checkRange(1e-300, kSpeedLimitRange_mps, "m/s", "p: ", "robot.v_max"); }) ==
+  CHECK(inputErrorOf([&] { checkRange(1e-300, kSpeedLimitRange_mps, "m/s", "p: ", "robot.v_max"); }) ==
         "p: robot.v_max: expected at least 0.01 m/s, got 1e-300");
-  CHECK(errorOf([&] { checkRange(3.0, kSpeedLimitRange_mps, "m/s", "p: ", "robot.v_max"); }) == "(no error)");
+  CHECK(inputErrorOf([&] { checkRange(3.0, kSpeedLimitRange_mps, "m/s", "p: ", "robot.v_max"); }) == "(no error)");
 }
 
 TEST_CASE("a cap refuses more than itself, naming what is counted", "[core][bounds]") {
-  CHECK(errorOf([] { checkCap(2e8, kMaxSimulationSteps, "--dt: ", "steps (t-end / dt)"); }) ==
+  CHECK(inputErrorOf([] { checkCap(2e8, kMaxSimulationSteps, "--dt: ", "steps (t-end / dt)"); }) ==
         "--dt: steps (t-end / dt): 2e+08, more than the cap of 1e+07 (docs/bounds.md)");
-  CHECK(errorOf([] { checkCap(1e7, kMaxSimulationSteps, "--dt: ", "steps"); }) == "(no error)");
-  CHECK(errorOf([] { checkCap(std::nan(""), kMaxSimulationSteps, "--dt: ", "steps"); }) != "(no error)");
+  CHECK(inputErrorOf([] { checkCap(1e7, kMaxSimulationSteps, "--dt: ", "steps"); }) == "(no error)");
+  CHECK(inputErrorOf([] { checkCap(std::nan(""), kMaxSimulationSteps, "--dt: ", "steps"); }) != "(no error)");
 }
 
 TEST_CASE("the derived ranges agree with the table they come from", "[core][bounds]") {

@@ -15,6 +15,7 @@
 
 #include "ssltool/core/error.hpp"
 #include "ssltool/core/param_loader.hpp"
+#include "support/input_error.hpp"
 
 namespace ssl {
 namespace {
@@ -40,17 +41,8 @@ void toyRelations(const Toy& t, std::string_view label) {
 constexpr ParamSection<Toy> kToy{"toy", kToyKeys, "data/params/toy.json", R"({"a": 2, "b": 0.5, "l": [1, 3]})",
                                  &toyRelations};
 
-std::string errorOf(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 std::string overlayError(const char* text) {
-  return errorOf([&] {
+  return test::inputErrorOf([&] {
     Toy t = sectionDefaults(kToy);
     applySection(t, kToy, json::parse(text), "f.json", /*require_all=*/false);
     validateSection(t, kToy, "f.json");
@@ -92,7 +84,7 @@ TEST_CASE("an overlay sets only the keys it names, with the shared messages", "[
   CHECK(overlayError(R"({"l": [1, "x"]})") == "f.json: toy.l: expected a non-empty list of positive numbers, got \"x\"");
   CHECK(overlayError(R"({"l": [1, 0]})") == "f.json: toy.l[1]: expected a positive number, got 0");
   CHECK(overlayError("3") == "f.json: toy: expected an object, got 3");
-  CHECK(errorOf([] { readSection(json::parse(R"({"a": 1, "l": [1]})"), kToy, "g.json"); }) == "g.json: toy.b: missing key");
+  CHECK(test::inputErrorOf([] { readSection(json::parse(R"({"a": 1, "l": [1]})"), kToy, "g.json"); }) == "g.json: toy.b: missing key");
 }
 
 TEST_CASE("validation checks numbers, then lists, then relations", "[core][params]") {
@@ -102,12 +94,12 @@ TEST_CASE("validation checks numbers, then lists, then relations", "[core][param
   CHECK(overlayError(R"({"b": 5})") == "f.json: toy.b: expected at most toy.a");
   Toy t = sectionDefaults(kToy);
   t.b = std::numeric_limits<double>::quiet_NaN();
-  CHECK(errorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) ==
+  CHECK(test::inputErrorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) ==
         "code: toy.b: expected a finite number, got NaN");
   t.b = 0;
   t.l.clear();
-  CHECK(errorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) == "(no error)");
-  CHECK(errorOf([&] { checkSection(t, kToy, "code", ParamCheck::kLists); }) ==
+  CHECK(test::inputErrorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) == "(no error)");
+  CHECK(test::inputErrorOf([&] { checkSection(t, kToy, "code", ParamCheck::kLists); }) ==
         "code: toy.l: expected a non-empty list of positive numbers, got []");
 }
 
