@@ -130,7 +130,7 @@ void writePlot(const std::string& path, const std::vector<YawCalibration>& calib
 void runConvert(const Options& o) {
   if (o.calib.empty()) throw InputError("--convert-target: needs --calib FILE");
   if (o.robot < 0) throw InputError("--convert-target: needs --robot ID");
-  if (!std::isfinite(o.convert_target)) throw InputError("--convert-target: expected a finite angle");
+  checkRange(o.convert_target, kAngleRange_rad, "rad", "", "--convert-target");
   json doc = parseJsonText(readTextInput("--calib", o.calib), fmt::format("--calib {}: ", o.calib));
   const json* robots = nullptr;
   if (doc.contains("imu_calibration") && doc["imu_calibration"].contains("robots")) robots = &doc["imu_calibration"]["robots"];
@@ -142,6 +142,7 @@ void runConvert(const Options& o) {
     if (!r.contains(key) || !r[key].is_number()) {
       throw InputError(fmt::format("--calib {}: robot {}: {}: expected a number", o.calib, o.robot, key));
     }
+    checkRange(r[key].get<double>(), kAngleRange_rad, "rad", fmt::format("--calib {}: robot {}: ", o.calib, o.robot), key);
     const double theta_imu = wrapAngle(o.convert_target + r[key].get<double>());
     fmt::print("{}\n", json{{"theta_imu", theta_imu}}.dump());
     return;
@@ -211,9 +212,7 @@ void run(const Options& o, const Context& ctx) {
     calibrations = calibrateYaw(samples, options);
   } else {
     if (o.imu.empty() || o.vision.empty()) throw InputError("--imu and --vision go together");
-    if (!std::isfinite(o.vision_latency) || o.vision_latency < 0) {
-      throw InputError(fmt::format("--vision-latency: expected a number >= 0, got {}", o.vision_latency));
-    }
+    checkRange(o.vision_latency, kDurationRange_s, "s", "", "--vision-latency");
     const std::vector<ImuSample> imu = parseImuCsv(readTextInput("--imu", o.imu), "--imu " + o.imu);
     const std::vector<VisionSample> vision = parseVisionCsv(readTextInput("--vision", o.vision), "--vision " + o.vision);
     if (o.estimate_latency) {

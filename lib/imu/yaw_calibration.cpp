@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "ssltool/core/angles.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 
 namespace ssl {
@@ -237,6 +238,7 @@ void validateLatencyRange(double max_latency_s, double step_s) {
         fmt::format("latency step: expected a positive number of seconds up to the max latency {}, got {}",
                     max_latency_s, step_s));
   }
+  checkCap(max_latency_s / step_s, kMaxScanSteps, "max latency: ", "latencies to try (max latency / step)");
 }
 
 }  // namespace

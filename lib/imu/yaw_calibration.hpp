@@ -116,8 +116,8 @@ std::vector<YawCalibration> calibrateYaw(std::span<const YawSample> samples, con
 /// median of its 11 neighbours, in θ^SSL − θ^IMU at L = 0) and gaps over 0.1 s are skipped.
 /// @pre imu_t_s.size() == imu_yaw_rad.size(), vision_t_s.size() == vision_yaw_rad.size(), both
 ///      time series strictly increasing and finite, the IMU yaw turning under π between samples.
-/// @throws InputError when max_latency_s or step_s is not positive or step_s > max_latency_s,
-///         or when the streams overlap in fewer than 10 usable vision intervals or the yaw rate
+/// @throws InputError when max_latency_s or step_s is not positive or step_s > max_latency_s, when
+///         more than kMaxScanSteps latencies would be tried (core/bounds.hpp), or when the streams overlap in fewer than 10 usable vision intervals or the yaw rate
 ///         never varies (the robot does not turn: no latency can be seen).
 double estimateVisionLatency(std::span<const double> imu_t_s, std::span<const double> imu_yaw_rad,
                              std::span<const double> vision_t_s, std::span<const double> vision_yaw_rad,

@@ -155,6 +155,12 @@ TEST_CASE("imu-calib refuses time stamps beyond the bound where it aborted", "[c
                "--imu " + dir + "/imu.csv: line 2: t: expected at least -1e+10 s, got -1e+308");
   checkRefused(runSsltool("imu-calib --input " + dir + "/log.csv"), "imu-calib",
                "--input " + dir + "/log.csv: line 2: t: expected at least -1e+10 s, got -1e+308");
+  // Their sum overflowed into wrapAngle's SSL_DEMAND.
+  writeFile(tmp.path() / "calib.json", R"({"robots": [{"robot_id": 1, "offset_rad": 1e308}]})");
+  checkRefused(runSsltool("imu-calib --convert-target 1e308 --robot 1 --calib " + dir + "/calib.json"), "imu-calib",
+               "--convert-target: expected at most 1e+06 rad, got 1e+308");
+  checkRefused(runSsltool("imu-calib --convert-target 1 --robot 1 --calib " + dir + "/calib.json"), "imu-calib",
+               "--calib " + dir + "/calib.json: robot 1: offset_rad: expected at most 1e+06 rad, got 1e+308");
 }
 
 TEST_CASE("dribbler-sim refuses nonsense and runs that would not end", "[cli][bounds][dribbler]") {

@@ -259,6 +259,10 @@ TEST_CASE("estimateVisionLatency refuses bad ranges and a robot that does not tu
   CHECK_THROWS_MATCHES(estimateVisionLatency(imu_t, imu_yaw, vision_t, vision_yaw, 0.0, 0.001), InputError,
                        Catch::Message("max latency: expected a positive number of seconds, got 0"));
   CHECK_THROWS_AS(estimateVisionLatency(imu_t, imu_yaw, vision_t, vision_yaw, 0.1, 0.2), InputError);
+  // The scan's latencies are capped (core/bounds.hpp): 1e300 s at 1 ms steps would never end.
+  CHECK_THROWS_MATCHES(estimateVisionLatency(imu_t, imu_yaw, vision_t, vision_yaw, 1e300, 0.001), InputError,
+                       Catch::Message("max latency: latencies to try (max latency / step): 1e+303, more than the cap "
+                                      "of 1e+06 (docs/bounds.md)"));
   CHECK_THROWS_MATCHES(
       estimateVisionLatency(imu_t, imu_yaw, vision_t, vision_yaw, 0.1, 0.01), InputError,
       Catch::Message("latency: the yaw rate never varies (the robot does not turn), so no latency can be seen"));
