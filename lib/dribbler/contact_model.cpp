@@ -141,7 +141,7 @@ DribblerRun simulateDribbler(const DribblerModel& model, const DribblerRunOption
   double attempts = 0;  // steps tried, the rejected ones too
   while (t < options.t_end - 1e-15) {
     // The fixed-step count is checked before the run (validateDribbler); the adaptive one only here.
-    if (++attempts > kMaxSimulationSteps) {
+    if (!rk4 && ++attempts > kMaxSimulationSteps) {
       throw InputError(fmt::format("--tolerance: the adaptive run takes more than {:g} steps, the cap "
                                    "(docs/bounds.md): a larger --tolerance or --dt",
                                    kMaxSimulationSteps));

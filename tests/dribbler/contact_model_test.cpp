@@ -176,6 +176,8 @@ TEST_CASE("dribbler input outside its bounds is refused, naming the bound", "[dr
                     "--dt: steps (t-end / dt): 2e+08, more than the cap of 1e+07 (docs/bounds.md)");
   o.dt = 2e-7;  // 1e7 steps: the cap itself
   CHECK_NOTHROW(validateDribbler(table, o, "--"));
+  o.t_end = 0.2;  // 1e6 steps and the contact switches between them: the run is not refused
+  CHECK(simulateDribbler(table, o).metrics.steps > 1000000);
   o = DribblerRunOptions{};
   o.tolerance = 0;
   CHECK_THROWS_WITH(validateDribbler(table, o, "--"), "--tolerance: expected a positive number, got 0");
