@@ -8,6 +8,7 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/dribbler/sweep.hpp"
 #include "ssltool/formats/csv_writer.hpp"
@@ -104,7 +105,7 @@ void setup(CLI::App& app, Options& o) {
                                   std::tuple{"--c-theta", &o.bar.c_theta, "--pivot: mount damping [N*m*s/rad]"}}) {
     app.add_option(flag, *slot, help)->transform(numberIn<double>(kAnyNumber))->capture_default_str()->needs(pivot);
   }
-  app.footer(kFooter);
+  app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
 bool paramGiven(const Options& o, std::string_view flag) {
@@ -243,10 +244,11 @@ void run(const Options& o, const Context& ctx) {
     model.k2 = pivot->k2;
     model.c2 = pivot->c2;
   }
-  for (std::size_t i = 0; i < masses.size(); ++i) {
-    if (!(masses[i] > 0)) throw InputError(fmt::format("--M: expected positive masses, got {}", masses[i]));
+  for (double M : masses) {  // every mass, as --M names it
+    DribblerModel with_mass = model;
+    with_mass.M = M;
+    validateDribbler(with_mass, options, "--");
   }
-  validateDribbler(model, options, "--");
   if (!o.csv.empty() && !axes.empty()) throw InputError("--csv: only without --sweep (one file per run set)");
   if (!o.plot.empty() && axes.size() == 2) {
     bool sweeps_mass = axes[0].name == "M" || axes[1].name == "M";

@@ -13,8 +13,10 @@
 #include "cli/options.hpp"
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/core/world_state.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "ssltool/formats/text_input.hpp"
 #include "ssltool/synth/synthetic_imu_log.hpp"
 #include "ssltool/imu/trackline_sim.hpp"
@@ -109,7 +111,7 @@ void setup(CLI::App& app, Options& o) {
   o.convert_option->excludes(trackline)->excludes(generate)->excludes(plot);
   trackline->excludes(generate);
   generate->excludes(plot)->excludes(json_flag);
-  app.footer(kFooter);
+  app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
 json calibrationJson(const YawCalibration& c) {
@@ -159,12 +161,8 @@ void writePlot(const std::string& path, const std::vector<YawCalibration>& calib
 void runConvert(const Options& o) {
   if (o.calib.empty()) throw InputError("--convert-target: needs --calib FILE");
   if (o.robot < 0) throw InputError("--convert-target: needs --robot ID");
-  json doc;
-  try {
-    doc = json::parse(readTextInput("--calib", o.calib));
-  } catch (const json::exception& e) {
-    throw InputError(fmt::format("--calib {}: not valid JSON: {}", o.calib, shownJsonError(e.what())));
-  }
+  checkRange(o.convert_target, kAngleRange_rad, "rad", "", "--convert-target");
+  json doc = parseJsonText(readTextInput("--calib", o.calib), fmt::format("--calib {}: ", o.calib));
   const json* robots = nullptr;
   if (doc.contains("imu_calibration") && doc["imu_calibration"].contains("robots")) robots = &doc["imu_calibration"]["robots"];
   if (doc.contains("robots")) robots = &doc["robots"];
@@ -175,6 +173,7 @@ void runConvert(const Options& o) {
     if (!r.contains(key) || !r[key].is_number()) {
       throw InputError(fmt::format("--calib {}: robot {}: {}: expected a number", o.calib, o.robot, key));
     }
+    checkRange(r[key].get<double>(), kAngleRange_rad, "rad", fmt::format("--calib {}: robot {}: ", o.calib, o.robot), key);
     const double theta_imu = wrapAngle(o.convert_target + r[key].get<double>());
     fmt::print("{}\n", json{{"theta_imu", theta_imu}}.dump());
     return;
@@ -244,6 +243,7 @@ void run(const Options& o, const Context& ctx) {
     calibrations = calibrateYaw(samples, options);
   } else {
     if (o.imu.empty() || o.vision.empty()) throw InputError("--imu and --vision go together");
+    checkRange(o.vision_latency, kDurationRange_s, "s", "", "--vision-latency");
     const std::vector<ImuSample> imu = parseImuCsv(readTextInput("--imu", o.imu), "--imu " + o.imu);
     const std::vector<VisionSample> vision = parseVisionCsv(readTextInput("--vision", o.vision), "--vision " + o.vision);
     if (o.estimate_latency) {

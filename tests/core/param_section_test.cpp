@@ -15,6 +15,7 @@
 
 #include "ssltool/core/error.hpp"
 #include "ssltool/core/param_loader.hpp"
+#include "support/input_error.hpp"
 
 namespace ssl {
 namespace {
@@ -22,15 +23,15 @@ namespace {
 using nlohmann::json;
 
 struct Toy {
-  double a = 0;           // [m], > 0
-  double b = 0;           // [-], finite, at most a
-  std::vector<double> l;  // [kg], each > 0
+  double a = 0;           // [m], > 0, at most 10
+  double b = 0;           // [-], finite, at most a, at least -5
+  std::vector<double> l;  // [kg], each > 0, at most 100
 };
 
 constexpr ParamKey<Toy> kToyKeys[] = {
-    {"toy.a", ParamRule::kPositive, "m", "a length", &Toy::a},
-    {"toy.b", ParamRule::kFinite, "", "a ratio", &Toy::b},
-    {"toy.l", "kg", "masses", &Toy::l},
+    {"toy.a", ParamRule::kPositive, Range{0, 10}, "m", "a length", &Toy::a},
+    {"toy.b", ParamRule::kFinite, Range{-5, 5}, "", "a ratio", &Toy::b},
+    {"toy.l", Range{0, 100}, "kg", "masses", &Toy::l},
 };
 
 void toyRelations(const Toy& t, std::string_view label) {
@@ -40,17 +41,8 @@ void toyRelations(const Toy& t, std::string_view label) {
 constexpr ParamSection<Toy> kToy{"toy", kToyKeys, "data/params/toy.json", R"({"a": 2, "b": 0.5, "l": [1, 3]})",
                                  &toyRelations};
 
-std::string errorOf(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 std::string overlayError(const char* text) {
-  return errorOf([&] {
+  return test::inputErrorOf([&] {
     Toy t = sectionDefaults(kToy);
     applySection(t, kToy, json::parse(text), "f.json", /*require_all=*/false);
     validateSection(t, kToy, "f.json");
@@ -69,6 +61,16 @@ TEST_CASE("a section's defaults are read whole and written back", "[core][params
   CHECK(kToyKeys[2].name() == "l");
   CHECK(kToyKeys[0].spec().rule == "a positive number");
   CHECK(kToyKeys[2].spec().rule == "a non-empty list of positive numbers");
+  CHECK(kToyKeys[0].spec().range.hi == 10.0);
+}
+
+TEST_CASE("every key's range is checked after its rule, naming the bound with its unit", "[core][params]") {
+  // The rule's message comes first (a is positive), then the range's (at most 10 m).
+  CHECK(overlayError(R"({"a": -1})") == "f.json: toy.a: expected a positive number, got -1");
+  CHECK(overlayError(R"({"a": 1e200})") == "f.json: toy.a: expected at most 10 m, got 1e+200");
+  CHECK(overlayError(R"({"a": 10})") == "(no error)");  // the ends are in
+  CHECK(overlayError(R"({"b": -6})") == "f.json: toy.b: expected at least -5, got -6");
+  CHECK(overlayError(R"({"l": [1, 101]})") == "f.json: toy.l[1]: expected at most 100 kg, got 101");
 }
 
 TEST_CASE("an overlay sets only the keys it names, with the shared messages", "[core][params]") {
@@ -82,7 +84,7 @@ TEST_CASE("an overlay sets only the keys it names, with the shared messages", "[
   CHECK(overlayError(R"({"l": [1, "x"]})") == "f.json: toy.l: expected a non-empty list of positive numbers, got \"x\"");
   CHECK(overlayError(R"({"l": [1, 0]})") == "f.json: toy.l[1]: expected a positive number, got 0");
   CHECK(overlayError("3") == "f.json: toy: expected an object, got 3");
-  CHECK(errorOf([] { readSection(json::parse(R"({"a": 1, "l": [1]})"), kToy, "g.json"); }) == "g.json: toy.b: missing key");
+  CHECK(test::inputErrorOf([] { readSection(json::parse(R"({"a": 1, "l": [1]})"), kToy, "g.json"); }) == "g.json: toy.b: missing key");
 }
 
 TEST_CASE("validation checks numbers, then lists, then relations", "[core][params]") {
@@ -92,12 +94,12 @@ TEST_CASE("validation checks numbers, then lists, then relations", "[core][param
   CHECK(overlayError(R"({"b": 5})") == "f.json: toy.b: expected at most toy.a");
   Toy t = sectionDefaults(kToy);
   t.b = std::numeric_limits<double>::quiet_NaN();
-  CHECK(errorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) ==
+  CHECK(test::inputErrorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) ==
         "code: toy.b: expected a finite number, got NaN");
   t.b = 0;
   t.l.clear();
-  CHECK(errorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) == "(no error)");
-  CHECK(errorOf([&] { checkSection(t, kToy, "code", ParamCheck::kLists); }) ==
+  CHECK(test::inputErrorOf([&] { checkSection(t, kToy, "code", ParamCheck::kNumbers); }) == "(no error)");
+  CHECK(test::inputErrorOf([&] { checkSection(t, kToy, "code", ParamCheck::kLists); }) ==
         "code: toy.l: expected a non-empty list of positive numbers, got []");
 }
 
