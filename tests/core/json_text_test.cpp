@@ -44,7 +44,7 @@ TEST_CASE("invalid JSON names the input, and nlohmann's message is cut", "[core]
   // A long unterminated string is the parser's "last read" token: the message stays short.
   const std::string message = inputErrorOf([] { parseJsonText("\"" + std::string(100000, 'x'), "f: "); });
   CHECK_THAT(message, Catch::StartsWith("f: not valid JSON: "));
-  CHECK(message.size() <= std::string("f: not valid JSON: ").size() + kMaxJsonMessage + 3);
+  CHECK(message.size() <= std::string("f: not valid JSON: ").size() + 4 * kShownValueChars);
 }
 
 }  // namespace ssl
