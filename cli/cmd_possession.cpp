@@ -1,9 +1,10 @@
 // ssltool possession: which team gets the ball, per world state (the paper's "Ball Possession
-// Prediction", Fig. 7): one state, JSON Lines of states, and (once the tracker lands) SSL logs.
+// Prediction", Fig. 7): one state, JSON Lines of states, and SSL logs through the tracker.
 //
-// Every input becomes a list of Frames (world states with where each came from); runFrames does the
-// rest for all of them alike: goalies, validation, the parallel prediction, the outputs, the
-// timeline and the figures. The --log input only has to produce Frames from the tracker's states.
+// --state predicts one state; --input streams its lines a batch at a time (formats/json_lines.hpp:
+// parsed, validated, predicted and written in parallel, the verdicts in input order); --log predicts
+// the tracker's states. Every sequence of frames feeds the same FrameOutputs: the timeline (CSV,
+// figure, summary) and the figure of one frame.
 #include <cmath>
 #include <cstdio>
 
@@ -27,8 +28,6 @@
 namespace ssl::cli {
 namespace {
 
-using nlohmann::json;
-
 struct Options {
   std::string state;             // --state FILE|-
   bool example = false;          // --example: the built-in state
@@ -47,6 +46,7 @@ struct Options {
   std::vector<std::string> frame_plot;  // T FILE
   std::string timeline;                 // FILE.csv
   std::string timeline_plot;            // FILE.png|.svg
+  NumberPrecision precision = NumberPrecision::kRounded;
 };
 
 constexpr const char* kFooter = R"(Inputs (one of):
@@ -70,6 +70,11 @@ JSON fields (--json, and one object a line with --input):
                      intercept: {time, point}, time, method}
   opponent           (--state) the opponent profile's name
   line, error        with --input --keep-going: a line that could not be read
+Numbers: times to 1 us, points to 0.1 mm (--precision full: every digit).
+--input streams a batch of lines at a time, in bounded memory. A bad line (not JSON, a key missing
+  or wrong, not UTF-8, over 1 MiB) stops the run with exit 2 and its line number: an --output FILE
+  is then not written at all (nor --timeline and the figures), but on stdout the verdicts of the
+  lines before it are out already. --keep-going writes {"error", "line"} in its place and goes on.
 Goalies: a robot's "goalie", else the referee's goalkeeper, else --goalie TEAM:ID; they are left out
   of the race for the ball (but hold it like anyone). Opponent profiles: built in (default, fast,
   slow-intercept) or a JSON file {"description", "robot": {"v_max", "a_max"}, "reaction_delay", "mode"}.
@@ -131,16 +136,9 @@ void setup(CLI::App& app, Options& o) {
       ->expected(2);
   app.add_option("--timeline", o.timeline, "Batch: FILE.csv of the verdict per frame; prints a summary");
   app.add_option("--timeline-plot", o.timeline_plot, "Batch: FILE.png|.svg, the verdicts over time and both best times");
+  addPrecisionOption(app, o.precision);
   app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
-
-/// The states of one run, in input order, and the lines that could not be read (--keep-going).
-struct Frames {
-  std::vector<WorldState> states;
-  std::vector<std::pair<std::size_t, std::string>> errors;  // (line, message), --keep-going
-  std::vector<int> order;  // per output line: index into states, or −1 − index into errors
-  bool batch = false;
-};
 
 GoalieIds parseGoalies(const std::vector<std::string>& specs) {
   GoalieIds ids;
@@ -176,47 +174,6 @@ void prepare(WorldState& state, const Options& o, const GoalieIds& goalies, cons
   if (!o.team.empty()) state.ours = teamFromString(o.team);
   markGoalies(state, goalies);
   validatePossessionState(state, field, label);
-}
-
-// Frames from states another reader made: the log input passes the tracker's WorldStates here
-// (batch, labels "--log FILE: frame N: "), as --state passes its one state.
-Frames framesFromStates(std::vector<WorldState> states, const Options& o, const GoalieIds& goalies,
-                        const FieldGeometry& field, std::string_view source, bool batch) {
-  Frames f;
-  f.batch = batch;
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    prepare(states[i], o, goalies, field, batch ? fmt::format("{}frame {}: ", source, i + 1) : std::string(source));
-    f.order.push_back(static_cast<int>(i));
-  }
-  f.states = std::move(states);
-  return f;
-}
-
-Frames readState(const Options& o, const GoalieIds& goalies, const FieldGeometry& field) {
-  const std::string label = o.example ? "--example: " : fmt::format("--state {}: ", o.state);
-  std::vector<WorldState> states;
-  states.push_back(parseWorldState(o.example ? std::string(kExampleState) : readTextInput("--state", o.state), label));
-  return framesFromStates(std::move(states), o, goalies, field, label, /*batch=*/false);
-}
-
-// Batch: every line read and validated first, so that a bad line refuses the run before anything
-// is written (or, with --keep-going, becomes an error line).
-Frames readLines(const Options& o, const GoalieIds& goalies, const FieldGeometry& field) {
-  Frames f;
-  f.batch = true;
-  readJsonLines("--input", o.input, [&](const JsonLine& line) {
-    try {
-      WorldState s = parseWorldState(line.text, line.label);
-      prepare(s, o, goalies, field, line.label);
-      f.order.push_back(static_cast<int>(f.states.size()));
-      f.states.push_back(std::move(s));
-    } catch (const InputError& e) {
-      if (!o.keep_going) throw;
-      f.order.push_back(-1 - static_cast<int>(f.errors.size()));
-      f.errors.emplace_back(line.number, e.what());
-    }
-  });
-  return f;
 }
 
 std::string pointText(const Vec2& p) { return fmt::format("({:.3f}, {:.3f}) m", p.x(), p.y()); }
@@ -255,14 +212,6 @@ void printText(const PossessionResult& r, const WorldState& s, const OpponentPro
   fmt::print("{}", text);
 }
 
-std::size_t nearestFrame(const Frames& f, double t) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < f.states.size(); ++i) {
-    if (std::abs(f.states[i].t - t) < std::abs(f.states[best].t - t)) best = i;
-  }
-  return best;
-}
-
 double parseTime(const std::string& text) {
   const auto v = parseNumbers(text, ',', 1);
   if (!v) throw InputError(fmt::format("--frame-plot: expected a time T [s] and a file, got T = {}", quotedValue(text)));
@@ -274,67 +223,151 @@ void checkFigurePath(std::string_view option, const std::string& path) {
   if (!figureFormatOf(path)) throw InputError(fmt::format("{} {}: expected a .png or .svg file", option, path));
 }
 
-// The frames, whichever input they came from: predict, then write what was asked for.
-void runFrames(const Options& o, const Context& ctx, const OpponentProfile& opponent, const Frames& f) {
+PossessionOptions possessionOptions(const Options& o) {
   PossessionOptions options;
   options.all_robots = o.all_robots;
   options.method = o.method == "scan" ? SearchMethod::kScan : SearchMethod::kFast;
-  // Everything that can refuse input is checked before anything is computed or written.
-  const double plot_t = o.frame_plot.empty() ? 0.0 : parseTime(o.frame_plot[0]);
-  if (!o.frame_plot.empty()) checkFigurePath("--frame-plot", o.frame_plot[1]);
-  if (!o.timeline_plot.empty()) checkFigurePath("--timeline-plot", o.timeline_plot);
-  if (!f.batch && (!o.timeline.empty() || !o.timeline_plot.empty())) {
-    throw InputError("--timeline and --timeline-plot need a sequence of states: --input (or --log)");
-  }
-  if (!o.frame_plot.empty() && f.states.empty()) throw InputError("--frame-plot: no state was read");
-  const std::vector<PossessionResult> results =
-      predictPossessionBatch(ctx.params, ctx.params.possession, opponent, f.states, options, o.threads);
+  return options;
+}
 
-  std::vector<TimelineSample> samples;
-  std::optional<TimelineSummary> summary;
-  if (!o.timeline.empty() || !o.timeline_plot.empty()) {
-    for (std::size_t i = 0; i < f.states.size(); ++i) samples.push_back(timelineSample(f.states[i].t, results[i]));
-    summary = summarizeTimeline(samples);
-  }
+// The verdict's JSON line (--output, --json).
+std::string verdictLine(const Options& o, const PossessionResult& r, double t, std::string_view opponent = {}) {
+  std::string line;
+  appendPossessionJson(line, r, t, {o.all_robots, opponent, o.precision});
+  return line;
+}
 
-  if (!f.batch) {
-    const PossessionResult& r = results.front();
-    if (o.json) {
-      json out = toJson(r, f.states.front().t, o.all_robots);
-      out["opponent"] = opponent.name;
-      fmt::print("{}\n", out.dump());
-    } else {
-      printText(r, f.states.front(), opponent, o.all_robots);
+// What a sequence of frames writes besides the verdicts, fed one frame at a time in order: the
+// timeline's samples (--timeline, --timeline-plot, the summary) and the frame nearest --frame-plot's
+// time (the first of equally near ones). Its options are checked on construction, before anything
+// is read, computed or written.
+class FrameOutputs {
+ public:
+  FrameOutputs(const Options& o, bool sequence) : o_(o) {
+    if (!o.frame_plot.empty()) {
+      plot_t_ = parseTime(o.frame_plot[0]);
+      checkFigurePath("--frame-plot", o.frame_plot[1]);
     }
+    if (!o.timeline_plot.empty()) checkFigurePath("--timeline-plot", o.timeline_plot);
+    if (!sequence && timeline()) {
+      throw InputError("--timeline and --timeline-plot need a sequence of states: --input (or --log)");
+    }
+  }
+
+  void add(const WorldState& state, const PossessionResult& result) {
+    if (timeline()) samples_.push_back(timelineSample(state.t, result));
+    if (!o_.frame_plot.empty() && (!frame_ || std::abs(state.t - plot_t_) < std::abs(frame_->first.t - plot_t_))) {
+      frame_.emplace(state, result);
+    }
+  }
+
+  /// After the last frame, before the verdicts are committed: what refuses the whole sequence
+  /// (no frame for --frame-plot, samples out of time order for the timeline's summary).
+  void endOfFrames() {
+    if (!o_.frame_plot.empty() && !frame_) throw InputError("--frame-plot: no state was read");
+    if (timeline()) summary_ = summarizeTimeline(samples_);
+  }
+
+  /// Writes the timeline, its figure, its summary (on stderr when the verdicts went to stdout) and
+  /// the frame's figure. @pre endOfFrames() called.
+  void finish(const Context& ctx, const OpponentProfile& opponent, bool verdicts_on_stdout) const {
+    if (!o_.timeline.empty()) writeTimelineCsv(o_.timeline, samples_);
+    if (!o_.timeline_plot.empty()) writePossessionTimelineFigure(samples_, o_.timeline_plot);
+    if (summary_) {
+      const std::string text = o_.json ? toJson(*summary_).dump() + "\n" : summaryText(*summary_);
+      std::FILE* stream = verdicts_on_stdout ? stderr : stdout;
+      std::fputs(text.c_str(), stream);
+      std::fflush(stream);
+    }
+    if (frame_) writePossessionFrameFigure(ctx.params, opponent, frame_->first, frame_->second, o_.frame_plot[1]);
+  }
+
+ private:
+  bool timeline() const { return !o_.timeline.empty() || !o_.timeline_plot.empty(); }
+
+  const Options& o_;
+  double plot_t_ = 0;
+  std::vector<TimelineSample> samples_;
+  std::optional<TimelineSummary> summary_;
+  std::optional<std::pair<WorldState, PossessionResult>> frame_;
+};
+
+void warnAboutErrors(const Context& ctx, std::size_t errors, std::size_t lines) {
+  if (errors == 0) return;
+  fmt::print(stderr, "ssltool {}: warning: {} of {} lines could not be read (see their \"error\")\n", ctx.name, errors,
+             lines);
+}
+
+// --state, --example: one state, printed as text or JSON.
+void runState(const Options& o, const Context& ctx, const OpponentProfile& opponent, const GoalieIds& goalies) {
+  FrameOutputs outputs(o, /*sequence=*/false);
+  const std::string label = o.example ? "--example: " : fmt::format("--state {}: ", o.state);
+  WorldState state = parseWorldState(o.example ? std::string(kExampleState) : readTextInput("--state", o.state), label);
+  prepare(state, o, goalies, ctx.params.field, label);
+  const PossessionResult r = predictPossession(ctx.params, ctx.params.possession, opponent, state, possessionOptions(o));
+  if (o.json) {
+    fmt::print("{}\n", verdictLine(o, r, state.t, opponent.name));
   } else {
-    JsonLinesWriter out(o.output);
-    for (int k : f.order) {
-      if (k >= 0) {
-        const auto i = static_cast<std::size_t>(k);
-        out.write(toJson(results[i], f.states[i].t, o.all_robots));
-      } else {
-        const auto& [line, message] = f.errors[static_cast<std::size_t>(-1 - k)];
-        out.write(json{{"line", line}, {"error", message}});
-      }
-    }
-    out.commit();
+    printText(r, state, opponent, o.all_robots);
   }
-  if (!o.timeline.empty()) writeTimelineCsv(o.timeline, samples);
-  if (!o.timeline_plot.empty()) writePossessionTimelineFigure(samples, o.timeline_plot);
-  if (summary) {
-    const std::string text = o.json ? toJson(*summary).dump() + "\n" : summaryText(*summary);
-    std::FILE* stream = f.batch && o.output == "-" ? stderr : stdout;
-    std::fputs(text.c_str(), stream);
-    std::fflush(stream);
+  outputs.add(state, r);
+  outputs.endOfFrames();
+  outputs.finish(ctx, opponent, false);
+}
+
+// --input: the lines streamed a batch at a time, each parsed, prepared, predicted and formatted in
+// parallel; verdicts and error records written in input order.
+void runInput(const Options& o, const Context& ctx, const OpponentProfile& opponent, const GoalieIds& goalies) {
+  FrameOutputs outputs(o, /*sequence=*/true);
+  JsonLinesReader in("--input", o.input);
+  JsonLinesWriter out(o.output);
+  const PossessionOptions options = possessionOptions(o);
+  struct Verdict {
+    std::string line;
+    WorldState state;
+    PossessionResult result;
+  };
+  const JsonLinesRun run{o.threads, o.keep_going, /*lines_per_task=*/8};
+  const JsonLinesCount count = convertJsonLines(
+      in, out, run, [] { return WorldStateParser(); },
+      [&](WorldStateParser& parser, const JsonLine& line) {
+        Verdict v;
+        v.state = parser.parse(line.text, "");
+        prepare(v.state, o, goalies, ctx.params.field, "");
+        v.result = predictPossession(ctx.params, ctx.params.possession, opponent, v.state, options);
+        v.line = verdictLine(o, v.result, v.state.t);
+        return v;
+      },
+      [&](const Verdict& v) {
+        out.writeLine(v.line);
+        outputs.add(v.state, v.result);
+      });
+  outputs.endOfFrames();
+  out.commit();
+  outputs.finish(ctx, opponent, o.output == "-");
+  warnAboutErrors(ctx, count.errors, count.lines);
+}
+
+// --log: the tracker's states, every one prepared before anything is computed or written.
+void runLog(const Options& o, const Context& ctx, const OpponentProfile& opponent, const GoalieIds& goalies) {
+  if (o.team.empty()) throw InputError("--log: say which team is ours with --team blue|yellow");
+  FrameOutputs outputs(o, /*sequence=*/true);
+  std::vector<WorldState> states;
+  const LogWorldStats stats = forEachWorldState(o.log, ctx.params.tracker, ctx.params.ball, LogWorldOptions{},
+                                                [&](const WorldState& state) { states.push_back(state); });
+  for (std::size_t i = 0; i < states.size(); ++i) prepare(states[i], o, goalies, ctx.params.field, fmt::format("--log {}: frame {}: ", o.log, i + 1));
+  const std::vector<PossessionResult> results =
+      predictPossessionBatch(ctx.params, ctx.params.possession, opponent, states, possessionOptions(o), o.threads);
+  JsonLinesWriter out(o.output);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    out.writeLine(verdictLine(o, results[i], states[i].t));
+    outputs.add(states[i], results[i]);
   }
-  if (!o.frame_plot.empty()) {
-    const std::size_t i = nearestFrame(f, plot_t);
-    writePossessionFrameFigure(ctx.params, opponent, f.states[i], results[i], o.frame_plot[1]);
-  }
-  if (!f.errors.empty()) {
-    fmt::print(stderr, "ssltool {}: warning: {} of {} lines could not be read (see their \"error\")\n", ctx.name,
-               f.errors.size(), f.order.size());
-  }
+  outputs.endOfFrames();
+  out.commit();
+  outputs.finish(ctx, opponent, o.output == "-");
+  // Damage after a valid start: the verdicts of the states before it are out; then exit 1.
+  if (stats.damage) throw std::runtime_error(stats.damage->message);
 }
 
 void run(const Options& o, const Context& ctx) {
@@ -349,18 +382,12 @@ void run(const Options& o, const Context& ctx) {
   const GoalieIds goalies = parseGoalies(o.goalies);
   const OpponentProfile opponent = loadOpponentProfile(o.opponent);  // refused before the input is read
   if (!o.log.empty()) {
-    if (o.team.empty()) throw InputError("--log: say which team is ours with --team blue|yellow");
-    std::vector<WorldState> states;
-    const LogWorldStats stats = forEachWorldState(o.log, ctx.params.tracker, ctx.params.ball, LogWorldOptions{},
-                                                  [&](const WorldState& state) { states.push_back(state); });
-    runFrames(o, ctx, opponent,
-              framesFromStates(std::move(states), o, goalies, ctx.params.field, fmt::format("--log {}: ", o.log), true));
-    // Damage after a valid start: the verdicts of the states before it are out; then exit 1.
-    if (stats.damage) throw std::runtime_error(stats.damage->message);
-    return;
+    runLog(o, ctx, opponent, goalies);
+  } else if (!o.input.empty()) {
+    runInput(o, ctx, opponent, goalies);
+  } else {
+    runState(o, ctx, opponent, goalies);
   }
-  const FieldGeometry& field = ctx.params.field;
-  runFrames(o, ctx, opponent, o.input.empty() ? readState(o, goalies, field) : readLines(o, goalies, field));
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // ssltool predict: ball pursuit and interception prediction (the paper's Algorithm 1), single or batch.
 #include <array>
+#include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
@@ -15,8 +15,6 @@
 
 namespace ssl::cli {
 namespace {
-
-using nlohmann::json;
 
 struct Options {
   std::string ball_pos = "0,0";
@@ -31,6 +29,7 @@ struct Options {
   std::string output = "-";
   bool keep_going = false;
   int threads = 0;
+  NumberPrecision precision = NumberPrecision::kRounded;
 };
 
 constexpr const char* kFooter = R"(JSON fields (--json, and one object a line with --input):
@@ -49,6 +48,11 @@ constexpr const char* kFooter = R"(JSON fields (--json, and one object a line wi
                      cheap lower bound it brackets with)
   trajectory         with --trajectory: [[t, x, y, vx, vy], ...] every 10 ms to the arrival
   line, error        with --input --keep-going: a line that could not be read
+Numbers: positions to 0.1 mm, speeds to 1 mm/s, times to 1 us (--precision full: every digit).
+--input streams a batch of lines at a time, in bounded memory. A bad line (not JSON, a key missing
+  or wrong, not UTF-8, over 1 MiB) stops the run with exit 2 and its line number: an --output FILE
+  is then not written at all, but on stdout the results of the lines before it are out already.
+  --keep-going writes {"error", "line"} in its place and goes on.
 Input lines (--input): {"ball_pos": [x, y], "ball_vel": [vx, vy], "robot_pos": [x, y], "robot_vel": [vx, vy]}
 Units: m, s, m/s, field frame (origin at the centre, x along the length).)";
 
@@ -74,6 +78,7 @@ void setup(CLI::App& app, Options& o) {
   app.add_flag("--keep-going", o.keep_going, "Batch: write {\"line\": N, \"error\": ...} for a bad line and go on")
       ->needs(input);
   addThreadsOption(app, o.threads, "Batch: OpenMP threads (0: all cores)")->needs(input);
+  addPrecisionOption(app, o.precision);
   app.footer(std::string(kFooter) + "\n" + boundsHelpText());
 }
 
@@ -82,10 +87,15 @@ PredictMode parseMode(const std::string& s) {
 }
 SearchMethod parseMethod(const std::string& s) { return s == "scan" ? SearchMethod::kScan : SearchMethod::kFast; }
 
-json resultJson(const Params& params, const PursuitScenario& sc, const PursuitResult& r, bool trajectory) {
-  json out = toJson(r);
-  if (trajectory) out["trajectory"] = toJson(robotTrajectory(params, sc, r));
-  return out;
+// The result's JSON line, with the trajectory when asked for.
+void appendResult(std::string& out, const Options& o, const Params& params, const PursuitScenario& sc,
+                  const PursuitResult& r) {
+  if (o.trajectory) {
+    const std::vector<TrajectorySample> trajectory = robotTrajectory(params, sc, r);
+    appendResultJson(out, r, o.precision, &trajectory);
+  } else {
+    appendResultJson(out, r, o.precision);
+  }
 }
 
 std::string flagsText(const PursuitResult& r) {
@@ -103,7 +113,9 @@ void runSingle(const Options& o, const Context& ctx) {
   validateScenario(sc, ctx.params.field, "", ScenarioNames::kOptions);
   const PursuitResult r = predict(ctx.params, sc, parseMode(o.mode), parseMethod(o.method));
   if (o.json) {
-    fmt::print("{}\n", resultJson(ctx.params, sc, r, o.trajectory).dump());
+    std::string line;
+    appendResult(line, o, ctx.params, sc, r);
+    fmt::print("{}\n", line);
     return;
   }
   fmt::print(
@@ -122,43 +134,28 @@ void runSingle(const Options& o, const Context& ctx) {
   }
 }
 
-// Batch: read every line first (so a bad line refuses the whole run before anything is written),
-// predict in parallel, write in input order.
+// Batch: a batch of lines at a time, each parsed, validated, predicted and written in parallel, the
+// lines written in input order (formats/json_lines.hpp).
 void runBatch(const Options& o, const Context& ctx) {
-  std::vector<PursuitScenario> scenarios;
-  std::vector<std::size_t> scenario_line;   // line number of each scenario
-  std::vector<std::pair<std::size_t, std::string>> errors;  // (line number, message), --keep-going
-  std::vector<int> kind;                    // per output line: index into scenarios or -1 - error index
-  readJsonLines("--input", o.input, [&](const JsonLine& line) {
-    try {
-      const json object = parseJsonText(line.text, line.label);
-      PursuitScenario sc = scenarioFromJson(object, line.label);
-      validateScenario(sc, ctx.params.field, line.label);
-      kind.push_back(static_cast<int>(scenarios.size()));
-      scenarios.push_back(sc);
-      scenario_line.push_back(line.number);
-    } catch (const InputError& e) {
-      if (!o.keep_going) throw;
-      kind.push_back(-1 - static_cast<int>(errors.size()));
-      errors.emplace_back(line.number, e.what());
-    }
-  });
-  const std::vector<PursuitResult> results =
-      predictBatch(ctx.params, scenarios, parseMode(o.mode), parseMethod(o.method), o.threads);
+  JsonLinesReader in("--input", o.input);
   JsonLinesWriter out(o.output);
-  for (int k : kind) {
-    if (k >= 0) {
-      const auto i = static_cast<std::size_t>(k);
-      out.write(resultJson(ctx.params, scenarios[i], results[i], o.trajectory));
-    } else {
-      const auto& [line, message] = errors[static_cast<std::size_t>(-1 - k)];
-      out.write(json{{"line", line}, {"error", message}});
-    }
-  }
+  const PredictMode mode = parseMode(o.mode);
+  const SearchMethod method = parseMethod(o.method);
+  const JsonLinesRun run{o.threads, o.keep_going, /*lines_per_task=*/64};
+  const JsonLinesCount count = convertJsonLines(
+      in, out, run, [] { return ScenarioParser(); },
+      [&](ScenarioParser& parser, const JsonLine& line) {
+        const PursuitScenario sc = parser.parse(line.text, "");
+        validateScenario(sc, ctx.params.field, "");
+        std::string text;
+        appendResult(text, o, ctx.params, sc, predict(ctx.params, sc, mode, method));
+        return text;
+      },
+      [&](const std::string& text) { out.writeLine(text); });
   out.commit();
-  if (!errors.empty()) {
+  if (count.errors > 0) {
     fmt::print(stderr, "ssltool {}: warning: {} of {} lines could not be read (see their \"error\")\n", ctx.name,
-               errors.size(), kind.size());
+               count.errors, count.lines);
   }
 }
 

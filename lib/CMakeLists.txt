@@ -40,14 +40,19 @@ endfunction()
 
 add_subdirectory(protocol/proto)  # ssl_proto: the league's protobuf messages, for lib/protocol only
 
+# simdjson parses the JSON Lines batches (core/simdjson_view.hpp), privately here and in formats and
+# predict: no public header includes it.
 ssl_module(core
   SOURCES error.cpp angles.cpp field.cpp bounds.cpp json_text.cpp text_file.cpp param_section.cpp field_params.cpp
-          atomic_file.cpp world_state.cpp world_state_json.cpp
-  LINK Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX)
+          atomic_file.cpp world_state.cpp world_state_json.cpp json_string.cpp
+  LINK Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
+  PRIVATE_LINK simdjson::simdjson)
 ssl_embed_params(core kFieldAJson=data/params/field-a.json kFieldBJson=data/params/field-b.json)
 
-# JSON Lines in and out, CSV out: the one reader and writer of each, for every subcommand.
-ssl_module(formats SOURCES text_input.cpp text_output.cpp json_lines.cpp csv_writer.cpp USES core)
+# JSON Lines in and out, CSV out: the one reader and writer of each, for every subcommand (simdjson
+# checks the lines' UTF-8).
+ssl_module(formats SOURCES text_input.cpp text_output.cpp json_lines.cpp csv_writer.cpp USES core
+  PRIVATE_LINK simdjson::simdjson)
 ssl_module(model SOURCES ball_params.cpp robot_params.cpp ball_model.cpp robot_motion_1d.cpp robot_motion_2d.cpp
   USES core)
 ssl_embed_params(model kBallParamsJson=data/params/ball.json kRobotParamsJson=data/params/robot.json)
@@ -55,7 +60,7 @@ ssl_module(plot SOURCES figure.cpp USES core PRIVATE_LINK PkgConfig::CAIRO)
 ssl_module(predict
   SOURCES pursuit_params.cpp possession_params.cpp pursuit.cpp possession.cpp scenario_json.cpp
           possession_json.cpp possession_timeline.cpp possession_figure.cpp
-  USES model plot formats)
+  USES model plot formats PRIVATE_LINK simdjson::simdjson)
 ssl_embed_params(predict kPursuitParamsJson=data/params/pursuit.json
                  kPossessionParamsJson=data/params/possession.json OPPONENTS)
 ssl_module(compute SOURCES backends.cpp grid.cpp heatmap.cpp USES predict)

@@ -42,14 +42,14 @@ endfunction()
 ssl_add_test(core_test core/error_test.cpp core/angles_test.cpp core/field_test.cpp core/bounds_test.cpp core/json_text_test.cpp
              core/text_file_test.cpp core/param_section_test.cpp core/field_params_test.cpp core/atomic_file_test.cpp
              core/world_state_test.cpp core/world_state_json_test.cpp core/json_vec2_test.cpp
-             core/parallel_for_test.cpp core/json_number_test.cpp)
+             core/parallel_for_test.cpp core/json_number_test.cpp core/json_string_test.cpp)
 ssl_add_test(formats_test formats/text_input_test.cpp formats/text_output_test.cpp formats/json_lines_test.cpp
              formats/csv_writer_test.cpp)
 ssl_add_test(model_test model/ball_params_test.cpp model/robot_params_test.cpp model/ball_model_test.cpp
              model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
-ssl_add_test(predict_test predict/pursuit_params_test.cpp predict/pursuit_test.cpp)
+ssl_add_test(predict_test predict/pursuit_params_test.cpp predict/pursuit_test.cpp predict/scenario_json_test.cpp)
 ssl_add_test(possession_test predict/possession_params_test.cpp predict/possession_test.cpp predict/possession_timeline_test.cpp
-             predict/possession_figure_test.cpp)
+             predict/possession_figure_test.cpp predict/possession_json_test.cpp)
 target_link_libraries(possession_test PRIVATE PkgConfig::CAIRO)  # the figure test reads its PNG back
 ssl_add_test(possession_cli_test cli/possession_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(possession_cli_test ssltool)

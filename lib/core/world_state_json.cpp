@@ -9,92 +9,130 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/core/json_text.hpp"
 #include "ssltool/core/json_vec2.hpp"
+#include "ssltool/core/simdjson_view.hpp"
 
 namespace ssl {
 namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(std::string_view label, std::string_view key, std::string_view message) {
-  throw InputError(fmt::format("{}{}: {}", label, key, message));
+// The reading rules, once for both views (core/json_view.hpp): nlohmann's and simdjson's.
+
+[[noreturn]] void fail(std::string_view label, const JsonKey& key, std::string_view message) {
+  throw InputError(fmt::format("{}{}: {}", label, key.text(), message));
 }
 
-const json* find(const json& object, const char* key) {
-  const auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
-}
-
-double readNumber(const json& value, std::string_view label, std::string_view key) {
-  if (!value.is_number()) fail(label, key, fmt::format("expected a number, got {}", shownValue(value.dump())));
-  const double v = value.get<double>();
+template <class View>
+double readNumber(const View& value, std::string_view label, const JsonKey& key) {
+  if (!value.isNumber()) fail(label, key, fmt::format("expected a number, got {}", shownValue(value.dump())));
+  const double v = value.number();
   if (!std::isfinite(v)) fail(label, key, fmt::format("expected a finite number, got {}", shownValue(value.dump())));
   return v;
 }
 
-const json& required(const json& object, const char* key, std::string_view label, std::string_view name) {
-  const json* value = find(object, key);
-  if (value == nullptr) fail(label, name, "missing key");
+template <class View>
+const View& required(const std::optional<View>& value, std::string_view label, const JsonKey& name) {
+  if (!value) fail(label, name, "missing key");
   return *value;
 }
 
-TeamColor readTeam(const json& value, std::string_view label, std::string_view key) {
-  const std::optional<TeamColor> team = value.is_string() ? teamFromString(value.get<std::string>()) : std::nullopt;
+template <class View>
+TeamColor readTeam(const View& value, std::string_view label, const JsonKey& key) {
+  const std::optional<TeamColor> team = value.isString() ? teamFromString(value.string()) : std::nullopt;
   if (!team) fail(label, key, fmt::format("expected \"blue\" or \"yellow\", got {}", shownValue(value.dump())));
   return *team;
 }
 
-int readInt(const json& value, std::string_view label, std::string_view key, int lo, int hi) {
-  if (!value.is_number_integer() || value.get<long long>() < lo || value.get<long long>() > hi) {
+template <class View>
+int readInt(const View& value, std::string_view label, const JsonKey& key, int lo, int hi) {
+  const std::optional<long long> v = value.isInteger() ? value.integer() : std::nullopt;
+  if (!v || *v < lo || *v > hi) {
     fail(label, key, fmt::format("expected an integer in {}..{}, got {}", lo, hi, shownValue(value.dump())));
   }
-  return value.get<int>();
+  return static_cast<int>(*v);
 }
 
-BallState readBall(const json& value, std::string_view label) {
-  if (!value.is_object()) fail(label, "ball", fmt::format("expected an object or null, got {}", shownValue(value.dump())));
+template <class View>
+BallState readBall(const View& value, std::string_view label) {
+  if (!value.isObject()) fail(label, "ball", fmt::format("expected an object or null, got {}", shownValue(value.dump())));
+  const auto [pos, vel] = value.members(std::array<std::string_view, 2>{"pos", "vel"});
   BallState ball;
-  ball.pos = vec2FromJson(required(value, "pos", label, "ball.pos"), label, "ball.pos");
-  if (const json* vel = find(value, "vel")) ball.vel = vec2FromJson(*vel, label, "ball.vel");
+  ball.pos = readVec2(required(pos, label, "ball.pos"), label, "ball.pos");
+  if (vel) ball.vel = readVec2(*vel, label, "ball.vel");
   return ball;
 }
 
-RobotState readRobot(const json& value, std::string_view label, std::size_t index) {
-  const std::string at = fmt::format("robots[{}]", index);
-  const auto key = [&](const char* name) { return fmt::format("{}.{}", at, name); };
-  if (!value.is_object()) fail(label, at, fmt::format("expected an object, got {}", shownValue(value.dump())));
+// The keys of a robot, in the order of the members() below.
+constexpr std::array<std::string_view, 7> kRobotKeys = {"team", "id", "pos", "vel", "orientation",
+                                                        "angular_velocity", "goalie"};
+
+template <class View>
+RobotState readRobot(const View& value, std::string_view label, std::size_t index) {
+  const auto key = [&](std::string_view name) { return JsonKey("robots", index, name); };
+  if (!value.isObject()) fail(label, JsonKey("robots", index, ""), fmt::format("expected an object, got {}", shownValue(value.dump())));
+  const auto [team, id, pos, vel, orientation, w, goalie] = value.members(kRobotKeys);
   RobotState robot;
-  robot.team = readTeam(required(value, "team", label, key("team")), label, key("team"));
-  robot.id = readInt(required(value, "id", label, key("id")), label, key("id"), 0, kMaxRobotId);
-  robot.pos = vec2FromJson(required(value, "pos", label, key("pos")), label, key("pos"));
-  robot.vel = vec2FromJson(required(value, "vel", label, key("vel")), label, key("vel"));
-  robot.orientation =
-      wrapAngle(readNumber(required(value, "orientation", label, key("orientation")), label, key("orientation")));
-  if (const json* w = find(value, "angular_velocity")) robot.angular_velocity = readNumber(*w, label, key("angular_velocity"));
-  if (const json* g = find(value, "goalie")) {
-    if (!g->is_boolean()) fail(label, key("goalie"), fmt::format("expected true or false, got {}", shownValue(g->dump())));
-    robot.goalie = g->get<bool>();
+  robot.team = readTeam(required(team, label, key("team")), label, key("team"));
+  robot.id = readInt(required(id, label, key("id")), label, key("id"), 0, kMaxRobotId);
+  robot.pos = readVec2(required(pos, label, key("pos")), label, key("pos"));
+  robot.vel = readVec2(required(vel, label, key("vel")), label, key("vel"));
+  robot.orientation = wrapAngle(readNumber(required(orientation, label, key("orientation")), label, key("orientation")));
+  if (w) robot.angular_velocity = readNumber(*w, label, key("angular_velocity"));
+  if (goalie) {
+    if (!goalie->isBool()) fail(label, key("goalie"), fmt::format("expected true or false, got {}", shownValue(goalie->dump())));
+    robot.goalie = goalie->boolean();
   }
   return robot;
 }
 
-RefereeInfo readReferee(const json& value, std::string_view label) {
-  if (!value.is_object()) fail(label, "referee", fmt::format("expected an object, got {}", shownValue(value.dump())));
+template <class View>
+RefereeInfo readReferee(const View& value, std::string_view label) {
+  if (!value.isObject()) fail(label, "referee", fmt::format("expected an object, got {}", shownValue(value.dump())));
+  const auto [stage, command, yellow, blue] =
+      value.members(std::array<std::string_view, 4>{"stage", "command", "yellow_goalkeeper", "blue_goalkeeper"});
   RefereeInfo referee;
-  const auto text = [&](const char* name, std::string& out) {
-    if (const json* v = find(value, name)) {
-      if (!v->is_string()) fail(label, fmt::format("referee.{}", name), fmt::format("expected a string, got {}", shownValue(v->dump())));
-      out = v->get<std::string>();
-    }
+  const auto text = [&](const std::optional<View>& v, const char* name, std::string& out) {
+    if (!v) return;
+    if (!v->isString()) fail(label, JsonKey(fmt::format("referee.{}", name)), fmt::format("expected a string, got {}", shownValue(v->dump())));
+    out = std::string(v->string());
   };
-  text("stage", referee.stage);
-  text("command", referee.command);
-  if (const json* v = find(value, "yellow_goalkeeper")) {
-    referee.yellow_goalkeeper = readInt(*v, label, "referee.yellow_goalkeeper", -1, kMaxRobotId);
-  }
-  if (const json* v = find(value, "blue_goalkeeper")) {
-    referee.blue_goalkeeper = readInt(*v, label, "referee.blue_goalkeeper", -1, kMaxRobotId);
-  }
+  text(stage, "stage", referee.stage);
+  text(command, "command", referee.command);
+  if (yellow) referee.yellow_goalkeeper = readInt(*yellow, label, "referee.yellow_goalkeeper", -1, kMaxRobotId);
+  if (blue) referee.blue_goalkeeper = readInt(*blue, label, "referee.blue_goalkeeper", -1, kMaxRobotId);
   return referee;
+}
+
+template <class View>
+WorldState readWorldState(const View& object, std::string_view label) {
+  if (!object.isObject()) {
+    throw InputError(fmt::format("{}expected a JSON object (a world state), got {}", label, shownValue(object.dump())));
+  }
+  const auto [t, ours, ball, robots, referee] =
+      object.members(std::array<std::string_view, 5>{"t", "ours", "ball", "robots", "referee"});
+  WorldState state;
+  if (t) state.t = readNumber(*t, label, "t");
+  if (ours) state.ours = readTeam(*ours, label, "ours");
+  if (ball && !ball->isNull()) state.ball = readBall(*ball, label);
+  const View& list = required(robots, label, "robots");
+  if (!list.isArray()) fail(label, "robots", fmt::format("expected an array, got {}", shownValue(list.dump())));
+  state.robots.reserve(list.size());
+  // Where each (team, id) was first seen, to name both robots of a duplicate.
+  std::array<std::array<int, kMaxRobotId + 1>, 2> seen{};
+  for (auto& team : seen) team.fill(-1);
+  list.forEach([&](const View& value) {
+    const std::size_t i = state.robots.size();
+    const RobotState robot = readRobot(value, label, i);
+    int& first = seen[robot.team == TeamColor::kBlue ? 1 : 0][static_cast<std::size_t>(robot.id)];
+    if (first >= 0) {
+      fail(label, JsonKey("robots", i, ""),
+           fmt::format("{} robot {} appears twice (also robots[{}])", toString(robot.team), robot.id, first));
+    }
+    first = static_cast<int>(i);
+    state.robots.push_back(robot);
+  });
+  if (referee && !referee->isNull()) state.referee = readReferee(*referee, label);
+  return state;
 }
 
 }  // namespace
@@ -106,37 +144,24 @@ std::optional<TeamColor> teamFromString(std::string_view text) {
 }
 
 WorldState worldStateFromJson(const json& object, std::string_view label) {
-  if (!object.is_object()) {
-    throw InputError(fmt::format("{}expected a JSON object (a world state), got {}", label, shownValue(object.dump())));
-  }
-  WorldState state;
-  if (const json* t = find(object, "t")) state.t = readNumber(*t, label, "t");
-  if (const json* ours = find(object, "ours")) state.ours = readTeam(*ours, label, "ours");
-  if (const json* ball = find(object, "ball"); ball != nullptr && !ball->is_null()) state.ball = readBall(*ball, label);
-  const json& robots = required(object, "robots", label, "robots");
-  if (!robots.is_array()) fail(label, "robots", fmt::format("expected an array, got {}", shownValue(robots.dump())));
-  state.robots.reserve(robots.size());
-  // Where each (team, id) was first seen, to name both robots of a duplicate.
-  std::array<std::array<int, kMaxRobotId + 1>, 2> seen{};
-  for (auto& team : seen) team.fill(-1);
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const RobotState robot = readRobot(robots[i], label, i);
-    int& first = seen[robot.team == TeamColor::kBlue ? 1 : 0][static_cast<std::size_t>(robot.id)];
-    if (first >= 0) {
-      fail(label, fmt::format("robots[{}]", i),
-           fmt::format("{} robot {} appears twice (also robots[{}])", toString(robot.team), robot.id, first));
-    }
-    first = static_cast<int>(i);
-    state.robots.push_back(robot);
-  }
-  if (const json* referee = find(object, "referee"); referee != nullptr && !referee->is_null()) {
-    state.referee = readReferee(*referee, label);
-  }
-  return state;
+  return readWorldState(NlohmannView(object), label);
+}
+
+struct WorldStateParser::Impl {
+  SimdjsonParser parser;
+};
+
+WorldStateParser::WorldStateParser() : impl_(std::make_unique<Impl>()) {}
+WorldStateParser::~WorldStateParser() = default;
+WorldStateParser::WorldStateParser(WorldStateParser&&) noexcept = default;
+WorldStateParser& WorldStateParser::operator=(WorldStateParser&&) noexcept = default;
+
+WorldState WorldStateParser::parse(std::string_view text, std::string_view label) {
+  return impl_->parser.read(text, label, [&](const auto& view) { return readWorldState(view, label); });
 }
 
 WorldState parseWorldState(std::string_view text, std::string_view label) {
-  return worldStateFromJson(parseJsonText(text, label), label);
+  return WorldStateParser().parse(text, label);
 }
 
 json toJson(const WorldState& state) {

@@ -15,6 +15,7 @@
 // team and id. Orientations are wrapped to (−π, π].
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string_view>
 
@@ -29,7 +30,28 @@ namespace ssl {
 ///         `--state s.json: robots[2].team: expected "blue" or "yellow", got "red"`.
 WorldState worldStateFromJson(const nlohmann::json& object, std::string_view label);
 
-/// Parses `text` as JSON, then worldStateFromJson. @throws InputError, also for invalid JSON.
+/// Reads world states from JSON text, as worldStateFromJson reads them (the same rules and
+/// messages), parsed by simdjson: what the JSON Lines batches read with, one parser a thread, its
+/// buffers reused from one state to the next. Text that simdjson does not take is parsed by
+/// nlohmann, for its messages ("not valid JSON: ...") and for what only it can hold.
+class WorldStateParser {
+ public:
+  WorldStateParser();
+  ~WorldStateParser();
+  WorldStateParser(WorldStateParser&&) noexcept;
+  WorldStateParser& operator=(WorldStateParser&&) noexcept;
+
+  /// One world state from `text`. @throws InputError as worldStateFromJson, and "{label}not valid
+  /// JSON: ..." or "{label}not a finite number: ..." (1e999) when `text` is not JSON.
+  WorldState parse(std::string_view text, std::string_view label);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One world state from `text`, with a parser of its own (WorldStateParser::parse).
+/// @throws InputError, also for invalid JSON.
 WorldState parseWorldState(std::string_view text, std::string_view label);
 
 /// The state in the schema above (every key written: angular_velocity and goalie too, "ball": null

@@ -9,6 +9,9 @@ function(ssl_add_benchmark name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endfunction()
 
-foreach(name model predict heatmap dribbler possession tracker log)
+foreach(name model predict heatmap dribbler possession tracker log batch)
   ssl_add_benchmark(${name}_bench)
 endforeach()
+# batch_bench runs the built binary, as a user does (the whole process, input to output).
+target_compile_definitions(batch_bench PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>")
+add_dependencies(batch_bench ssltool)

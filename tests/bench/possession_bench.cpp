@@ -7,12 +7,21 @@
 // all-robots predicts every robot with both methods (no pruning), for comparison. The CPU column is
 // the process's CPU time, all threads and OpenMP's waiting included: frames / CPU = frames per
 // CPU-second, what a core does when the machine is shared.
+// BM_PossessionJson times the JSON phases of `possession --input` on one thread, per line of the
+// same 20,000 states: parse (WorldStateParser, simdjson), parse_nlohmann (json::parse and
+// worldStateFromJson, the reader before issue #15) and write (appendPossessionJson, rounded);
+// lines per CPU second (this thread's). tests/bench/batch_bench.cpp times the whole process.
 // Usage: build/bench/possession_bench [Google Benchmark flags]   (5 repetitions unless told)
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "bench_main.hpp"
+#include <nlohmann/json.hpp>
+
+#include "ssltool/core/world_state_json.hpp"
 #include "ssltool/predict/possession.hpp"
+#include "ssltool/predict/possession_json.hpp"
 #include "ssltool/params/params.hpp"
 #include "support/random_world_states.hpp"
 
@@ -52,6 +61,41 @@ void framesAndThreads(benchmark::internal::Benchmark* b) {
   bench::withWorst(b);
   b->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 }
+
+enum class Phase { kParse, kParseNlohmann, kWrite };
+
+void BM_PossessionJson(benchmark::State& state, Phase phase) {
+  const Params params = Params::defaults();
+  const std::vector<WorldState> states = test::randomWorldStates(20000, 7);
+  std::vector<std::string> lines;
+  for (const WorldState& s : states) lines.push_back(toJson(s).dump());
+  const std::vector<PossessionResult> results =
+      phase == Phase::kWrite
+          ? predictPossessionBatch(params, params.possession, loadOpponentProfile("default"), states, {}, 0)
+          : std::vector<PossessionResult>{};
+  WorldStateParser parser;
+  std::string out;
+  for (auto _ : state) {
+    double check = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (phase == Phase::kParse) {
+        check += static_cast<double>(parser.parse(lines[i], "").robots.size());
+      } else if (phase == Phase::kParseNlohmann) {
+        check += static_cast<double>(worldStateFromJson(nlohmann::json::parse(lines[i]), "").robots.size());
+      } else {
+        out.clear();
+        appendPossessionJson(out, results[i], states[i].t);
+        check += static_cast<double>(out.size());
+      }
+    }
+    benchmark::DoNotOptimize(check);
+  }
+  state.counters["lines"] = benchmark::Counter(static_cast<double>(lines.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK_CAPTURE(BM_PossessionJson, parse, Phase::kParse)->Apply(bench::withWorst)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PossessionJson, parse_nlohmann, Phase::kParseNlohmann)->Apply(bench::withWorst)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PossessionJson, write, Phase::kWrite)->Apply(bench::withWorst)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_Possession, verdict, Mode::kVerdict)->Apply(framesAndThreads);
 BENCHMARK_CAPTURE(BM_Possession, verdict-22, Mode::kVerdict22)->Apply(framesAndThreads);

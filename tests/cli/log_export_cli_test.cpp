@@ -102,7 +102,8 @@ TEST_CASE("log export output feeds possession --input line for line") {
   REQUIRE(test::runSsltool("log export '" + kSample + "' --jsonl --from 4 --to 4.5 --output " + dir + "/w.jsonl").exit_code == 0);
   const std::vector<std::string> states = linesOf(slurp(dir + "/w.jsonl"));
   REQUIRE(states.size() > 100);
-  const test::RunResult r = test::runSsltool("possession --input " + dir + "/w.jsonl --team blue");
+  // --precision full: each verdict's t is its state's, every digit (rounded, it would be to 1 µs).
+  const test::RunResult r = test::runSsltool("possession --input " + dir + "/w.jsonl --team blue --precision full");
   CHECK(r.exit_code == 0);
   const std::vector<std::string> verdicts = linesOf(r.out);
   REQUIRE(verdicts.size() == states.size());

@@ -10,7 +10,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "ssltool/core/world_state_json.hpp"
 #include "support/files.hpp"
+#include "support/random_world_states.hpp"
 #include "support/run_ssltool.hpp"
 #include "support/temp_dir.hpp"
 
@@ -333,6 +335,75 @@ TEST_CASE("possession --log tracks the log and gives the verdicts of its exporte
   const std::vector<json> before = jsonLines(readFile(dir + "/cut.jsonl"));
   CHECK(before.size() > 10);
   CHECK(before.size() < jsonLines(via_log).size());
+}
+
+TEST_CASE("possession --input streams a 10-minute match in bounded memory", "[cli][possession]") {
+  const TempDir tmp("possession_stream");
+  const std::string& dir = tmp.string();
+  // A 10-minute match at 60 Hz, 11 v 11, in the schema log export writes: 36,000 states, over 100 MB.
+  // The ball is out of play (null), so that the test times reading and writing, not the predictions
+  // (tests/bench/batch_bench.cpp runs a match with the ball in play); a batch holds the same either way.
+  // Written a state at a time: this process stays small, and so does the child it forks (whose
+  // peak RSS counts what it inherits).
+  constexpr std::size_t kStates = 36000;
+  {
+    std::mt19937_64 rng(11);
+    std::ofstream out(dir + "/match.jsonl", std::ios::binary);
+    for (std::size_t i = 0; i < kStates; ++i) {
+      WorldState state = randomWorldState(rng);
+      state.t = static_cast<double>(i) / 60.0;
+      state.ball.reset();
+      out << ssl::toJson(state).dump() << "\n";
+    }
+  }
+  const auto input_bytes = fs::file_size(dir + "/match.jsonl");
+  REQUIRE(input_bytes > 100'000'000);
+  const RunResult r = runSsltool("possession --input " + dir + "/match.jsonl --output " + dir + "/v.jsonl --timeline " +
+                                 dir + "/t.csv --json");
+  REQUIRE(r.exit_code == 0);
+  CHECK(json::parse(r.out)["samples"] == kStates);
+  const std::string verdicts = readFile(dir + "/v.jsonl");
+  CHECK(std::count(verdicts.begin(), verdicts.end(), '\n') == static_cast<long>(kStates));
+  CHECK_THAT(verdicts, Catch::EndsWith("\"possession\":\"none\",\"t\":599.983333,\"their_best\":null}\n"));
+  // The whole input read at once (as before issue #15) would have taken more than its 100 MB.
+  INFO("input " << input_bytes / 1000000 << " MB, peak RSS " << r.peak_rss_kb / 1024 << " MiB");
+  CHECK(r.peak_rss_kb < 100 * 1024);
+}
+
+TEST_CASE("possession --input: a line that is not UTF-8 is that line's error, a directory is refused",
+          "[cli][possession]") {
+  const TempDir tmp("possession_stream_errors");
+  const std::string& dir = tmp.string();
+  writeFile(dir + "/in.jsonl", nearState() + "\n" + R"({"ours": "blue", "robots": [{"team": "bl)" "\xe9" R"("}]})" + "\n" + nearState() + "\n");
+  const RunResult refused = runSsltool("possession --input " + dir + "/in.jsonl");
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err == "ssltool possession: error: --input " + dir + "/in.jsonl: line 2: not valid UTF-8 (byte 41 of the line)\n");
+  REQUIRE(jsonLines(refused.out).size() == 1);  // the verdict before it is on stdout already
+  CHECK(jsonLines(refused.out)[0]["possession"] == "ours");
+  const RunResult kept = runSsltool("possession --keep-going --input " + dir + "/in.jsonl");
+  CHECK(kept.exit_code == 0);
+  CHECK_THAT(kept.err, Catch::Contains("warning: 1 of 3 lines could not be read"));
+  const std::vector<json> lines = jsonLines(kept.out);
+  REQUIRE(lines.size() == 3);
+  CHECK(lines[1]["line"] == 2);
+  CHECK(lines[2]["possession"] == "ours");
+  const RunResult directory = runSsltool("possession --input " + dir);
+  CHECK(directory.exit_code == 2);
+  CHECK(directory.err == "ssltool possession: error: --input " + dir + ": cannot read the file: Is a directory\n");
+  CHECK(runSsltool("possession --input /dev/zero").exit_code == 2);
+}
+
+TEST_CASE("possession --precision full writes the state's time and the best times in full", "[cli][possession]") {
+  const TempDir tmp("possession_precision");
+  const std::string& dir = tmp.string();
+  writeFile(dir + "/s.json", R"({"t": 0.1234567891, )" + nearState().substr(1));
+  const json rounded = json::parse(runSsltool("possession --json --state " + dir + "/s.json").out);
+  const json full = json::parse(runSsltool("possession --json --precision full --state " + dir + "/s.json").out);
+  CHECK(rounded["t"].get<double>() == 0.123457);
+  CHECK(full["t"].get<double>() == 0.1234567891);
+  // Rest to rest over 0.5 m: 2·sqrt(0.5/3.5) s = 0.755928946... s.
+  CHECK(rounded["our_best"]["time"].get<double>() == 0.755929);
+  CHECK(full["our_best"]["time"].get<double>() == Approx(2.0 * std::sqrt(0.5 / 3.5)).epsilon(1e-15));
 }
 
 }  // namespace ssl::test

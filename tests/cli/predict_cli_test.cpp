@@ -7,12 +7,20 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/files.hpp"
 #include "support/run_ssltool.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ssl::test {
 namespace {
 using nlohmann::json;
+
+const char* kScenario = R"({"ball_pos": [0, 0], "ball_vel": [0, 1.5], "robot_pos": [0, -1], "robot_vel": [0, 0]})";
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
 
 std::vector<json> jsonLines(const std::string& text) {
   std::vector<json> out;
@@ -178,6 +186,97 @@ TEST_CASE("predict --output keeps a link a link, writes through a device and fai
   CHECK(into_dir.exit_code == 1);
   CHECK_THAT(into_dir.err, Catch::Contains("not a regular file"));
   CHECK(fs::is_directory(dir / "results"));
+}
+
+TEST_CASE("predict --json rounds to the quanta and --precision full writes every digit", "[cli][predict]") {
+  const RunResult rounded = runSsltool("predict --json");
+  const RunResult full = runSsltool("predict --json --precision full");
+  REQUIRE(rounded.exit_code == 0);
+  REQUIRE(full.exit_code == 0);
+  const json r = json::parse(rounded.out), f = json::parse(full.out);
+  // time to 1 µs, the point to 0.1 mm, velocities to 1 mm/s (core/json_number.hpp)
+  CHECK(r["time"].get<double>() == Approx(f["time"].get<double>()).margin(0.5e-6));
+  CHECK(r["point"][1].get<double>() == Approx(f["point"][1].get<double>()).margin(0.5e-4));
+  CHECK(r["ball_velocity"][1].get<double>() == Approx(f["ball_velocity"][1].get<double>()).margin(0.5e-3));
+  CHECK(rounded.out.size() < full.out.size());
+  const std::string time_text = rounded.out.substr(rounded.out.find("\"time\":") + 7);
+  CHECK(time_text.find_first_of(",}") <= 8);  // "1.825609": at most 6 decimals
+  CHECK(runSsltool("predict --json --precision some").exit_code == 2);
+}
+
+TEST_CASE("predict --input streams batches in order and numbers lines across them", "[cli][predict]") {
+  const TempDir tmp("predict_batches");
+  const std::string& dir = tmp.string();
+  // 9000 scenarios (three batches of the reader's 4096 lines), the ball speed varying; line 5000 bad.
+  std::string text;
+  for (int i = 1; i <= 9000; ++i) {
+    text += i == 5000 ? std::string("{\"ball_pos\": [0, 0]}")
+                      : R"({"ball_pos": [0, 0], "ball_vel": [0, )" + std::to_string(0.5 + (i % 40) * 0.1) +
+                            R"(], "robot_pos": [1, -1], "robot_vel": [0, 0]})";
+    text += i % 1000 == 0 ? "\r\n\n" : "\n";  // CRLF and blank lines now and then
+  }
+  writeFile(dir + "/in.jsonl", text);
+  const RunResult one = runSsltool("predict --keep-going --threads 1 --input " + dir + "/in.jsonl --output " + dir + "/one.jsonl");
+  const RunResult two = runSsltool("predict --keep-going --threads 2 --input " + dir + "/in.jsonl --output " + dir + "/two.jsonl");
+  REQUIRE(one.exit_code == 0);
+  REQUIRE(two.exit_code == 0);
+  CHECK(one.err == "ssltool predict: warning: 1 of 9000 lines could not be read (see their \"error\")\n");
+  const std::string a = readFile(dir + "/one.jsonl");
+  CHECK(a == readFile(dir + "/two.jsonl"));
+  const std::vector<json> lines = jsonLines(a);
+  REQUIRE(lines.size() == 9000);
+  // Line 5000 of the input is the 5004th line of the file: four blank lines before it.
+  CHECK(lines[4999]["line"] == 5004);
+  CHECK(lines[4999]["error"] == "--input " + dir + "/in.jsonl: line 5004: ball_vel: missing key");
+  // The same scenario gives the same result wherever it sits in its batch.
+  CHECK(lines[0] == lines[40]);
+  CHECK(lines[8959] == lines[8999]);
+}
+
+TEST_CASE("predict --input refuses a directory, an endless line and a line over 1 MiB with exit 2", "[cli][predict]") {
+  const TempDir tmp("predict_refuse");
+  const std::string& dir = tmp.string();
+  const RunResult directory = runSsltool("predict --input " + dir);
+  CHECK(directory.exit_code == 2);
+  CHECK(directory.err == "ssltool predict: error: --input " + dir + ": cannot read the file: Is a directory\n");
+  // /dev/zero: no newline ever; refused at the limit, not read to the end, with or without --keep-going.
+  const RunResult zero = runSsltool("predict --input /dev/zero");
+  CHECK(zero.exit_code == 2);
+  CHECK(zero.err == "ssltool predict: error: --input /dev/zero: line 1: longer than 1048576 bytes\n");
+  const RunResult zero_kept = runSsltool("predict --keep-going --input /dev/zero --output " + dir + "/z.jsonl");
+  CHECK(zero_kept.exit_code == 2);
+  CHECK(zero_kept.err == "ssltool predict: error: --input /dev/zero: line 1: longer than 1048576 bytes and binary (a NUL byte)\n");
+  CHECK_FALSE(std::filesystem::exists(dir + "/z.jsonl"));
+  CHECK(zero.peak_rss_kb < 64 * 1024);
+  // A line of 2 MiB (a JSON string), then a scenario: refused at line 1, or recorded and passed.
+  writeFile(dir + "/long.jsonl", "\"" + std::string(2 << 20, 'x') + "\"\n" + kScenario + "\n");
+  const RunResult long_line = runSsltool("predict --input " + dir + "/long.jsonl");
+  CHECK(long_line.exit_code == 2);
+  CHECK(long_line.err == "ssltool predict: error: --input " + dir + "/long.jsonl: line 1: longer than 1048576 bytes\n");
+  const RunResult kept = runSsltool("predict --keep-going --input " + dir + "/long.jsonl");
+  REQUIRE(kept.exit_code == 0);
+  const std::vector<json> lines = jsonLines(kept.out);
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[0]["line"] == 1);
+  CHECK(lines[1].contains("time"));
+}
+
+TEST_CASE("a line that is not UTF-8 is an error of that line and --keep-going goes on", "[cli][predict]") {
+  const TempDir tmp("predict_utf8");
+  const std::string& dir = tmp.string();
+  writeFile(dir + "/in.jsonl", std::string(kScenario) + "\n{\"ball_pos\": \"\xff\"}\n" + kScenario + "\n");
+  const RunResult refused = runSsltool("predict --input " + dir + "/in.jsonl");
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err == "ssltool predict: error: --input " + dir + "/in.jsonl: line 2: not valid UTF-8 (byte 15 of the line)\n");
+  // On stdout the line before the bad one is out already.
+  CHECK(jsonLines(refused.out).size() == 1);
+  const RunResult kept = runSsltool("predict --keep-going --input " + dir + "/in.jsonl");
+  REQUIRE(kept.exit_code == 0);
+  const std::vector<json> lines = jsonLines(kept.out);  // valid JSON and UTF-8 throughout
+  REQUIRE(lines.size() == 3);
+  CHECK(lines[1]["line"] == 2);
+  CHECK(lines[1]["error"] == "--input " + dir + "/in.jsonl: line 2: not valid UTF-8 (byte 15 of the line)");
+  CHECK(lines[2] == lines[0]);
 }
 
 }  // namespace ssl::test

@@ -1,9 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "ssltool/core/json_number.hpp"
+#include "support/property.hpp"
 
 namespace ssl {
 namespace {
@@ -33,6 +38,60 @@ TEST_CASE("rounded output never writes a denormal or a negative zero", "[json_nu
   CHECK(rounded(-0.0, kPositionDecimals) == "0");
   CHECK(rounded(-0.00001, kPositionDecimals) == "0");
   CHECK(rounded(-0.00006, kPositionDecimals) == "-0.0001");
+}
+
+// fmt's fixed notation of `v` to `decimals` places, trailing zeros and a bare point dropped, "-0" as
+// "0": what appendJsonNumber's rounded output is defined to be (it takes a faster way where that
+// gives the same text).
+std::string fmtRounded(double v, int decimals) {
+  std::string s = fmt::format("{:.{}f}", v, decimals);
+  if (decimals > 0) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s == "-0" ? "0" : s;
+}
+
+TEST_CASE("rounded numbers are fmt's fixed notation, ties and near-ties included", "[json_number]") {
+  // Exact ties go to fmt (round half to even on the binary value): 0.25 to 1 place is 0.2, 0.75 0.8.
+  CHECK(rounded(0.25, 1) == "0.2");
+  CHECK(rounded(0.75, 1) == "0.8");
+  CHECK(rounded(2.5, 0) == "2");
+  CHECK(rounded(-0.125, 2) == "-0.12");
+  // Below one with leading zeros in the fraction, and large values past the integer path.
+  CHECK(rounded(0.000123, kTimeDecimals) == "0.000123");
+  CHECK(rounded(-0.0500, kPositionDecimals) == "-0.05");
+  CHECK(rounded(1.7e9 + 0.1234567, kTimeDecimals) == fmtRounded(1.7e9 + 0.1234567, kTimeDecimals));
+  CHECK(rounded(1e300, kPositionDecimals) == fmtRounded(1e300, kPositionDecimals));
+  // A seeded sweep: random magnitudes, and values one ulp either side of a half-way point.
+  std::mt19937_64 rng(test::propertySeed());
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-10, 10), places(0, 9);
+  const std::uint64_t count = test::propertyCount(200000);
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const int decimals = places(rng);
+    double v = mantissa(rng) * std::pow(10.0, exponent(rng));
+    if (i % 2 == 1) {
+      const double half = (std::floor(mantissa(rng) * 1e4) + 0.5) / std::pow(10.0, decimals);
+      v = i % 4 == 1 ? std::nextafter(half, 1e300) : i % 8 == 3 ? std::nextafter(half, -1e300) : half;
+    }
+    const std::string got = rounded(v, decimals);
+    const std::string want = fmtRounded(v, decimals);
+    if (got != want) {
+      CAPTURE(v, decimals);
+      CHECK(got == want);
+    }
+  }
+}
+
+TEST_CASE("appendJsonInteger writes integers as they are", "[json_number]") {
+  std::string s;
+  appendJsonInteger(s, 0);
+  s += ',';
+  appendJsonInteger(s, -15);
+  s += ',';
+  appendJsonInteger(s, std::numeric_limits<long long>::min());
+  CHECK(s == "0,-15,-9223372036854775808");
 }
 
 TEST_CASE("full precision reads back to the same double", "[json_number]") {

@@ -6,19 +6,20 @@
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "support/input_error.hpp"
 
 namespace ssl {
 namespace {
 
 using nlohmann::json;
 
+// The message of reading `text`: with the simdjson parser (what the JSON Lines batches use), and,
+// where the text is JSON, checked to be the nlohmann reader's too: one set of rules, one wording.
 std::string errorOf(const std::string& text) {
-  try {
-    parseWorldState(text, "s.json: ");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  WorldStateParser parser;
+  const std::string fast = test::inputErrorOf([&] { parser.parse(text, "s.json: "); });
+  if (json::accept(text)) CHECK(fast == test::inputErrorOf([&] { worldStateFromJson(json::parse(text), "s.json: "); }));
+  return fast;
 }
 
 const char* kState = R"({"t": 12.5, "ours": "yellow",
@@ -138,6 +139,39 @@ TEST_CASE("two robots with the same team and id are refused naming both", "[io][
     {"team": "yellow", "id": 2, "pos": [1, 0], "vel": [0, 0], "orientation": 0},
     {"team": "blue", "id": 2, "pos": [2, 0], "vel": [0, 0], "orientation": 0}]})";
   CHECK(errorOf(text) == "s.json: robots[2]: blue robot 2 appears twice (also robots[0])");
+}
+
+TEST_CASE("the simdjson parser reads what the nlohmann reader reads, edge cases included", "[io][world_state]") {
+  WorldStateParser parser;
+  // One parser for many states, its buffers reused: a large state, then a small one.
+  const WorldState big = parser.parse(kState, "");
+  const WorldState small = parser.parse(R"({"robots": []})", "");
+  CHECK(big.robots.size() == 3);
+  CHECK(small.robots.empty());
+  CHECK(toJson(big) == toJson(worldStateFromJson(json::parse(kState), "")));
+  // A key given twice: the last one counts, in both.
+  const char* twice = R"({"t": 1, "t": 2, "robots": []})";
+  CHECK(parser.parse(twice, "").t == 2.0);
+  CHECK(worldStateFromJson(json::parse(twice), "").t == 2.0);
+  // -0 is an integer (id 0); 1.0 is not; an integer beyond 64 bits, which simdjson cannot hold, is
+  // read by nlohmann (a double) and refused by the same rule.
+  const auto robot = [](const std::string& id) {
+    return R"({"robots": [{"team": "blue", "id": )" + id + R"(, "pos": [0, 0], "vel": [0, 0], "orientation": 0}]})";
+  };
+  CHECK(parser.parse(robot("-0"), "").robots[0].id == 0);
+  CHECK(errorOf(robot("1.0")) == "s.json: robots[0].id: expected an integer in 0..15, got 1.0");
+  CHECK(errorOf(robot("18446744073709551615")) ==
+        "s.json: robots[0].id: expected an integer in 0..15, got 18446744073709551615");
+  CHECK(errorOf(robot("184467440737095516160")) ==
+        "s.json: robots[0].id: expected an integer in 0..15, got 1.844674407370955e+20");
+  // Text that is not JSON gets nlohmann's message, whichever parser was asked.
+  std::string nlohmann_message;
+  try {
+    const json never = json::parse("{\"robots\": [}");
+  } catch (const json::parse_error& e) {
+    nlohmann_message = e.what();
+  }
+  CHECK(errorOf("{\"robots\": [}") == "s.json: not valid JSON: " + nlohmann_message);
 }
 
 TEST_CASE("team names", "[io][world_state]") {

@@ -27,6 +27,25 @@ TEST_CASE("readTextInput names the option and the path of a file it cannot read"
   const std::string path = (dir / "none.json").string();
   CHECK_THROWS_AS(readTextInput("--calib", path), InputError);
   CHECK_THROWS_WITH(readTextInput("--calib", path), "--calib " + path + ": cannot read the file: No such file or directory");
+  // A directory is refused, not read as empty.
+  CHECK_THROWS_AS(readTextInput("--state", dir.string()), InputError);
+  CHECK_THROWS_WITH(readTextInput("--state", dir.string()), "--state " + dir.string() + ": cannot read the file: Is a directory");
+}
+
+TEST_CASE("InputStream reads a file a chunk at a time to its end", "[formats][text_input]") {
+  const test::TempDir temp("input_stream");
+  const std::string path = (temp.path() / "in.txt").string();
+  std::ofstream(path, std::ios::binary) << "abcdefghij";
+  InputStream in("--input", path);
+  CHECK(in.source() == "--input " + path);
+  char chunk[4];
+  std::string read;
+  for (std::size_t n = in.read(chunk, sizeof chunk); n > 0; n = in.read(chunk, sizeof chunk)) {
+    CHECK(n <= sizeof chunk);
+    read.append(chunk, n);
+  }
+  CHECK(read == "abcdefghij");
+  CHECK(in.read(chunk, sizeof chunk) == 0);  // and stays at the end
 }
 
 TEST_CASE("readTextInput refuses a directory and stops past its cap", "[formats][text_input][bounds]") {
