@@ -123,9 +123,11 @@ TEST_CASE("every JSON reader refuses 100,000 nested brackets without printing th
 }
 
 TEST_CASE("a whole-text input stops at its cap, and a directory is refused", "[cli][bounds][input]") {
-  // /dev/zero used to be read without limit (2 GB in 8 s): now the read stops at 256 MiB.
-  checkRefused(runSsltool("predict --input /dev/zero"), "predict",
-               "--input /dev/zero: larger than the cap of 256 MiB on a whole-text input (docs/bounds.md)");
+  // /dev/zero used to be read without limit (2 GB in 8 s): now a whole-text read stops at 256 MiB,
+  // and a JSON Lines input, which streams, at its first line's 1 MiB (formats/json_lines.hpp).
+  checkRefused(runSsltool("possession --state /dev/zero"), "possession",
+               "--state /dev/zero: larger than the cap of 256 MiB on a whole-text input (docs/bounds.md)");
+  checkRefused(runSsltool("predict --input /dev/zero"), "predict", "--input /dev/zero: line 1: longer than 1048576 bytes");
   const TempDir tmp("bounds_input_dir");
   const std::string dir = tmp.path().string();
   checkRefused(runSsltool("possession --state " + dir), "possession",

@@ -389,7 +389,7 @@ TEST_CASE("possession --input: a line that is not UTF-8 is that line's error, a 
   CHECK(lines[2]["possession"] == "ours");
   const RunResult directory = runSsltool("possession --input " + dir);
   CHECK(directory.exit_code == 2);
-  CHECK(directory.err == "ssltool possession: error: --input " + dir + ": cannot read the file: Is a directory\n");
+  CHECK(directory.err == "ssltool possession: error: --input " + dir + ": cannot read the file: it is a directory\n");
   CHECK(runSsltool("possession --input /dev/zero").exit_code == 2);
 }
 

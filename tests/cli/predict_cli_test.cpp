@@ -238,7 +238,7 @@ TEST_CASE("predict --input refuses a directory, an endless line and a line over 
   const std::string& dir = tmp.string();
   const RunResult directory = runSsltool("predict --input " + dir);
   CHECK(directory.exit_code == 2);
-  CHECK(directory.err == "ssltool predict: error: --input " + dir + ": cannot read the file: Is a directory\n");
+  CHECK(directory.err == "ssltool predict: error: --input " + dir + ": cannot read the file: it is a directory\n");
   // /dev/zero: no newline ever; refused at the limit, not read to the end, with or without --keep-going.
   const RunResult zero = runSsltool("predict --input /dev/zero");
   CHECK(zero.exit_code == 2);

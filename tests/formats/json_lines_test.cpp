@@ -169,7 +169,7 @@ TEST_CASE("the reader reads a file and names it with its option; a missing file 
   CHECK_THROWS_WITH(JsonLinesReader("--input", missing),
                     "--input " + missing + ": cannot read the file: No such file or directory");
   CHECK_THROWS_WITH(JsonLinesReader("--input", dir.string()),
-                    "--input " + dir.string() + ": cannot read the file: Is a directory");
+                    "--input " + dir.string() + ": cannot read the file: it is a directory");
 }
 
 namespace {

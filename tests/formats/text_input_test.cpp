@@ -29,7 +29,7 @@ TEST_CASE("readTextInput names the option and the path of a file it cannot read"
   CHECK_THROWS_WITH(readTextInput("--calib", path), "--calib " + path + ": cannot read the file: No such file or directory");
   // A directory is refused, not read as empty.
   CHECK_THROWS_AS(readTextInput("--state", dir.string()), InputError);
-  CHECK_THROWS_WITH(readTextInput("--state", dir.string()), "--state " + dir.string() + ": cannot read the file: Is a directory");
+  CHECK_THROWS_WITH(readTextInput("--state", dir.string()), "--state " + dir.string() + ": cannot read the file: it is a directory");
 }
 
 TEST_CASE("InputStream reads a file a chunk at a time to its end", "[formats][text_input]") {
