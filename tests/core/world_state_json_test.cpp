@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "support/input_error.hpp"
 
 namespace ssl {
@@ -13,12 +14,12 @@ namespace {
 
 using nlohmann::json;
 
-// The message of reading `text`: with the simdjson parser (what the JSON Lines batches use), and,
-// where the text is JSON, checked to be the nlohmann reader's too: one set of rules, one wording.
+// The message of reading `text` with the simdjson parser (what the JSON Lines batches use), checked
+// to be the nlohmann reader's (parseJsonText) too: one set of rules, one wording.
 std::string errorOf(const std::string& text) {
   WorldStateParser parser;
   const std::string fast = test::inputErrorOf([&] { parser.parse(text, "s.json: "); });
-  if (json::accept(text)) CHECK(fast == test::inputErrorOf([&] { worldStateFromJson(json::parse(text), "s.json: "); }));
+  CHECK(fast == test::inputErrorOf([&] { worldStateFromJson(parseJsonText(text, "s.json: "), "s.json: "); }));
   return fast;
 }
 
@@ -164,6 +165,13 @@ TEST_CASE("the simdjson parser reads what the nlohmann reader reads, edge cases 
         "s.json: robots[0].id: expected an integer in 0..15, got 18446744073709551615");
   CHECK(errorOf(robot("184467440737095516160")) ==
         "s.json: robots[0].id: expected an integer in 0..15, got 1.844674407370955e+20");
+  // The bound on nesting (kMaxJsonDepth, 64 levels) is the same: simdjson takes 64 levels, and a
+  // deeper text is refused with parseJsonText's message.
+  const auto nested = [](int levels) {
+    return "{\"robots\": [], \"x\": " + std::string(levels - 1, '[') + std::string(levels - 1, ']') + "}";
+  };
+  CHECK(parser.parse(nested(64), "").robots.empty());
+  CHECK(errorOf(nested(65)) == "s.json: JSON nested deeper than 64 levels (line 1, column 84)");
   // Text that is not JSON gets nlohmann's message, whichever parser was asked.
   std::string nlohmann_message;
   try {

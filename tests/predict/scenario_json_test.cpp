@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "support/input_error.hpp"
 
 namespace ssl {
@@ -14,12 +15,12 @@ namespace {
 
 using nlohmann::json;
 
-// The message of reading `text` with the simdjson parser, checked to be the nlohmann reader's too
-// where the text is JSON.
+// The message of reading `text` with the simdjson parser, checked to be the nlohmann reader's
+// (parseJsonText) too.
 std::string errorOf(const std::string& text) {
   ScenarioParser parser;
   const std::string fast = test::inputErrorOf([&] { parser.parse(text, "line 2: "); });
-  if (json::accept(text)) CHECK(fast == test::inputErrorOf([&] { scenarioFromJson(json::parse(text), "line 2: "); }));
+  CHECK(fast == test::inputErrorOf([&] { scenarioFromJson(parseJsonText(text, "line 2: "), "line 2: "); }));
   return fast;
 }
 
