@@ -103,6 +103,9 @@ inline constexpr double kMaxRecordedSamples = 1e6;
 inline constexpr int kMaxJsonDepth = 64;
 /// Bytes of one whole-text input (a file or standard input): 256 MiB.
 inline constexpr std::size_t kMaxTextInputBytes = std::size_t{256} << 20;
+/// Bytes of one line of a JSON Lines input, its '\r' included and its '\n' not: 1 MiB (the input
+/// itself streams, of any length: formats/json_lines.hpp).
+inline constexpr std::size_t kMaxJsonLineBytes = std::size_t{1} << 20;
 
 /// True when `v` is finite and no faster than kMaxSpeed_mps.
 bool isPlausibleSpeed(const Vec2& v);

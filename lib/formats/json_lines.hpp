@@ -1,21 +1,21 @@
 // JSON Lines (https://jsonlines.org): one JSON value a line, the batch format of every subcommand
 // (predict --input/--output, possession --input/--output, log export).
 //
-// Reading streams, in bounded memory: JsonLinesReader reads its input in chunks and hands out a
-// batch of lines at a time (at most JsonLinesLimits' lines and bytes, and one line more), so that
-// an input of any length goes through in the memory of one batch. The input is split at '\n'; a
-// '\r' before it is dropped (CRLF files), and blank lines (nothing but spaces and tabs) are skipped
-// but counted, so that line numbers are those an editor shows. A line is UTF-8 and at most
-// kMaxJsonLineBytes long; one that is not comes out as an error of its own (JsonLine::error), and
-// the reader goes on at the next '\n'. The reader does not parse: each caller parses its lines into
-// its own schema and words its own errors, which convertJsonLines prefixes with the line's label.
+// Reading streams, in bounded memory: JsonLinesReader reads its input in chunks (256 KiB) and fills
+// a batch of lines at a time (at most JsonLinesLimits' lines and bytes, and one line more), so that
+// an input of any length goes through in the memory of a few batches. The input is split at '\n';
+// a '\r' before it is dropped (CRLF files), and blank lines (nothing but spaces and tabs) are
+// skipped but counted, so that line numbers are those an editor shows. A line is UTF-8 and at most
+// kMaxJsonLineBytes long (1 MiB, core/bounds.hpp); one that is not comes out as an error of its own
+// (JsonLine::error), and the reader goes on at the next '\n'. The reader does not parse: each caller
+// parses its lines into its own schema and words its own errors, which convertJsonLines prefixes
+// with the line's label.
 //
-// convertJsonLines is the batch loop of predict and possession: per batch, the lines are converted
-// in parallel (core/parallel_for.hpp) and the results consumed, and errors written, in input order
-// on the calling thread. A line that cannot be converted refuses the run (an InputError naming its
-// line; on standard output the lines before it are already written, a file output is not
-// committed and so does not appear) or, with keep_going, becomes the record {"error": message,
-// "line": N} and the run goes on.
+// convertJsonLines is the batch loop of predict and possession: the lines of a batch are converted
+// in parallel (core/parallel_for.hpp), and the results consumed, and errors written, in input order.
+// A line that cannot be converted refuses the run (an InputError naming its line; on standard output
+// the lines before it are already written, a file output is not committed and so does not appear)
+// or, with keep_going, becomes the record {"error": message, "line": N} and the run goes on.
 //
 // Writing: one compact JSON value and '\n' a line, to a file written atomically or to standard
 // output (formats/text_output.hpp).
@@ -36,6 +36,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/core/parallel_for.hpp"
 #include "ssltool/formats/text_output.hpp"
@@ -43,9 +44,6 @@
 namespace ssl {
 
 class InputStream;
-
-/// The longest line a JSON Lines input may hold [bytes], its '\r' included and its '\n' not.
-inline constexpr std::size_t kMaxJsonLineBytes = std::size_t{1} << 20;  // 1 MiB
 
 /// One non-blank line of a JSON Lines input.
 struct JsonLine {
