@@ -4,15 +4,22 @@ namespace ssl {
 
 bool CsvWriter::isPlain(std::string_view text) { return text.find_first_of(",\"\r\n") == std::string_view::npos; }
 
-CsvWriter::CsvWriter(TextOutput out, std::initializer_list<CsvColumn> columns)
+CsvWriter::CsvWriter(TextOutput out, std::initializer_list<CsvColumn> columns, Header header)
     : out_(std::move(out)), columns_(columns) {
   SSL_DEMAND(!columns_.empty());
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     SSL_DEMAND(isPlain(columns_[k].name));
+    const std::string_view f = columns_[k].format;
+    const bool fixed = f.size() == 6 && f.substr(0, 3) == "{:." && f[3] >= '0' && f[3] <= '9' && f.substr(4) == "f}";
+    fixed_decimals_.push_back(fixed ? f[3] - '0' : -1);
     if (k > 0) line_ += ',';
     line_ += columns_[k].name;
   }
-  endRow();
+  if (header == Header::kWrite) {
+    endRow();
+  } else {
+    line_.clear();
+  }
 }
 
 void CsvWriter::endRow() {

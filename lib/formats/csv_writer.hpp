@@ -8,6 +8,11 @@
 // value (std::nullopt) is an empty cell. Cells are numbers and plain words: a cell or a column
 // name holding ',', '"', '\r' or '\n' is a programmer error (SSL_DEMAND), since it would need
 // quoting that ssltool's readers (imu/imu_csv.hpp) do not do.
+//
+// A column of format "{:.Nf}" (N a single digit) writes its floating-point values through
+// core/json_number.hpp's appendFixed, the same text several times faster (the heatmap's 361,201
+// rows of a 6 x 6 m map at 1 cm, issue #15 point 6). A file formatted in parts on several threads
+// gives each part after the first a writer made with kNoHeader, and joins their texts in order.
 #pragma once
 
 #include <initializer_list>
@@ -15,11 +20,13 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_number.hpp"
 #include "ssltool/formats/text_output.hpp"
 
 namespace ssl {
@@ -32,9 +39,12 @@ struct CsvColumn {
 
 class CsvWriter {
  public:
-  /// Writes the header line to `out`. @pre at least one column; names as the file comment says.
-  /// @throws std::runtime_error on a write error.
-  CsvWriter(TextOutput out, std::initializer_list<CsvColumn> columns);
+  /// Whether the writer starts with the header line.
+  enum class Header { kWrite, kNoHeader };
+
+  /// Writes the header line to `out` (unless kNoHeader). @pre at least one column; names as the
+  /// file comment says. @throws std::runtime_error on a write error.
+  CsvWriter(TextOutput out, std::initializer_list<CsvColumn> columns, Header header = Header::kWrite);
 
   /// Appends one row, cell k formatted by column k (an empty cell for std::nullopt).
   /// @pre one cell a column; each value formattable by its column's format (fmt::format_error
@@ -65,6 +75,12 @@ class CsvWriter {
   }
   template <typename T>
   void formatCell(std::size_t k, const T& value) {
+    if constexpr (std::is_floating_point_v<T>) {
+      if (fixed_decimals_[k] >= 0) {  // digits and a point, nothing to check
+        appendFixed(line_, static_cast<double>(value), fixed_decimals_[k]);
+        return;
+      }
+    }
     const std::size_t start = line_.size();
     fmt::vformat_to(std::back_inserter(line_), columns_[k].format, fmt::make_format_args(value));
     SSL_DEMAND(isPlain(std::string_view(line_).substr(start)));
@@ -74,6 +90,7 @@ class CsvWriter {
 
   TextOutput out_;
   std::vector<CsvColumn> columns_;
+  std::vector<int> fixed_decimals_;  ///< N of a column of format "{:.Nf}", else -1
   std::string line_;
 };
 

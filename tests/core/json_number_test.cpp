@@ -1,9 +1,16 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "ssltool/core/json_number.hpp"
+#include "support/property.hpp"
 
 namespace ssl {
 namespace {
@@ -45,6 +52,57 @@ TEST_CASE("full precision reads back to the same double", "[json_number]") {
 TEST_CASE("a value that is not finite is written as null", "[json_number]") {
   CHECK(rounded(std::numeric_limits<double>::quiet_NaN(), 3) == "null");
   CHECK(full(std::numeric_limits<double>::infinity()) == "null");
+}
+
+std::string fixed(double v, int decimals) {
+  std::string s;
+  appendFixed(s, v, decimals);
+  return s;
+}
+
+TEST_CASE("appendFixed writes what fmt's {:.Nf} writes", "[json_number]") {
+  // Ties, values a hair either side of them, negative values that round to zero, -0, denormals,
+  // the end of the integer path (2^53 after scaling) and beyond it.
+  const double cases[] = {0.0,      -0.0,       0.5,         1.5,          2.5,     0.00005,  0.00015, 1.00005,
+                          -0.00005, -0.00001,   0.125,       0.375,        1e-320,  -1e-320,  2.675,   1.0005,
+                          0.0001,   0.99999995, 9.99999995,  123456.78905, 1e15,    9.007e15, 1e16,    -1e22,
+                          1e300,    5e-7,       0.000000499, 0.3 - 0.1,    1.0 / 3, 2.0 / 3,  1e-5,    4503599627370497.5};
+  for (const double v : cases) {
+    for (int d = 0; d <= 9; ++d) {
+      CAPTURE(v, d);
+      CHECK(fixed(v, d) == fmt::format("{:.{}f}", v, d));
+    }
+  }
+  CHECK(fixed(1.5, 4) == "1.5000");
+  CHECK(fixed(-0.00001, 4) == "-0.0000");
+  CHECK(fixed(std::numeric_limits<double>::quiet_NaN(), 3) == "nan");
+}
+
+TEST_CASE("appendFixed agrees with fmt on random values (property)", "[json_number][property]") {
+  const std::uint64_t seed = test::propertySeed();
+  const std::uint64_t count = test::propertyCount(200000);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-12, 17), decimals(0, 9), digits(1, 12);
+  std::uint64_t mismatches = 0;
+  for (std::uint64_t n = 0; n < count; ++n) {
+    double v = mantissa(rng) * std::pow(10.0, exponent(rng));
+    const int d = decimals(rng);
+    if (n % 2 == 1) {  // a decimal with few digits, the values that sit on or near a tie
+      const double scale = std::pow(10.0, digits(rng));
+      v = std::round(v * scale) / scale;
+      if (n % 4 == 3) {  // one ulp off it
+        v = std::nextafter(v, n % 8 == 7 ? 1e300 : -1e300);
+      }
+    }
+    const std::string expected = fmt::format("{:.{}f}", v, d);
+    if (fixed(v, d) != expected) {
+      ++mismatches;
+      CAPTURE(seed, n, v, d, expected);
+      CHECK(fixed(v, d) == expected);
+    }
+  }
+  CHECK(mismatches == 0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include "support/files.hpp"
 #include "support/temp_dir.hpp"
@@ -43,6 +44,27 @@ TEST_CASE("CsvWriter writes NaN and infinities as fmt spells them", "[formats][c
   csv.row(std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity());
   csv.commit();
   CHECK(csv.output().text() == "x,y\nnan,-inf\n");
+}
+
+TEST_CASE("CsvWriter's {:.Nf} columns write what fmt writes", "[formats][csv]") {
+  // The fast path (core/json_number.hpp appendFixed) for doubles and floats: ties, a negative value
+  // that rounds to zero, -0, and a value beyond the integer path.
+  CsvWriter csv(TextOutput::memory(), {{"a", "{:.4f}"}, {"b", "{:.0f}"}, {"c", "{:.9f}"}, {"d", "{:.4f}"}});
+  csv.row(-0.00001, 2.5, 1.0 / 3.0, 1.00005);
+  csv.row(1e20, 0.5f, -0.0, 3.0);
+  csv.commit();
+  CHECK(csv.output().text() == "a,b,c,d\n" + fmt::format("{:.4f},{:.0f},{:.9f},{:.4f}\n", -0.00001, 2.5, 1.0 / 3.0, 1.00005) +
+                                   fmt::format("{:.4f},{:.0f},{:.9f},{:.4f}\n", 1e20, 0.5f, -0.0, 3.0));
+}
+
+TEST_CASE("CsvWriter with kNoHeader writes the rows alone, for a file written in parts", "[formats][csv]") {
+  CsvWriter first(TextOutput::memory(), {{"x", "{:.1f}"}, {"n"}});
+  CsvWriter second(TextOutput::memory(), {{"x", "{:.1f}"}, {"n"}}, CsvWriter::Header::kNoHeader);
+  first.row(0.25, 1);
+  second.row(-1.0, 2);
+  first.commit();
+  second.commit();
+  CHECK(first.output().text() + second.output().text() == "x,n\n0.2,1\n-1.0,2\n");
 }
 
 TEST_CASE("CsvWriter's file appears whole on commit and not at all without it", "[formats][csv]") {
