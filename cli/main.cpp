@@ -2,7 +2,10 @@
 //
 // Exit codes are decided here alone: 0 success (and --help, --version); 2 a usage or input error
 // (CLI11's parse errors, ssl::InputError); 1 a failure while running (anything else). Every error
-// is printed once, as `ssltool <cmd>: error: <message>`.
+// is printed once, as `ssltool <cmd>: error: <message>`. A signal that ends the process (SIGINT,
+// SIGTERM, SIGHUP, SIGQUIT, SIGPIPE) first removes the temporaries of the files being written.
+#include <signal.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +17,7 @@
 
 #include "cli/command.hpp"
 #include "ssltool/compute/backends.hpp"
+#include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
 
@@ -50,6 +54,28 @@ void printError(std::string_view command, std::string_view message) {
                std::string(command).c_str(), static_cast<int>(message.size()), message.data());
 }
 
+// Signals (issue #15, point 1): the live temporaries are unlinked (core/atomic_file.hpp), then the
+// signal, its handler reset to the default, kills the process once the handler returns, so a shell
+// sees what it would without the handler (exit status 128 + N, 130 for Ctrl-C). `log record`
+// installs its own SIGINT/SIGTERM handler while it records (it stops and closes the log).
+extern "C" void removeTemporariesThenDie(int signal_number) {
+  ssl::removeLiveTemporaries();
+  ::raise(signal_number);  // blocked until the handler returns, then the default action
+}
+
+void installSignalCleanup() {
+  struct sigaction action {};
+  action.sa_handler = removeTemporariesThenDie;
+  action.sa_flags = SA_RESETHAND;  // the default action from the first signal on
+  sigemptyset(&action.sa_mask);
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
+    struct sigaction previous {};
+    // A signal ignored by whoever started us (nohup, a shell's background job) stays ignored.
+    if (::sigaction(signal_number, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) continue;
+    ::sigaction(signal_number, &action, nullptr);
+  }
+}
+
 struct Registered {
   CLI::App* app;
   ssl::cli::Runner run;
@@ -58,6 +84,7 @@ struct Registered {
 }  // namespace
 
 int main(int argc, char** argv) {
+  installSignalCleanup();
   CLI::App app{"ssltool: prediction, simulation and calibration tools for RoboCup SSL teams", "ssltool"};
   app.set_version_flag("--version", versionText, "Print the version and the compute backends, then exit");
   app.footer("Run 'ssltool <subcommand> --help' for a subcommand's options.");

@@ -2,11 +2,15 @@
 
 #include <sys/stat.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -106,6 +110,95 @@ TEST_CASE("a directory as the destination is refused and left alone", "[core][at
   CHECK_THROWS_WITH(writeFileAtomic((tmp.path() / "out").string(), "x"), Catch::Contains("not a regular file"));
   CHECK(fs::is_directory(tmp.path() / "out"));
   CHECK(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator()) == 1);
+}
+
+namespace {
+std::size_t temporariesIn(const fs::path& dir) {
+  std::size_t n = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    n += entry.path().filename().string().find(".tmp.") != std::string::npos ? 1 : 0;
+  }
+  return n;
+}
+}  // namespace
+
+TEST_CASE("the registry lists each live temporary, and removeLiveTemporaries unlinks them", "[core][atomic_file]") {
+  const test::TempDir tmp("atomic_file_registry");
+  const std::size_t before = liveTemporaryCount();  // 0 unless another test leaks one
+  {
+    AtomicFile a((tmp.path() / "a.txt").string());
+    AtomicFile b((tmp.path() / "b.txt").string());
+    CHECK(liveTemporaryCount() == before + 2);
+    CHECK(temporariesIn(tmp.path()) == 2);
+    removeLiveTemporaries();  // what the signal handler does before the process dies
+    CHECK(temporariesIn(tmp.path()) == 0);
+    a.write("x");
+  }
+  CHECK(liveTemporaryCount() == before);  // released by the destructors
+  {
+    AtomicFile c((tmp.path() / "c.txt").string());
+    c.write("c");
+    c.commit();
+    CHECK(liveTemporaryCount() == before);  // released on commit
+    removeLiveTemporaries();
+  }
+  CHECK(test::readFile(tmp.path() / "c.txt") == "c");  // a committed file is not the registry's
+  // A device written through has no temporary to list.
+  AtomicFile null("/dev/null");
+  CHECK(liveTemporaryCount() == before);
+}
+
+TEST_CASE("more temporaries than the registry holds still work, and the slots come back", "[core][atomic_file]") {
+  const test::TempDir tmp("atomic_file_many");
+  std::vector<std::unique_ptr<AtomicFile>> files;
+  for (std::size_t k = 0; k < kLiveTemporarySlots + 3; ++k) {
+    std::string name = "f";
+    name += std::to_string(k);
+    files.push_back(std::make_unique<AtomicFile>((tmp.path() / name).string()));
+  }
+  CHECK(liveTemporaryCount() == kLiveTemporarySlots);  // the 3 beyond it are not listed
+  for (auto& f : files) f->commit();
+  CHECK(liveTemporaryCount() == 0);
+  CHECK(temporariesIn(tmp.path()) == 0);
+  CHECK(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator()) ==
+        static_cast<std::ptrdiff_t>(kLiveTemporarySlots + 3));
+}
+
+TEST_CASE("commitTogether puts all files in place, or none when a rename fails", "[core][atomic_file]") {
+  const test::TempDir tmp("atomic_file_together");
+  const fs::path& dir = tmp.path();
+  {
+    AtomicFile a((dir / "map.png").string()), b((dir / "map.csv").string()), c((dir / "map.json").string());
+    a.write("png");
+    b.write("csv");
+    c.write("json");
+    const std::array<AtomicFile*, 3> all = {&a, &b, &c};
+    commitTogether(all);
+  }
+  CHECK(test::readFile(dir / "map.png") == "png");
+  CHECK(test::readFile(dir / "map.csv") == "csv");
+  CHECK(test::readFile(dir / "map.json") == "json");
+  CHECK(temporariesIn(dir) == 0);
+  CHECK(liveTemporaryCount() == 0);
+
+  // The second rename fails (a directory appeared at its destination after the temporaries were
+  // opened): the first file, already renamed, is taken back, the third never appears.
+  const fs::path fresh = dir / "fresh";
+  fs::create_directory(fresh);
+  {
+    AtomicFile a((fresh / "map.png").string()), b((fresh / "map.csv").string()), c((fresh / "map.json").string());
+    a.write("png");
+    b.write("csv");
+    c.write("json");
+    fs::create_directory(fresh / "map.csv");
+    const std::array<AtomicFile*, 3> all = {&a, &b, &c};
+    CHECK_THROWS_WITH(commitTogether(all), Catch::Contains("map.csv: cannot rename into place"));
+  }
+  CHECK_FALSE(fs::exists(fresh / "map.png"));
+  CHECK_FALSE(fs::exists(fresh / "map.json"));
+  CHECK(fs::is_directory(fresh / "map.csv"));  // left as it was
+  CHECK(temporariesIn(fresh) == 0);
+  CHECK(liveTemporaryCount() == 0);
 }
 
 }  // namespace ssl
