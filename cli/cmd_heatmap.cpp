@@ -12,9 +12,8 @@
 #include "cli/progress.hpp"
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/compute/heatmap.hpp"
-#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/compute/heatmap_files.hpp"
 #include "ssltool/core/error.hpp"
-#include "ssltool/formats/csv_writer.hpp"
 #include "ssltool/plot/figure.hpp"
 
 namespace ssl::cli {
@@ -38,6 +37,8 @@ struct Options {
 
 constexpr const char* kFooter = R"(Files per map, under --out: NAME.png, NAME.svg (the map), NAME.csv (x,y,time; time empty
 where no time), NAME.json (sidecar). NAME = MODE_vxVX_vyVY, e.g. pursuit_vx0.00_vy1.50.
+A map's four files appear together when it is done: a failure or a signal (Ctrl-C) leaves the
+maps done before it, and nothing of the one it was on.
 JSON sidecar fields (and --json on stdout: {"maps": [ ... ]}):
   grid              {x_min, x_max, y_min, y_max, res, nx, ny} [m]
   ball_pos          [x, y] [m];  ball_vel [vx, vy] [m/s];  robot_vel [vx, vy] [m/s]
@@ -100,19 +101,6 @@ GridSpec parseGrid(const Options& o, const Params& params) {
   return makeGrid((*v)[0], (*v)[1], (*v)[2], (*v)[3], o.res, "--grid");
 }
 
-// The cells row by row (y, then x), an empty time where the robot never gets the ball.
-void writeCsv(const std::string& path, const GridSpec& grid, const std::vector<double>& time) {
-  CsvWriter csv(TextOutput::file(path), {{"x", "{:.4f}"}, {"y", "{:.4f}"}, {"time", "{:.6f}"}});
-  for (std::size_t j = 0; j < grid.ny; ++j) {
-    for (std::size_t i = 0; i < grid.nx; ++i) {
-      const Vec2 p = grid.cellCenter(i, j);
-      const double t = time[j * grid.nx + i];
-      csv.row(p.x(), p.y(), std::isnan(t) ? std::nullopt : std::optional<double>(t));
-    }
-  }
-  csv.commit();
-}
-
 void run(const Options& o, const Context& ctx) {
   HeatmapRequest request;
   request.grid = parseGrid(o, ctx.params);
@@ -141,10 +129,11 @@ void run(const Options& o, const Context& ctx) {
         if (progress.due()) progress.draw(fmt::format("ssltool heatmap: {}: {:3.0f}%", name, 100.0 * fraction));
       };
     }
+    const std::string base = (std::filesystem::path(o.out) / name).string();
+    HeatmapFiles files(base);  // before the compute: a directory that cannot be written fails first
     const HeatmapResult result = computeHeatmap(ctx.params, request, backend, o.threads, update);
     progress.finish();
 
-    const std::string base = (std::filesystem::path(o.out) / name).string();
     HeatmapFigure fig;
     fig.title = fmt::format("{} time, ball ({:.2f}, {:.2f}) m at ({:.2f}, {:.2f}) m/s, robot at ({:.2f}, {:.2f}) m/s",
                             o.mode, request.ball_pos.x(), request.ball_pos.y(), vel.x(), vel.y(),
@@ -159,10 +148,6 @@ void run(const Options& o, const Context& ctx) {
     fig.arrow_from = request.ball_pos;
     fig.arrow_vec = vel;
     if (o.full_field) fig.field = ctx.params.field;
-    writeHeatmapFigure(fig, base + ".png");
-    writeHeatmapFigure(fig, base + ".svg");
-    writeCsv(base + ".csv", request.grid, result.time);
-
     double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
     std::size_t with_time = 0;
     for (double t : result.time) {
@@ -188,7 +173,7 @@ void run(const Options& o, const Context& ctx) {
         {"time_max", with_time > 0 ? json(t_max) : json(nullptr)},
         {"files", {{"png", base + ".png"}, {"svg", base + ".svg"}, {"csv", base + ".csv"}, {"json", base + ".json"}}},
         {"params", toJson(ctx.params)}};
-    writeFileAtomic(base + ".json", sidecar.dump(2) + "\n");
+    files.write(fig, request.grid, result.time, sidecar.dump(2) + "\n", o.threads);
     if (!o.json) {
       fmt::print("{}: {} x {} cells, {:.3f} s on {} ({} thread{}), time {:.3f} to {:.3f} s -> {}.{{png,svg,csv,json}}\n",
                  name, request.grid.nx, request.grid.ny, result.compute_seconds, toString(result.backend),

@@ -51,14 +51,14 @@ ssl_module(formats SOURCES text_input.cpp text_output.cpp json_lines.cpp csv_wri
 ssl_module(model SOURCES ball_params.cpp robot_params.cpp ball_model.cpp robot_motion_1d.cpp robot_motion_2d.cpp
   USES core)
 ssl_embed_params(model kBallParamsJson=data/params/ball.json kRobotParamsJson=data/params/robot.json)
-ssl_module(plot SOURCES figure.cpp USES core PRIVATE_LINK PkgConfig::CAIRO)
+ssl_module(plot SOURCES figure.cpp cell_png.cpp USES core PRIVATE_LINK PkgConfig::CAIRO ZLIB::ZLIB)
 ssl_module(predict
   SOURCES pursuit_params.cpp possession_params.cpp pursuit.cpp possession.cpp scenario_json.cpp
           possession_json.cpp possession_timeline.cpp possession_figure.cpp
   USES model plot formats)
 ssl_embed_params(predict kPursuitParamsJson=data/params/pursuit.json
                  kPossessionParamsJson=data/params/possession.json OPPONENTS)
-ssl_module(compute SOURCES backends.cpp grid.cpp heatmap.cpp USES predict)
+ssl_module(compute SOURCES backends.cpp grid.cpp heatmap.cpp heatmap_files.cpp USES predict)
 target_compile_definitions(ssl_compute PRIVATE SSL_VERSION="${PROJECT_VERSION}")  # build info of --version
 ssl_module(dribbler SOURCES dribbler_params.cpp contact_model.cpp sweep.cpp USES core)
 ssl_embed_params(dribbler kDribblerParamsJson=data/params/dribbler.json)

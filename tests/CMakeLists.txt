@@ -52,7 +52,7 @@ ssl_add_test(possession_test predict/possession_params_test.cpp predict/possessi
 target_link_libraries(possession_test PRIVATE PkgConfig::CAIRO)  # the figure test reads its PNG back
 ssl_add_test(possession_cli_test cli/possession_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(possession_cli_test ssltool)
-ssl_add_test(plot_test plot/figure_test.cpp)
+ssl_add_test(plot_test plot/figure_test.cpp plot/cell_png_test.cpp)
 target_link_libraries(plot_test PRIVATE PkgConfig::CAIRO)  # the test reads its PNGs back with cairo
 ssl_add_test(net_test net/udp_test.cpp)
 # The wire tests write league packets with protoc's classes: the only tests that see *.pb.h.
@@ -60,7 +60,7 @@ ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.c
 target_link_libraries(protocol_test PRIVATE ssl_proto)
 ssl_add_test(logfile_test logfile/ssl_log_test.cpp)
 target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
-ssl_add_test(compute_test compute/heatmap_test.cpp)
+ssl_add_test(compute_test compute/heatmap_test.cpp compute/heatmap_files_test.cpp)
 ssl_add_test(dribbler_test dribbler/dribbler_params_test.cpp dribbler/contact_model_test.cpp)
 ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
 ssl_add_test(trackline_test imu/trackline_params_test.cpp imu/trackline_sim_test.cpp)

@@ -20,6 +20,7 @@
 
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/plot/cell_png.hpp"
 
 namespace ssl {
 namespace {
@@ -84,8 +85,8 @@ class Canvas {
   cairo_t* cr() const { return context_.get(); }
   FigureFormat format() const { return format_; }
 
-  /// Finishes the drawing and writes the file atomically.
-  void write() {
+  /// Finishes the drawing: the file's bytes.
+  std::string finish() {
     check(cairo_status(context_.get()));
     context_.reset();
     if (format_ == FigureFormat::kPng) {
@@ -96,8 +97,11 @@ class Canvas {
       check(cairo_surface_status(surface_.get()));
     }
     surface_.reset();
-    writeFileAtomic(path_, data_);
+    return std::move(data_);
   }
+
+  /// Finishes the drawing and writes the file atomically.
+  void write() { writeFileAtomic(path_, finish()); }
 
  private:
   void check(cairo_status_t status) const {
@@ -490,39 +494,65 @@ std::pair<double, double> colorRange(const std::vector<double>& values) {
   return {lo, hi};
 }
 
-/// The cells as an image, `k`×`k` pixels per cell, top row = largest y; NaN cells transparent.
-SurfacePtr cellImage(const HeatmapFigure& f, double c_lo, double c_hi, std::size_t k, const std::string& path) {
-  const int width = static_cast<int>(f.nx * k);
-  const int height = static_cast<int>(f.ny * k);
-  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
-  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
-    throw cairoError(path, cairo_surface_status(image.get()));
-  }
-  cairo_surface_flush(image.get());
-  unsigned char* data = cairo_image_surface_get_data(image.get());
-  const int stride = cairo_image_surface_get_stride(image.get());
+/// The cells' colours, 0xAARRGGBB, row by row from the top row (largest y); NaN cells transparent (0).
+std::vector<std::uint32_t> cellColors(const HeatmapFigure& f, double c_lo, double c_hi) {
   const auto byte = [](double c) { return static_cast<std::uint32_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); };
-  std::vector<std::uint32_t> row(static_cast<std::size_t>(width));
+  std::vector<std::uint32_t> argb(f.nx * f.ny);
   for (std::size_t j = 0; j < f.ny; ++j) {
+    std::uint32_t* row = argb.data() + (f.ny - 1 - j) * f.nx;
     for (std::size_t i = 0; i < f.nx; ++i) {
       const double v = f.values[j * f.nx + i];
-      std::uint32_t argb = 0;  // transparent: not painted
+      std::uint32_t c = 0;  // transparent: not painted
       if (std::isfinite(v)) {
         double t = (v - c_lo) / (c_hi - c_lo);
         if (!f.lighter_is_smaller) {
           t = 1.0 - t;
         }
-        const Rgb c = redMap(t);
-        argb = 0xff000000U | (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
+        const Rgb rgb = redMap(t);
+        c = 0xff000000U | (byte(rgb.r) << 16) | (byte(rgb.g) << 8) | byte(rgb.b);
       }
-      std::fill_n(row.begin() + static_cast<std::ptrdiff_t>(i * k), k, argb);
-    }
-    for (std::size_t r = 0; r < k; ++r) {
-      const std::size_t y = (f.ny - 1 - j) * k + r;
-      std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride, row.data(), row.size() * sizeof(std::uint32_t));
+      row[i] = c;
     }
   }
+  return argb;
+}
+
+SurfacePtr imageSurface(int width, int height, const std::string& path) {
+  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
+  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
+    throw cairoError(path, cairo_surface_status(image.get()));
+  }
+  return image;
+}
+
+/// The cells as an image of one pixel a cell (opaque and transparent pixels only, so premultiplied
+/// ARGB is the colours as they are).
+SurfacePtr cellImage(const HeatmapFigure& f, const std::vector<std::uint32_t>& argb, const std::string& path) {
+  SurfacePtr image = imageSurface(static_cast<int>(f.nx), static_cast<int>(f.ny), path);
+  cairo_surface_flush(image.get());
+  unsigned char* data = cairo_image_surface_get_data(image.get());
+  const int stride = cairo_image_surface_get_stride(image.get());
+  for (std::size_t r = 0; r < f.ny; ++r) {
+    std::memcpy(data + static_cast<std::ptrdiff_t>(r) * stride, argb.data() + r * f.nx, f.nx * sizeof(std::uint32_t));
+  }
   cairo_surface_mark_dirty(image.get());
+  return image;
+}
+
+void deleteString(void* data) { delete static_cast<std::string*>(data); }
+
+/// The cells as an image of one pixel a cell that an SVG shows as `k`×`k` pixels a cell: cairo embeds
+/// the PNG attached to the surface (plot/cell_png.hpp) in place of its pixels, and the SVG viewer
+/// scales that PNG into the surface's nx × ny box.
+SurfacePtr cellImageForSvg(const HeatmapFigure& f, const std::vector<std::uint32_t>& argb, std::size_t k,
+                           const std::string& path) {
+  SurfacePtr image = cellImage(f, argb, path);
+  auto png = std::make_unique<std::string>(encodeCellPng(argb, f.nx, f.ny, k));
+  const auto* bytes = reinterpret_cast<const unsigned char*>(png->data());
+  const cairo_status_t status =
+      cairo_surface_set_mime_data(image.get(), CAIRO_MIME_TYPE_PNG, bytes, png->size(), &deleteString, png.get());
+  if (status != CAIRO_STATUS_SUCCESS) throw cairoError(path, status);
+  png.release();  // cairo owns it now
   return image;
 }
 
@@ -534,19 +564,20 @@ void drawCells(cairo_t* cr, FigureFormat format, const HeatmapFigure& f, const H
   const double gy1 = l.py(f.y_min - 0.5 * yRes(f));
   const double cell = f.res * l.scale;        // figure units per cell along x
   const double cell_y = yRes(f) * l.scale_y;  // and along y
-  // PNG: one image pixel per cell, scaled with the nearest filter, so cells have sharp edges. SVG
-  // viewers smooth embedded images (cairo writes no image-rendering hint), so there each cell is a
-  // block of 8×8 pixels (fewer if the image would pass 4096 pixels): only its rim is blurred.
-  std::size_t k = 1;
-  if (format == FigureFormat::kSvg) {
-    k = std::clamp<std::size_t>(4096 / std::max(f.nx, f.ny), 1, 8);
-  }
-  const SurfacePtr image = cellImage(f, c_lo, c_hi, k, path);
+  // One image pixel per cell, scaled with the nearest filter, so cells have sharp edges. SVG viewers
+  // smooth embedded images (cairo writes no image-rendering hint), so the PNG an SVG embeds shows
+  // each cell as a block of 8×8 pixels (fewer if the image would pass 4096 pixels): only its rim
+  // is blurred.
+  const std::vector<std::uint32_t> argb = cellColors(f, c_lo, c_hi);
+  const SurfacePtr image =
+      format == FigureFormat::kSvg
+          ? cellImageForSvg(f, argb, std::clamp<std::size_t>(4096 / std::max(f.nx, f.ny), 1, 8), path)
+          : cellImage(f, argb, path);
   cairo_save(cr);
   cairo_rectangle(cr, gx0, gy0, gx1 - gx0, gy1 - gy0);
   cairo_clip(cr);
   cairo_translate(cr, gx0, gy0);
-  cairo_scale(cr, cell / static_cast<double>(k), cell_y / static_cast<double>(k));
+  cairo_scale(cr, cell, cell_y);
   cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
@@ -780,6 +811,10 @@ Vec2 heatmapFigurePosition(const HeatmapFigure& figure, const Vec2& p_F) {
 }
 
 void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path) {
+  writeFileAtomic(path, renderHeatmapFigure(figure, path));
+}
+
+std::string renderHeatmapFigure(const HeatmapFigure& figure, const std::string& path) {
   const FigureFormat format = formatOf(path);
   validate(figure);
   const HeatmapLayout l = heatmapLayout(figure);
@@ -799,7 +834,7 @@ void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path) {
   drawArrow(cr, figure, l);
   drawColorbar(cr, figure, l, c_lo, c_hi);
   drawTitle(cr, figure.title, std::max(36.0, l.top - 16.0));  // just above the plot when it is wide
-  canvas.write();
+  return canvas.finish();
 }
 
 void writeLinePlotFigure(const LinePlotFigure& figure, const std::string& path) {

@@ -4,6 +4,7 @@
 // The format follows the file extension (.png or .svg, case-insensitive: figureFormatOf). A figure is
 // kFigureWidth × kFigureHeight (pixels for PNG, points for SVG) on a white background. Every file
 // is rendered in memory and written atomically (writeFileAtomic): a failure leaves no file behind.
+// A heatmap's SVG embeds its cells as a PNG encoded by plot/cell_png.hpp (fast), not by cairo.
 // Units are SI: positions in metres; the colour bar is in the unit its label names. A figure that
 // shows the field draws it from the caller's FieldGeometry (core/field.hpp, the field parameters):
 // its lines, halfway and centre lines, centre circle, defense areas and goals.
@@ -64,6 +65,11 @@ struct HeatmapFigure {
 ///         non-positive length or width; std::runtime_error on a rendering or I/O failure (e.g. a
 ///         missing directory). No file is left behind then.
 void writeHeatmapFigure(const HeatmapFigure& figure, const std::string& path);
+
+/// The bytes writeHeatmapFigure would write to `path` (its extension picks the format; it names the
+/// figure in messages), for a caller that writes them itself (compute/heatmap_files.hpp: a map's
+/// four files, committed together). @throws as writeHeatmapFigure, but writes nothing.
+std::string renderHeatmapFigure(const HeatmapFigure& figure, const std::string& path);
 
 /// Where the field point `p_F` [m] lands in the rendered heatmap figure: pixels (PNG) or points
 /// (SVG) from the top-left corner of the figure, x right, y down. Same preconditions as

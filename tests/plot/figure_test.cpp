@@ -13,6 +13,7 @@
 
 #include <cairo.h>
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include "support/files.hpp"
 #include "support/png.hpp"
@@ -99,6 +100,8 @@ TEST_CASE("writeHeatmapFigure writes a PNG of the figure size and no temporary",
   CHECK(data.substr(12, 4) == "IHDR");
   CHECK(bigEndian32(data, 16) == static_cast<std::uint32_t>(kFigureWidth));
   CHECK(bigEndian32(data, 20) == static_cast<std::uint32_t>(kFigureHeight));
+  CHECK(renderHeatmapFigure(testHeatmap(), path.string()) == data);  // the bytes, not written
+  CHECK(entries(dir) == 1);
 }
 
 TEST_CASE("writeHeatmapFigure writes an SVG document", "[io][figure]") {
@@ -113,6 +116,15 @@ TEST_CASE("writeHeatmapFigure writes an SVG document", "[io][figure]") {
   CHECK(data.find("<svg") != std::string::npos);
   CHECK(data.find("800pt") != std::string::npos);  // figure size in points
   CHECK(data.find("</svg>") != std::string::npos);  // finished, not truncated
+  // The cells: an image of one unit a cell, its data the PNG of plot/cell_png.hpp ("iVBORw0KGgo" is
+  // the PNG signature in base64).
+  CHECK(data.find(fmt::format("<image id=\"image", kNx)) != std::string::npos);
+  CHECK(data.find(fmt::format("width=\"{}\" height=\"{}\"", kNx, kNy)) != std::string::npos);
+  CHECK(data.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);
+  // renderHeatmapFigure makes it without writing (its ids count cairo's surfaces so far, process-wide).
+  const std::string again = renderHeatmapFigure(testHeatmap(), path.string());
+  CHECK(again.rfind("<?xml", 0) == 0);
+  CHECK(again.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);
 }
 
 TEST_CASE("heatmap PNG pixels follow the colour map and leave NaN cells unpainted", "[io][figure]") {

@@ -1,0 +1,200 @@
+#include "ssltool/plot/cell_png.hpp"
+
+#include <zlib.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "ssltool/core/error.hpp"
+
+namespace ssl {
+namespace {
+
+constexpr unsigned char kFilterSub = 1;
+constexpr unsigned char kFilterUp = 2;
+constexpr std::size_t kOutChunk = std::size_t{1} << 16;
+
+void appendBe32(std::string& out, std::uint32_t v) {
+  const char b[4] = {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                     static_cast<char>(v)};
+  out.append(b, 4);
+}
+
+/// Appends a PNG chunk: length, type, data, and the CRC of type and data.
+void appendChunk(std::string& out, const char type[4], std::string_view data) {
+  appendBe32(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t crc_from = out.size();
+  out.append(type, 4);
+  out.append(data);
+  const auto* p = reinterpret_cast<const Bytef*>(out.data() + crc_from);
+  appendBe32(out, static_cast<std::uint32_t>(crc32(0L, p, static_cast<uInt>(out.size() - crc_from))));
+}
+
+/// A raw deflate stream (RFC 1951) being written into `out`: zlib's blocks for the rows that need a
+/// compressor, and blocks written here for the rows that are all zeros after the "Up" filter. Each
+/// part ends on a byte boundary (zlib's Z_SYNC_FLUSH, an empty stored block here) and zlib starts
+/// afresh after one of ours (deflateReset), so no match reaches across the join.
+class DeflateStream {
+ public:
+  explicit DeflateStream(std::string& out) : out_(out) {
+    // Run-length matches only: the rows repeat bytes within a cell; level 6 with them is fast.
+    if (deflateInit2(&zs_, Z_DEFAULT_COMPRESSION, Z_DEFLATED, -15, 9, Z_RLE) != Z_OK) {
+      throw std::runtime_error("PNG encoding: cannot start zlib");
+    }
+  }
+  ~DeflateStream() { deflateEnd(&zs_); }
+  DeflateStream(const DeflateStream&) = delete;
+  DeflateStream& operator=(const DeflateStream&) = delete;
+
+  /// `n` bytes through zlib, flushed to a byte boundary.
+  void compress(const unsigned char* p, std::size_t n) {
+    if (reset_) {
+      deflateReset(&zs_);
+      reset_ = false;
+    }
+    zs_.next_in = const_cast<Bytef*>(p);
+    zs_.avail_in = static_cast<uInt>(n);
+    do {
+      const std::size_t at = out_.size();
+      out_.resize(at + kOutChunk);
+      zs_.next_out = reinterpret_cast<Bytef*>(out_.data() + at);
+      zs_.avail_out = static_cast<uInt>(kOutChunk);
+      if (deflate(&zs_, Z_SYNC_FLUSH) == Z_STREAM_ERROR) throw std::runtime_error("PNG encoding: zlib failed");
+      out_.resize(at + kOutChunk - zs_.avail_out);
+    } while (zs_.avail_out == 0);
+  }
+
+  /// `rows` rows of `row_bytes` bytes each: the filter byte `filter`, then zeros. One block of fixed
+  /// Huffman codes (RFC 1951, 3.2.6): per row the filter byte and a zero as literals, the other zeros
+  /// as matches at distance 1.
+  void zeroRows(unsigned char filter, std::size_t row_bytes, std::size_t rows) {
+    putBits(0b010, 3);  // not the last block; type 1, fixed codes (the type's bits low first)
+    for (std::size_t r = 0; r < rows; ++r) {
+      literal(filter);
+      literal(0);
+      std::size_t left = row_bytes - 2;
+      while (left >= 258) {
+        match(258);
+        left -= 258;
+      }
+      if (left >= 3) {
+        match(left);
+      } else {
+        for (; left > 0; --left) literal(0);
+      }
+    }
+    putHuffman(0, 7);  // end of block: code 256, seven zero bits
+    // An empty stored block brings the stream to a byte boundary for zlib's next part.
+    putBits(0b000, 3);
+    if (bit_count_ > 0) putBits(0, 8 - bit_count_);
+    out_.append("\x00\x00\xff\xff", 4);
+    reset_ = true;
+  }
+
+  /// The last block: empty, fixed codes.
+  void finish() {
+    putBits(0b011, 3);  // the last block, type 1
+    putHuffman(0, 7);
+    if (bit_count_ > 0) putBits(0, 8 - bit_count_);
+  }
+
+ private:
+  /// `count` bits of `value`, low bit first (the order of headers and extra bits).
+  void putBits(std::uint32_t value, int count) {
+    bits_ |= value << bit_count_;
+    bit_count_ += count;
+    while (bit_count_ >= 8) {
+      out_ += static_cast<char>(bits_ & 0xffU);
+      bits_ >>= 8;
+      bit_count_ -= 8;
+    }
+  }
+  /// A Huffman code of `length` bits, its highest bit first.
+  void putHuffman(std::uint32_t code, int length) {
+    std::uint32_t reversed = 0;
+    for (int b = 0; b < length; ++b) reversed |= ((code >> b) & 1U) << (length - 1 - b);
+    putBits(reversed, length);
+  }
+  /// A literal byte below 144: codes 0x30 + value, 8 bits.
+  void literal(unsigned char value) { putHuffman(0x30U + value, 8); }
+  /// A match of `length` (3..258) at distance 1.
+  void match(std::size_t length) {
+    // Length codes 257..285 (RFC 1951, 3.2.5): the first length of each and its extra bits.
+    static constexpr std::uint16_t kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                                31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+    static constexpr std::uint8_t kExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                                2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+    int k = 28;
+    while (kBase[k] > length) --k;
+    const std::uint32_t code = 257U + static_cast<std::uint32_t>(k);
+    if (code <= 279) {
+      putHuffman(code - 256U, 7);
+    } else {
+      putHuffman(0xc0U + (code - 280U), 8);
+    }
+    putBits(static_cast<std::uint32_t>(length - kBase[k]), kExtra[k]);
+    putHuffman(0, 5);  // distance code 0: distance 1
+  }
+
+  std::string& out_;
+  z_stream zs_{};
+  bool reset_ = false;
+  std::uint32_t bits_ = 0;  // bits not yet written, low first
+  int bit_count_ = 0;
+};
+
+}  // namespace
+
+std::string encodeCellPng(std::span<const std::uint32_t> argb, std::size_t nx, std::size_t ny, std::size_t k) {
+  SSL_DEMAND(nx >= 1 && ny >= 1 && k >= 1 && argb.size() == nx * ny);
+  const std::size_t width = nx * k, height = ny * k;
+  const std::size_t row_bytes = 1 + 4 * width;  // the filter byte, then RGBA
+  SSL_DEMAND(row_bytes < (std::size_t{1} << 31));
+
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  std::string header;
+  appendBe32(header, static_cast<std::uint32_t>(width));
+  appendBe32(header, static_cast<std::uint32_t>(height));
+  header += std::string("\x08\x06\x00\x00\x00", 5);  // 8 bits, RGBA, deflate, adaptive filters, no interlace
+  appendChunk(png, "IHDR", header);
+
+  // The zlib stream (RFC 1950): its header, the deflate data, the Adler-32 of the filtered rows.
+  std::string z("\x78\x01", 2);
+  std::vector<unsigned char> sub(row_bytes), up(row_bytes, 0);
+  sub[0] = kFilterSub;
+  up[0] = kFilterUp;
+  const uLong up_adler = adler32(adler32(0L, nullptr, 0), up.data(), static_cast<uInt>(row_bytes));
+  uLong adler = adler32(0L, nullptr, 0);
+  DeflateStream deflate(z);
+  for (std::size_t r = 0; r < ny; ++r) {
+    // The block row's first pixel row, "Sub": each byte minus the one a pixel to its left (0 left
+    // of the first), so a cell's bytes after its first pixel are zeros.
+    std::uint32_t left = 0;
+    unsigned char* p = sub.data() + 1;
+    for (std::size_t i = 0; i < nx; ++i) {
+      const std::uint32_t c = argb[r * nx + i];
+      const std::uint32_t shifts[4] = {16, 8, 0, 24};  // R, G, B, A of 0xAARRGGBB
+      for (int b = 0; b < 4; ++b) {
+        p[b] = static_cast<unsigned char>(((c >> shifts[b]) & 0xffU) - ((left >> shifts[b]) & 0xffU));
+      }
+      std::memset(p + 4, 0, 4 * (k - 1));
+      p += 4 * k;
+      left = c;
+    }
+    deflate.compress(sub.data(), row_bytes);
+    adler = adler32(adler, sub.data(), static_cast<uInt>(row_bytes));
+    // The k - 1 rows below, "Up": equal to the row above, all zeros.
+    if (k > 1) {
+      deflate.zeroRows(kFilterUp, row_bytes, k - 1);
+      for (std::size_t s = 1; s < k; ++s) adler = adler32_combine(adler, up_adler, static_cast<z_off_t>(row_bytes));
+    }
+  }
+  deflate.finish();
+  appendBe32(z, static_cast<std::uint32_t>(adler));
+  appendChunk(png, "IDAT", z);
+  appendChunk(png, "IEND", "");
+  return png;
+}
+
+}  // namespace ssl
