@@ -75,6 +75,8 @@ add_dependencies(log_cli_test ssltool)
 ssl_add_test(pipeline_test pipeline/log_world_test.cpp)
 ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_export_cli_test ssltool)
+ssl_add_test(signal_cli_test cli/signal_cli_test.cpp support/run_ssltool.cpp)
+add_dependencies(signal_cli_test ssltool)
 
 add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_planner_test.cpp firmware/velocity_pid_test.cpp)
 target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)
