@@ -42,7 +42,7 @@ add_subdirectory(protocol/proto)  # ssl_proto: the league's protobuf messages, f
 
 ssl_module(core
   SOURCES error.cpp angles.cpp field.cpp param_section.cpp field_params.cpp atomic_file.cpp world_state.cpp
-          world_state_json.cpp
+          world_state_json.cpp detection_json.cpp
   LINK Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX)
 ssl_embed_params(core kFieldAJson=data/params/field-a.json kFieldBJson=data/params/field-b.json)
 

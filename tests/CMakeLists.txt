@@ -41,9 +41,9 @@ endfunction()
 
 ssl_add_test(core_test core/angles_test.cpp core/field_test.cpp core/param_section_test.cpp core/field_params_test.cpp
              core/atomic_file_test.cpp core/world_state_json_test.cpp core/json_vec2_test.cpp core/parallel_for_test.cpp
-             core/json_number_test.cpp)
+             core/json_number_test.cpp core/detection_json_test.cpp)
 ssl_add_test(formats_test formats/text_input_test.cpp formats/text_output_test.cpp formats/json_lines_test.cpp
-             formats/csv_writer_test.cpp)
+             formats/csv_writer_test.cpp formats/pipelined_lines_test.cpp)
 ssl_add_test(model_test model/ball_params_test.cpp model/robot_params_test.cpp model/ball_model_test.cpp
              model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
 ssl_add_test(predict_test predict/pursuit_params_test.cpp predict/pursuit_test.cpp)

@@ -6,18 +6,18 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "cli/log/verbs.hpp"
+#include "cli/options.hpp"
 #include "cli/progress.hpp"
+#include "ssltool/core/detection_json.hpp"
 #include "ssltool/core/world_state_json.hpp"
 #include "ssltool/formats/json_lines.hpp"
+#include "ssltool/formats/pipelined_lines.hpp"
 #include "ssltool/pipeline/log_world.hpp"
 
 namespace ssl::cli {
 namespace {
-
-using nlohmann::json;
 
 struct Options {
   std::string file;
@@ -27,6 +27,7 @@ struct Options {
   double from_s = 0;                                     ///< [s] after the log's first message
   double to_s = std::numeric_limits<double>::infinity();  ///< [s] after the log's first message
   bool raw = false;
+  NumberPrecision precision = NumberPrecision::kRounded;
 };
 
 constexpr const char* kFooter = R"(Output (--jsonl): one JSON object a line, in file order.
@@ -49,34 +50,21 @@ Raw (--raw): one object per detection frame, as decoded, untracked:
 --from/--to select by receive time (seconds after the log's first message, as `log cut`); the
 tracker still sees every frame from the start, so a state is the same with or without them.
 --every N keeps the 1st, N+1st, ... state (or raw frame) of that window.
+Numbers are rounded to what the league's vision can tell apart: positions to 0.1 mm, speeds to
+1 mm/s (and 1 mrad/s), angles to 1 mrad, times to 1 us, confidences to 0.001; --precision full
+writes every digit of the doubles instead (what reads back to the very same numbers).
 A progress line goes to stderr when it is a terminal; a summary line always.
 Exit codes: 0 the whole log, 1 damage after a valid start (the states before it are written),
 2 not a log or a bad option.)";
 
+/// A detection frame with its message's receive time, as forEachRawFrame hands it on.
+struct RawFrame {
+  CameraFrame frame;
+  std::int64_t receive_ns = 0;  ///< [ns since the Unix epoch]
+};
+
 // States (or raw frames) between two redraws of the progress line.
 constexpr std::uint64_t kProgressEvery = 512;
-
-json rawFrameJson(const CameraFrame& f, std::int64_t receive_ns) {
-  json balls = json::array();
-  for (const BallDetection& b : f.balls) {
-    balls.push_back({{"pos", {b.pos.x(), b.pos.y()}}, {"z", b.z}, {"confidence", b.confidence}});
-  }
-  json robots = json::array();
-  for (const RobotDetection& r : f.robots) {
-    robots.push_back({{"team", toString(r.team)},
-                      {"id", r.id},
-                      {"pos", {r.pos.x(), r.pos.y()}},
-                      {"orientation", r.orientation ? json(*r.orientation) : json(nullptr)},
-                      {"confidence", r.confidence}});
-  }
-  return {{"camera_id", f.camera_id},
-          {"frame_number", f.frame_number},
-          {"t_capture", f.t_capture},
-          {"t_sent", f.t_sent},
-          {"t_receive", static_cast<double>(receive_ns) * 1e-9},
-          {"balls", balls},
-          {"robots", robots}};
-}
 
 void run(const Options& o, const Params& params) {
   LogWorldOptions options;
@@ -93,17 +81,29 @@ void run(const Options& o, const Params& params) {
       progress.draw(fmt::format("log export: {} {}, t {:.1f} s", n, o.raw ? "frames" : "states", t));
     }
   };
+  // Tracking here, formatting and writing on a second thread (formats/pipelined_lines.hpp).
   LogWorldStats stats;
   if (o.raw) {
+    PipelinedLines<RawFrame> lines(out, [precision = o.precision](std::string& text, const RawFrame& r) {
+      appendCameraFrameJson(text, r.frame, r.receive_ns, precision);
+    });
+    RawFrame raw;
     stats = forEachRawFrame(o.file, options, [&](const CameraFrame& f, std::int64_t receive_ns) {
-      out.write(rawFrameJson(f, receive_ns));
+      raw.frame = f;
+      raw.receive_ns = receive_ns;
+      lines.push(raw);
       tick(f.t_capture);
     });
+    lines.finish();
   } else {
+    PipelinedLines<WorldState> lines(out, [precision = o.precision](std::string& text, const WorldState& w) {
+      appendWorldStateJson(text, w, precision);
+    });
     stats = forEachWorldState(o.file, params.tracker, params.ball, options, [&](const WorldState& w) {
-      out.write(toJson(w));
+      lines.push(w);
       tick(w.t);
     });
+    lines.finish();
   }
   out.commit();
   progress.finish();
@@ -126,6 +126,7 @@ Runner attachLogExport(CLI::App& verb) {
   verb.add_option("--from", o->from_s, "Start, seconds after the log's first message")->capture_default_str();
   verb.add_option("--to", o->to_s, "End, seconds after the log's first message (default: the end)");
   verb.add_flag("--raw", o->raw, "Export the detection frames untracked");
+  addPrecisionOption(verb, o->precision);
   verb.footer(kFooter);
   return [o](const Context& ctx) { run(*o, ctx.params); };
 }

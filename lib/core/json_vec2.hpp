@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_number.hpp"
 #include "ssltool/core/vec2.hpp"
 
 namespace ssl {
@@ -33,5 +34,14 @@ inline Vec2 vec2FromJson(const nlohmann::json& value, std::string_view label, st
 
 /// `v` as [x, y].
 inline nlohmann::json vec2ToJson(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
+
+/// Appends `v` as [x,y] (compact) to `out`, each number as appendJsonNumber writes it.
+inline void appendJsonVec2(std::string& out, const Vec2& v, int decimals, NumberPrecision precision) {
+  out += '[';
+  appendJsonNumber(out, v.x(), decimals, precision);
+  out += ',';
+  appendJsonNumber(out, v.y(), decimals, precision);
+  out += ']';
+}
 
 }  // namespace ssl

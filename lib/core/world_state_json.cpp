@@ -1,6 +1,7 @@
 #include "ssltool/core/world_state_json.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -96,6 +97,34 @@ RefereeInfo readReferee(const json& value, std::string_view label) {
   return referee;
 }
 
+/// `text` as a JSON string, escaped as nlohmann's dump() escapes it.
+void appendJsonString(std::string& out, std::string_view text) {
+  out += '"';
+  for (const char c : text) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          fmt::format_to(std::back_inserter(out), "\\u{:04x}", static_cast<unsigned>(c));
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+}
+
+void appendInt(std::string& out, int value) {
+  char text[16];
+  out.append(text, std::to_chars(text, text + sizeof text, value).ptr);
+}
+
 }  // namespace
 
 std::optional<TeamColor> teamFromString(std::string_view text) {
@@ -169,6 +198,56 @@ json toJson(const WorldState& state) {
                           {"blue_goalkeeper", state.referee->blue_goalkeeper}};
   }
   return out;
+}
+
+void appendWorldStateJson(std::string& out, const WorldState& state, NumberPrecision precision) {
+  // The keys in toJson()'s order: nlohmann's objects keep theirs sorted.
+  out += "{\"ball\":";
+  if (state.ball) {
+    out += "{\"pos\":";
+    appendJsonVec2(out, state.ball->pos, kPositionDecimals, precision);
+    out += ",\"vel\":";
+    appendJsonVec2(out, state.ball->vel, kSpeedDecimals, precision);
+    out += '}';
+  } else {
+    out += "null";
+  }
+  if (state.ours) {
+    out += ",\"ours\":\"";
+    out += toString(*state.ours);
+    out += '"';
+  }
+  if (state.referee) {
+    out += ",\"referee\":{\"blue_goalkeeper\":";
+    appendInt(out, state.referee->blue_goalkeeper);
+    out += ",\"command\":";
+    appendJsonString(out, state.referee->command);
+    out += ",\"stage\":";
+    appendJsonString(out, state.referee->stage);
+    out += ",\"yellow_goalkeeper\":";
+    appendInt(out, state.referee->yellow_goalkeeper);
+    out += '}';
+  }
+  out += ",\"robots\":[";
+  for (std::size_t k = 0; k < state.robots.size(); ++k) {
+    const RobotState& r = state.robots[k];
+    out += k == 0 ? "{\"angular_velocity\":" : ",{\"angular_velocity\":";
+    appendJsonNumber(out, r.angular_velocity, kSpeedDecimals, precision);
+    out += r.goalie ? ",\"goalie\":true,\"id\":" : ",\"goalie\":false,\"id\":";
+    appendInt(out, r.id);
+    out += ",\"orientation\":";
+    appendJsonNumber(out, r.orientation, kAngleDecimals, precision);
+    out += ",\"pos\":";
+    appendJsonVec2(out, r.pos, kPositionDecimals, precision);
+    out += ",\"team\":\"";
+    out += toString(r.team);
+    out += "\",\"vel\":";
+    appendJsonVec2(out, r.vel, kSpeedDecimals, precision);
+    out += '}';
+  }
+  out += "],\"t\":";
+  appendJsonNumber(out, state.t, kTimeDecimals, precision);
+  out += '}';
 }
 
 }  // namespace ssl

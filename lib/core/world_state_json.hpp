@@ -16,10 +16,12 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "ssltool/core/json_number.hpp"
 #include "ssltool/core/world_state.hpp"
 
 namespace ssl {
@@ -36,6 +38,14 @@ WorldState parseWorldState(std::string_view text, std::string_view label);
 /// when there is none, "ours" and "referee" only when set), so that worldStateFromJson reads it back
 /// equal.
 nlohmann::json toJson(const WorldState& state);
+
+/// Appends the state to `out` as one compact line of JSON, without the '\n': toJson(state).dump()'s
+/// keys in its order (sorted), written by hand, an order of magnitude faster (`log export`, issue #15
+/// point 6). Numbers per core/json_number.hpp: rounded (positions to 0.1 mm, velocities to 1 mm/s,
+/// angles to 1 mrad, angular velocities to 1 mrad/s, t to 1 µs) or in full, where the text differs
+/// from dump()'s only in how a number is spelled ("2" for 2.0), never in its value. Strings are
+/// escaped as dump() escapes them (bytes that are not ASCII pass as they are).
+void appendWorldStateJson(std::string& out, const WorldState& state, NumberPrecision precision);
 
 /// "blue" / "yellow" → TeamColor; nothing for anything else.
 std::optional<TeamColor> teamFromString(std::string_view text);

@@ -47,6 +47,9 @@ class JsonLinesWriter {
 
   /// Appends `value`, compact (nlohmann's dump()), and '\n'. @throws std::runtime_error on a write error.
   void write(const nlohmann::json& value);
+  /// Appends `lines`: whole lines the caller wrote by hand, one compact JSON value and '\n' each
+  /// (the fast writers of `log export`). @throws std::runtime_error on a write error.
+  void writeLines(std::string_view lines) { out_.write(lines); }
   /// @throws std::runtime_error as TextOutput::commit().
   void commit() { out_.commit(); }
   const TextOutput& output() const { return out_; }

@@ -38,16 +38,24 @@ TextOutput TextOutput::memory() { return TextOutput(Kind::kMemory); }
 
 void TextOutput::write(std::string_view data) {
   SSL_DEMAND(!committed_);
+  if (kind_ != Kind::kMemory && buffer_.empty() && data.size() >= kBufferBytes) {  // no copy of a large write
+    flush(data);
+    return;
+  }
   buffer_ += data;
   if (kind_ != Kind::kMemory && buffer_.size() >= kBufferBytes) flush();
 }
 
-void TextOutput::flush() {
+void TextOutput::flush(std::string_view data) {
   if (kind_ == Kind::kFile) {
-    file_->write(buffer_);
+    file_->write(data);
   } else if (kind_ == Kind::kStdout) {
-    if (std::fwrite(buffer_.data(), 1, buffer_.size(), stdout) != buffer_.size()) throw stdoutError();
+    if (std::fwrite(data.data(), 1, data.size(), stdout) != data.size()) throw stdoutError();
   }
+}
+
+void TextOutput::flush() {
+  flush(buffer_);
   buffer_.clear();
 }
 

@@ -3,7 +3,8 @@
 // A file appears whole at its path on commit(), or not at all (core/atomic_file.hpp): destroyed
 // without commit() (an exception, bad input found half-way), it leaves the path as it was.
 // Standard output cannot be taken back: what was written before a failure stays written. Writes
-// are buffered (64 KiB) and reach the destination on commit() at the latest.
+// are buffered (64 KiB) and reach the destination on commit() at the latest; a write of 64 KiB or
+// more into an empty buffer goes to the destination as it is, without a copy.
 #pragma once
 
 #include <memory>
@@ -44,6 +45,7 @@ class TextOutput {
   enum class Kind { kFile, kStdout, kMemory };
   explicit TextOutput(Kind kind);
   void flush();
+  void flush(std::string_view data);  ///< writes `data` to the file or stdout, unbuffered
 
   Kind kind_;
   std::unique_ptr<AtomicFile> file_;  // kFile

@@ -1,5 +1,6 @@
 // ssltool log export and log generate end to end, on the committed sample log
 // (data/logs/sample.log.gz) and on logs generated here.
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "ssltool/params/params.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
 #include "ssltool/core/world_state_json.hpp"
+#include "ssltool/pipeline/log_world.hpp"
 #include "ssltool/synth/sample_log.hpp"
 
 namespace ssl {
@@ -111,6 +113,42 @@ TEST_CASE("log export output feeds possession --input line for line") {
     REQUIRE_FALSE(v.contains("error"));
     REQUIRE(v["t"] == json::parse(states[i])["t"]);
   }
+}
+
+TEST_CASE("log export rounds to the quanta; --precision full writes the tracker's doubles") {
+  const std::string window = " --jsonl --from 4 --to 5";
+  const test::RunResult full = test::runSsltool("log export '" + kSample + "'" + window + " --precision full");
+  const test::RunResult rounded = test::runSsltool("log export '" + kSample + "'" + window);
+  REQUIRE(full.exit_code == 0);
+  REQUIRE(rounded.exit_code == 0);
+  const std::vector<std::string> full_lines = linesOf(full.out), rounded_lines = linesOf(rounded.out);
+  // In full, each line is toJson of the state the pipeline makes in this process: the same keys in
+  // the same order (ordered_json compares them in order) and the same doubles.
+  LogWorldOptions options;
+  options.from_s = 4;
+  options.to_s = 5;
+  std::vector<std::string> expected;
+  const Params params = Params::defaults();
+  forEachWorldState(kSample, params.tracker, params.ball, options,
+                    [&](const WorldState& w) { expected.push_back(toJson(w).dump()); });
+  REQUIRE(full_lines.size() == expected.size());
+  REQUIRE(rounded_lines.size() == expected.size());
+  REQUIRE(expected.size() > 200);
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    CAPTURE(i);
+    REQUIRE(nlohmann::ordered_json::parse(full_lines[i]) == nlohmann::ordered_json::parse(expected[i]));
+    // Rounded: 0.1 mm, 1 mm/s, 1 mrad, 1 us, each within half its quantum of the full value.
+    const WorldState f = parseWorldState(full_lines[i], ""), r = parseWorldState(rounded_lines[i], "");
+    REQUIRE(std::abs(r.t - f.t) <= 0.5e-6 + 1e-12);
+    REQUIRE(r.robots.size() == f.robots.size());
+    for (std::size_t k = 0; k < f.robots.size(); ++k) {
+      REQUIRE((r.robots[k].pos - f.robots[k].pos).cwiseAbs().maxCoeff() <= 0.5e-4 + 1e-12);
+      REQUIRE((r.robots[k].vel - f.robots[k].vel).cwiseAbs().maxCoeff() <= 0.5e-3 + 1e-12);
+      REQUIRE(std::abs(r.robots[k].orientation - f.robots[k].orientation) <= 0.5e-3 + 1e-12);
+    }
+  }
+  CHECK(rounded.out.size() < full.out.size() * 2 / 3);  // the point of rounding: a smaller file
+  CHECK(test::runSsltool("log export '" + kSample + "' --jsonl --precision most").exit_code == 2);
 }
 
 TEST_CASE("log export --raw writes each detection frame in metres") {

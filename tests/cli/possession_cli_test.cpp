@@ -279,7 +279,8 @@ TEST_CASE("a generated log through log export and possession --input gives a ver
   const TempDir tmp("possession_log");
   const std::string& dir = tmp.string();
   REQUIRE(runSsltool("log generate --duration 4 " + dir + "/g.log.gz").exit_code == 0);
-  REQUIRE(runSsltool("log export --jsonl " + dir + "/g.log.gz --output " + dir + "/states.jsonl").exit_code == 0);
+  REQUIRE(runSsltool("log export --jsonl --precision full " + dir + "/g.log.gz --output " + dir + "/states.jsonl")
+              .exit_code == 0);
   const std::size_t states = jsonLines(readFile(dir + "/states.jsonl")).size();
   REQUIRE(states > 100);  // 4 s at 75 Hz, less what the tracker drops
   const RunResult r = runSsltool("possession --json --team blue --input " + dir + "/states.jsonl --output " + dir +
@@ -304,13 +305,15 @@ TEST_CASE("possession --log tracks the log and gives the verdicts of its exporte
   const TempDir tmp("possession_log_direct");
   const std::string& dir = tmp.string();
   REQUIRE(runSsltool("log generate --duration 3 " + dir + "/g.log.gz").exit_code == 0);
-  REQUIRE(runSsltool("log export --jsonl " + dir + "/g.log.gz --output " + dir + "/states.jsonl").exit_code == 0);
+  REQUIRE(runSsltool("log export --jsonl --precision full " + dir + "/g.log.gz --output " + dir + "/states.jsonl")
+              .exit_code == 0);
   REQUIRE(runSsltool("possession --json --team yellow --input " + dir + "/states.jsonl --output " + dir +
                      "/via_export.jsonl").exit_code == 0);
   const RunResult r = runSsltool("possession --json --team yellow --log " + dir + "/g.log.gz --output " + dir +
                                  "/via_log.jsonl --timeline " + dir + "/t.csv --frame-plot 2 " + dir + "/f.png");
   REQUIRE(r.exit_code == 0);
-  // The same tracker states either way (log export writes doubles exactly): the same verdicts.
+  // The same tracker states either way (log export --precision full writes doubles exactly): the
+  // same verdicts.
   const std::string via_log = readFile(dir + "/via_log.jsonl");
   CHECK(jsonLines(via_log).size() > 100);
   CHECK(via_log == readFile(dir + "/via_export.jsonl"));

@@ -1,11 +1,16 @@
 #include "ssltool/core/world_state_json.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <string>
 
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "support/property.hpp"
+#include "support/random_world_states.hpp"
 
 namespace ssl {
 namespace {
@@ -145,6 +150,77 @@ TEST_CASE("team names", "[io][world_state]") {
   CHECK(teamFromString("yellow") == TeamColor::kYellow);
   CHECK_FALSE(teamFromString("Blue"));
   CHECK(toString(TeamColor::kBlue) == "blue");
+}
+
+namespace {
+std::string fastJson(const WorldState& w, NumberPrecision precision) {
+  std::string text;
+  appendWorldStateJson(text, w, precision);
+  return text;
+}
+
+/// Every number of `rounded` is that of `full` within half the quantum of its key's quantity.
+void checkRounded(const json& rounded, const json& full, const std::string& key) {
+  CAPTURE(key);
+  if (full.is_object()) {
+    REQUIRE(rounded.is_object());
+    REQUIRE(rounded.size() == full.size());
+    for (auto it = full.begin(); it != full.end(); ++it) checkRounded(rounded.at(it.key()), it.value(), it.key());
+  } else if (full.is_array()) {
+    REQUIRE(rounded.size() == full.size());
+    for (std::size_t i = 0; i < full.size(); ++i) checkRounded(rounded[i], full[i], key);
+  } else if (full.is_number_float()) {
+    const int decimals = key == "pos" ? kPositionDecimals
+                         : key == "t" ? kTimeDecimals
+                         : key == "orientation" ? kAngleDecimals
+                                                : kSpeedDecimals;  // vel, angular_velocity
+    CHECK(std::abs(rounded.get<double>() - full.get<double>()) <= 0.5 * std::pow(10.0, -decimals) * (1 + 1e-9));
+  } else {
+    CHECK(rounded == full);
+  }
+}
+}  // namespace
+
+TEST_CASE("appendWorldStateJson writes toJson's keys in its order, numbers in full or rounded", "[io][world_state]") {
+  std::vector<WorldState> states = test::randomWorldStates(200, test::propertySeed());
+  states.push_back(WorldState{});  // no ball, no robots, no ours, no referee
+  states.push_back(parseWorldState(kState, ""));
+  states.back().robots[1].vel = {-0.0, 1e-300};  // a negative zero and a denormal-sized value
+  RefereeInfo odd;
+  odd.stage = "quote \" backslash \\ newline \n tab \t control \x01 \x1f caf\xc3\xa9";
+  odd.command = "";
+  states.back().referee = odd;
+  states.push_back(states.back());
+  states.back().t = std::numeric_limits<double>::quiet_NaN();  // not finite: null, as dump() writes it
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    CAPTURE(i);
+    const WorldState& w = states[i];
+    const std::string full = fastJson(w, NumberPrecision::kFull);
+    const std::string dumped = toJson(w).dump();
+    // ordered_json keeps the keys in the order of the text: equal means same keys, same order, same values.
+    CHECK(nlohmann::ordered_json::parse(full) == nlohmann::ordered_json::parse(dumped));
+    CHECK(full.find('\n') == std::string::npos);
+    const std::string rounded = fastJson(w, NumberPrecision::kRounded);
+    CHECK(nlohmann::ordered_json::parse(rounded).dump().size() <= nlohmann::ordered_json::parse(full).dump().size());
+    checkRounded(json::parse(rounded), json::parse(full), "");
+    CHECK(rounded.find("-0,") == std::string::npos);
+    CHECK(rounded.find("-0]") == std::string::npos);
+  }
+  // The strings are escaped as dump() escapes them.
+  const std::string text = fastJson(states[states.size() - 2], NumberPrecision::kFull);
+  CHECK(text.find(json(odd.stage).dump()) != std::string::npos);
+  // Rounded: the quanta of core/json_number.hpp, shortest text.
+  WorldState one;
+  one.t = 12.0000004;
+  one.ball = BallState{{1.23456789, -0.00004}, {0.5, 2.0004}};
+  RobotState r;
+  r.pos = {0.1, 0.2};
+  r.orientation = std::numbers::pi;
+  r.angular_velocity = -1e-9;
+  one.robots = {r};
+  CHECK(fastJson(one, NumberPrecision::kRounded) ==
+        R"({"ball":{"pos":[1.2346,0],"vel":[0.5,2]},"robots":[{"angular_velocity":0,"goalie":false,"id":0,)"
+        R"("orientation":3.142,"pos":[0.1,0.2],"team":"yellow","vel":[0,0]}],"t":12})");
 }
 
 }  // namespace ssl
