@@ -51,7 +51,7 @@ ssl_module(formats SOURCES text_input.cpp text_output.cpp json_lines.cpp csv_wri
 ssl_module(model SOURCES ball_params.cpp robot_params.cpp ball_model.cpp robot_motion_1d.cpp robot_motion_2d.cpp
   USES core)
 ssl_embed_params(model kBallParamsJson=data/params/ball.json kRobotParamsJson=data/params/robot.json)
-ssl_module(plot SOURCES figure.cpp cell_png.cpp USES core PRIVATE_LINK PkgConfig::CAIRO ZLIB::ZLIB)
+ssl_module(plot SOURCES figure.cpp png_encoder.cpp USES core PRIVATE_LINK PkgConfig::CAIRO ZLIB::ZLIB)
 ssl_module(predict
   SOURCES pursuit_params.cpp possession_params.cpp pursuit.cpp possession.cpp scenario_json.cpp
           possession_json.cpp possession_timeline.cpp possession_figure.cpp

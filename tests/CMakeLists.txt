@@ -52,7 +52,7 @@ ssl_add_test(possession_test predict/possession_params_test.cpp predict/possessi
 target_link_libraries(possession_test PRIVATE PkgConfig::CAIRO)  # the figure test reads its PNG back
 ssl_add_test(possession_cli_test cli/possession_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(possession_cli_test ssltool)
-ssl_add_test(plot_test plot/figure_test.cpp plot/cell_png_test.cpp)
+ssl_add_test(plot_test plot/figure_test.cpp plot/png_encoder_test.cpp)
 target_link_libraries(plot_test PRIVATE PkgConfig::CAIRO)  # the test reads its PNGs back with cairo
 ssl_add_test(net_test net/udp_test.cpp)
 # The wire tests write league packets with protoc's classes: the only tests that see *.pb.h.

@@ -20,7 +20,7 @@
 
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
-#include "ssltool/plot/cell_png.hpp"
+#include "ssltool/plot/png_encoder.hpp"
 
 namespace ssl {
 namespace {
@@ -91,7 +91,8 @@ class Canvas {
     context_.reset();
     if (format_ == FigureFormat::kPng) {
       cairo_surface_flush(surface_.get());
-      check(cairo_surface_write_to_png_stream(surface_.get(), &appendToString, &data_));
+      data_ = encodePng(cairo_image_surface_get_data(surface_.get()), cairo_image_surface_get_width(surface_.get()),
+                        cairo_image_surface_get_height(surface_.get()), cairo_image_surface_get_stride(surface_.get()));
     } else {
       cairo_surface_finish(surface_.get());
       check(cairo_surface_status(surface_.get()));
@@ -542,7 +543,7 @@ SurfacePtr cellImage(const HeatmapFigure& f, const std::vector<std::uint32_t>& a
 void deleteString(void* data) { delete static_cast<std::string*>(data); }
 
 /// The cells as an image of one pixel a cell that an SVG shows as `k`×`k` pixels a cell: cairo embeds
-/// the PNG attached to the surface (plot/cell_png.hpp) in place of its pixels, and the SVG viewer
+/// the PNG attached to the surface (plot/png_encoder.hpp) in place of its pixels, and the SVG viewer
 /// scales that PNG into the surface's nx × ny box.
 SurfacePtr cellImageForSvg(const HeatmapFigure& f, const std::vector<std::uint32_t>& argb, std::size_t k,
                            const std::string& path) {

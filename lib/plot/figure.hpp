@@ -4,7 +4,7 @@
 // The format follows the file extension (.png or .svg, case-insensitive: figureFormatOf). A figure is
 // kFigureWidth × kFigureHeight (pixels for PNG, points for SVG) on a white background. Every file
 // is rendered in memory and written atomically (writeFileAtomic): a failure leaves no file behind.
-// A heatmap's SVG embeds its cells as a PNG encoded by plot/cell_png.hpp (fast), not by cairo.
+// PNGs, and the cells a heatmap's SVG embeds, are encoded by plot/png_encoder.hpp (fast), not by cairo.
 // Units are SI: positions in metres; the colour bar is in the unit its label names. A figure that
 // shows the field draws it from the caller's FieldGeometry (core/field.hpp, the field parameters):
 // its lines, halfway and centre lines, centre circle, defense areas and goals.

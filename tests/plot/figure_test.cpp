@@ -116,7 +116,7 @@ TEST_CASE("writeHeatmapFigure writes an SVG document", "[io][figure]") {
   CHECK(data.find("<svg") != std::string::npos);
   CHECK(data.find("800pt") != std::string::npos);  // figure size in points
   CHECK(data.find("</svg>") != std::string::npos);  // finished, not truncated
-  // The cells: an image of one unit a cell, its data the PNG of plot/cell_png.hpp ("iVBORw0KGgo" is
+  // The cells: an image of one unit a cell, its data the PNG of plot/png_encoder.hpp ("iVBORw0KGgo" is
   // the PNG signature in base64).
   CHECK(data.find(fmt::format("<image id=\"image", kNx)) != std::string::npos);
   CHECK(data.find(fmt::format("width=\"{}\" height=\"{}\"", kNx, kNy)) != std::string::npos);

@@ -1,4 +1,4 @@
-#include "ssltool/plot/cell_png.hpp"
+#include "ssltool/plot/png_encoder.hpp"
 
 #include <cairo.h>
 
@@ -43,7 +43,48 @@ std::vector<std::uint32_t> decode(const std::string& png, int& width, int& heigh
   return pixels;
 }
 
+cairo_status_t appendTo(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
 }  // namespace
+
+TEST_CASE("encodePng writes the pixels cairo's PNG writer writes", "[plot][png]") {
+  for (const bool opaque : {true, false}) {
+    CAPTURE(opaque);
+    // Lines, text-like detail, a gradient and, unless opaque, translucent and transparent pixels.
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 97, 61);
+    cairo_t* cr = cairo_create(s);
+    if (opaque) {
+      cairo_set_source_rgb(cr, 1, 1, 1);
+      cairo_paint(cr);
+    }
+    cairo_pattern_t* gradient = cairo_pattern_create_linear(0, 0, 97, 61);
+    cairo_pattern_add_color_stop_rgba(gradient, 0, 0.9, 0.2, 0.1, 1);
+    cairo_pattern_add_color_stop_rgba(gradient, 1, 0.1, 0.3, 0.8, opaque ? 1 : 0.3);
+    cairo_set_source(cr, gradient);
+    cairo_arc(cr, 40, 30, 25, 0, 6.283);
+    cairo_fill(cr);
+    cairo_pattern_destroy(gradient);
+    cairo_set_source_rgba(cr, 0, 0, 0, opaque ? 1 : 0.6);
+    cairo_set_line_width(cr, 1.3);
+    cairo_move_to(cr, 3, 58);
+    cairo_line_to(cr, 94, 2);
+    cairo_stroke(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+    std::string by_cairo;
+    REQUIRE(cairo_surface_write_to_png_stream(s, &appendTo, &by_cairo) == CAIRO_STATUS_SUCCESS);
+    const std::string ours = encodePng(cairo_image_surface_get_data(s), 97, 61, cairo_image_surface_get_stride(s));
+    cairo_surface_destroy(s);
+    CHECK(ours[25] == by_cairo[25]);  // the colour type: RGB (2) when opaque, else RGBA (6)
+    int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+    CHECK(decode(ours, w1, h1) == decode(by_cairo, w2, h2));
+    CHECK(w1 == 97);
+    CHECK(h1 == 61);
+  }
+}
 
 TEST_CASE("encodeCellPng: each cell a block of k x k pixels of its colour", "[plot][png]") {
   // 3 x 2 cells: opaque colours, one transparent cell (a cell without a value), equal neighbours.

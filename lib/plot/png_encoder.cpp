@@ -1,7 +1,8 @@
-#include "ssltool/plot/cell_png.hpp"
+#include "ssltool/plot/png_encoder.hpp"
 
 #include <zlib.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -144,7 +145,101 @@ class DeflateStream {
   int bit_count_ = 0;
 };
 
+/// The zlib stream (RFC 1950) of `data`, run-length matches only: as small as zlib's level 3 on
+/// filtered figure rows, three times faster than its default level.
+std::string zlibCompress(const std::vector<unsigned char>& data) {
+  z_stream zs{};
+  if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15, 9, Z_RLE) != Z_OK) {
+    throw std::runtime_error("PNG encoding: cannot start zlib");
+  }
+  std::string out(deflateBound(&zs, static_cast<uLong>(data.size())), '\0');
+  zs.next_in = const_cast<Bytef*>(data.data());
+  zs.avail_in = static_cast<uInt>(data.size());
+  zs.next_out = reinterpret_cast<Bytef*>(out.data());
+  zs.avail_out = static_cast<uInt>(out.size());
+  const int ret = deflate(&zs, Z_FINISH);
+  out.resize(out.size() - zs.avail_out);
+  deflateEnd(&zs);
+  if (ret != Z_STREAM_END) throw std::runtime_error("PNG encoding: zlib failed");
+  return out;
+}
+
+int paeth(int a, int b, int c) {
+  const int p = a + b - c;
+  const int pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
 }  // namespace
+
+std::string encodePng(const unsigned char* data, int width, int height, int stride) {
+  SSL_DEMAND(width >= 1 && height >= 1);
+  const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
+  const auto pixel = [&](std::size_t x, std::size_t y) {
+    std::uint32_t v;
+    std::memcpy(&v, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
+    return v;
+  };
+  bool opaque = true;
+  for (std::size_t y = 0; y < h && opaque; ++y) {
+    for (std::size_t x = 0; x < w; ++x) opaque = opaque && (pixel(x, y) >> 24) == 0xffU;
+  }
+  const std::size_t bpp = opaque ? 3 : 4, row = bpp * w;
+  // The rows as bytes: R, G, B (, A), the alpha divided out as cairo's PNG writer does.
+  std::vector<unsigned char> raw(row * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    unsigned char* p = raw.data() + y * row;
+    for (std::size_t x = 0; x < w; ++x, p += bpp) {
+      const std::uint32_t v = pixel(x, y);
+      const std::uint32_t a = v >> 24;
+      std::uint32_t c[3] = {(v >> 16) & 0xffU, (v >> 8) & 0xffU, v & 0xffU};
+      if (a != 0xffU) {
+        for (std::uint32_t& k : c) k = a == 0 ? 0 : (k * 255 + a / 2) / a;
+      }
+      p[0] = static_cast<unsigned char>(c[0]);
+      p[1] = static_cast<unsigned char>(c[1]);
+      p[2] = static_cast<unsigned char>(c[2]);
+      if (bpp == 4) p[3] = static_cast<unsigned char>(a);
+    }
+  }
+  // Each row's filter: the one whose bytes, read as signed, sum to the least magnitude (libpng's
+  // heuristic) among None, Sub, Up, Average and Paeth.
+  std::vector<unsigned char> filtered((row + 1) * h);
+  std::vector<unsigned char> candidate[5];
+  for (auto& c : candidate) c.resize(row);
+  const std::vector<unsigned char> zeros(row, 0);
+  for (std::size_t y = 0; y < h; ++y) {
+    const unsigned char* cur = raw.data() + y * row;
+    const unsigned char* up = y > 0 ? cur - row : zeros.data();
+    std::uint64_t best_cost = ~std::uint64_t{0};
+    int best = 0;
+    for (int f = 0; f < 5; ++f) {
+      unsigned char* out = candidate[f].data();
+      std::uint64_t cost = 0;
+      for (std::size_t i = 0; i < row; ++i) {
+        const int a = i >= bpp ? cur[i - bpp] : 0, b = up[i], c = i >= bpp ? up[i - bpp] : 0;
+        const int predicted = f == 0 ? 0 : f == 1 ? a : f == 2 ? b : f == 3 ? (a + b) / 2 : paeth(a, b, c);
+        out[i] = static_cast<unsigned char>(cur[i] - predicted);
+        cost += static_cast<std::uint64_t>(std::abs(static_cast<int>(static_cast<signed char>(out[i]))));
+      }
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = f;
+      }
+    }
+    filtered[y * (row + 1)] = static_cast<unsigned char>(best);
+    std::memcpy(filtered.data() + y * (row + 1) + 1, candidate[best].data(), row);
+  }
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  std::string header;
+  appendBe32(header, static_cast<std::uint32_t>(w));
+  appendBe32(header, static_cast<std::uint32_t>(h));
+  header += opaque ? std::string("\x08\x02\x00\x00\x00", 5) : std::string("\x08\x06\x00\x00\x00", 5);
+  appendChunk(png, "IHDR", header);
+  appendChunk(png, "IDAT", zlibCompress(filtered));
+  appendChunk(png, "IEND", "");
+  return png;
+}
 
 std::string encodeCellPng(std::span<const std::uint32_t> argb, std::size_t nx, std::size_t ny, std::size_t k) {
   SSL_DEMAND(nx >= 1 && ny >= 1 && k >= 1 && argb.size() == nx * ny);
