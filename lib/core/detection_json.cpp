@@ -1,19 +1,11 @@
 #include "ssltool/core/detection_json.hpp"
 
-#include <charconv>
-
 #include <fmt/format.h>
 
 #include "ssltool/core/json_vec2.hpp"
 
 namespace ssl {
 namespace {
-
-template <typename Int>
-void appendInt(std::string& out, Int value) {
-  char text[24];
-  out.append(text, std::to_chars(text, text + sizeof text, value).ptr);
-}
 
 /// `ns` nanoseconds as seconds rounded to the microsecond (half away from zero), trailing zeros
 /// dropped, as appendJsonNumber writes a rounded time.
@@ -23,7 +15,7 @@ void appendRoundedSeconds(std::string& out, std::int64_t ns) {
   const std::uint64_t magnitude = negative ? std::uint64_t{0} - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
   const std::uint64_t us = magnitude / 1000 + (magnitude % 1000 >= 500 ? 1 : 0);
   if (negative && us > 0) out += '-';
-  appendInt(out, us / 1000000);
+  appendJsonInt(out, us / 1000000);
   std::uint64_t fraction = us % 1000000;
   if (fraction == 0) return;
   char digits[7] = {'.', '0', '0', '0', '0', '0', '0'};
@@ -49,16 +41,16 @@ void appendCameraFrameJson(std::string& out, const CameraFrame& frame, std::int6
     out += '}';
   }
   out += "],\"camera_id\":";
-  appendInt(out, frame.camera_id);
+  appendJsonInt(out, frame.camera_id);
   out += ",\"frame_number\":";
-  appendInt(out, frame.frame_number);
+  appendJsonInt(out, frame.frame_number);
   out += ",\"robots\":[";
   for (std::size_t k = 0; k < frame.robots.size(); ++k) {
     const RobotDetection& r = frame.robots[k];
     out += k == 0 ? "{\"confidence\":" : ",{\"confidence\":";
     appendJsonNumber(out, r.confidence, kConfidenceDecimals, precision);
     out += ",\"id\":";
-    appendInt(out, r.id);
+    appendJsonInt(out, r.id);
     out += ",\"orientation\":";
     if (r.orientation) {
       appendJsonNumber(out, *r.orientation, kAngleDecimals, precision);

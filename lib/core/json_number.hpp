@@ -20,9 +20,11 @@
 #pragma once
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -95,6 +97,14 @@ inline void appendJsonNumber(std::string& out, double value, int decimals, Numbe
     out.resize(start);
     out += '0';
   }
+}
+
+/// Appends an integer (an id, a count) as JSON: its decimal digits.
+template <typename Int>
+inline void appendJsonInt(std::string& out, Int value) {
+  static_assert(std::is_integral_v<Int>, "integers only: appendJsonNumber writes the others");
+  char text[24];
+  out.append(text, std::to_chars(text, text + sizeof text, value).ptr);
 }
 
 }  // namespace ssl

@@ -1,7 +1,6 @@
 #include "ssltool/core/world_state_json.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -120,11 +119,6 @@ void appendJsonString(std::string& out, std::string_view text) {
   out += '"';
 }
 
-void appendInt(std::string& out, int value) {
-  char text[16];
-  out.append(text, std::to_chars(text, text + sizeof text, value).ptr);
-}
-
 }  // namespace
 
 std::optional<TeamColor> teamFromString(std::string_view text) {
@@ -219,13 +213,13 @@ void appendWorldStateJson(std::string& out, const WorldState& state, NumberPreci
   }
   if (state.referee) {
     out += ",\"referee\":{\"blue_goalkeeper\":";
-    appendInt(out, state.referee->blue_goalkeeper);
+    appendJsonInt(out, state.referee->blue_goalkeeper);
     out += ",\"command\":";
     appendJsonString(out, state.referee->command);
     out += ",\"stage\":";
     appendJsonString(out, state.referee->stage);
     out += ",\"yellow_goalkeeper\":";
-    appendInt(out, state.referee->yellow_goalkeeper);
+    appendJsonInt(out, state.referee->yellow_goalkeeper);
     out += '}';
   }
   out += ",\"robots\":[";
@@ -234,7 +228,7 @@ void appendWorldStateJson(std::string& out, const WorldState& state, NumberPreci
     out += k == 0 ? "{\"angular_velocity\":" : ",{\"angular_velocity\":";
     appendJsonNumber(out, r.angular_velocity, kSpeedDecimals, precision);
     out += r.goalie ? ",\"goalie\":true,\"id\":" : ",\"goalie\":false,\"id\":";
-    appendInt(out, r.id);
+    appendJsonInt(out, r.id);
     out += ",\"orientation\":";
     appendJsonNumber(out, r.orientation, kAngleDecimals, precision);
     out += ",\"pos\":";

@@ -12,3 +12,8 @@ endfunction()
 foreach(name model predict heatmap dribbler possession tracker log)
   ssl_add_benchmark(${name}_bench)
 endforeach()
+
+# Whole processes: the built binary, run as a user runs it (heatmap and log export, issue #15).
+ssl_add_benchmark(process_bench)
+target_compile_definitions(process_bench PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>")
+add_dependencies(process_bench ssltool)
