@@ -42,9 +42,10 @@ endfunction()
 ssl_add_test(core_test core/error_test.cpp core/angles_test.cpp core/field_test.cpp core/bounds_test.cpp core/json_text_test.cpp
              core/text_file_test.cpp core/param_section_test.cpp core/field_params_test.cpp core/atomic_file_test.cpp
              core/world_state_test.cpp core/world_state_json_test.cpp core/json_vec2_test.cpp
-             core/parallel_for_test.cpp core/json_number_test.cpp core/json_string_test.cpp)
+             core/parallel_for_test.cpp core/json_number_test.cpp core/json_string_test.cpp
+             core/detection_json_test.cpp)
 ssl_add_test(formats_test formats/text_input_test.cpp formats/text_output_test.cpp formats/json_lines_test.cpp
-             formats/csv_writer_test.cpp)
+             formats/csv_writer_test.cpp formats/pipelined_lines_test.cpp)
 ssl_add_test(model_test model/ball_params_test.cpp model/robot_params_test.cpp model/ball_model_test.cpp
              model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
 ssl_add_test(predict_test predict/pursuit_params_test.cpp predict/pursuit_test.cpp predict/scenario_json_test.cpp)
@@ -53,7 +54,7 @@ ssl_add_test(possession_test predict/possession_params_test.cpp predict/possessi
 target_link_libraries(possession_test PRIVATE PkgConfig::CAIRO)  # the figure test reads its PNG back
 ssl_add_test(possession_cli_test cli/possession_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(possession_cli_test ssltool)
-ssl_add_test(plot_test plot/figure_test.cpp)
+ssl_add_test(plot_test plot/figure_test.cpp plot/png_encoder_test.cpp)
 target_link_libraries(plot_test PRIVATE PkgConfig::CAIRO)  # the test reads its PNGs back with cairo
 ssl_add_test(net_test net/udp_test.cpp)
 # The wire tests write league packets with protoc's classes: the only tests that see *.pb.h.
@@ -61,7 +62,7 @@ ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.c
 target_link_libraries(protocol_test PRIVATE ssl_proto)
 ssl_add_test(logfile_test logfile/ssl_log_test.cpp logfile/log_summary_test.cpp)
 target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
-ssl_add_test(compute_test compute/heatmap_test.cpp)
+ssl_add_test(compute_test compute/heatmap_test.cpp compute/heatmap_files_test.cpp)
 ssl_add_test(dribbler_test dribbler/dribbler_params_test.cpp dribbler/contact_model_test.cpp)
 ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
 ssl_add_test(trackline_test imu/trackline_params_test.cpp imu/trackline_sim_test.cpp)
@@ -76,6 +77,8 @@ add_dependencies(log_cli_test ssltool)
 ssl_add_test(pipeline_test pipeline/log_world_test.cpp pipeline/capture_steps_test.cpp pipeline/capture_time_check_test.cpp)
 ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp cli/log_live_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_export_cli_test ssltool)
+ssl_add_test(signal_cli_test cli/signal_cli_test.cpp support/run_ssltool.cpp)
+add_dependencies(signal_cli_test ssltool)
 
 add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_planner_test.cpp firmware/velocity_pid_test.cpp)
 target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)

@@ -6,18 +6,25 @@
 //   angle                         1 mrad         3 (rad)
 //   speed, angular speed          1 mm/s, 1 mrad/s  3 (m/s, rad/s)
 //   time                          1 µs           6 (s)
+//   confidence (0..1)             0.001          3
 //
 // Rounded output is the shortest text of the value rounded to those decimals ("1.5", not "1.5000";
 // "0", never "-0"), so a denormal or a -0.0 leaves as 0. Full output is the shortest text that reads
 // back to the same double (fmt's "{}"). Both are valid JSON for a finite value; a value that is not
 // finite is written as null (JSON has no NaN or infinity).
+//
+// Speed (issue #15, point 6): `log export` writes some 15 million numbers for a 5-minute log, so the
+// rounding is done in integers where that is exact: appendFixed writes what fmt's "{:.Nf}" writes
+// (the decimal value of the double, correctly rounded), taking fmt's own path only for a value that
+// is too large for the integers or too close to a tie between two outputs to tell on doubles.
 #pragma once
 
+#include <array>
 #include <charconv>
 #include <cmath>
-#include <cstddef>
-#include <cstring>
+#include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -31,66 +38,41 @@ inline constexpr int kPositionDecimals = 4;  ///< 0.1 mm in m
 inline constexpr int kAngleDecimals = 3;     ///< 1 mrad in rad
 inline constexpr int kSpeedDecimals = 3;     ///< 1 mm/s in m/s, 1 mrad/s in rad/s
 inline constexpr int kTimeDecimals = 6;      ///< 1 µs in s
+inline constexpr int kConfidenceDecimals = 3;  ///< a camera's detection confidence, in [0, 1]
 
-namespace detail {
-
-inline constexpr double kPowersOf10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
-
-/// `value` rounded to `decimals` places as fmt's "{:.{decimals}f}" writes it, trailing zeros and a
-/// bare point dropped, "-0" written as "0".
-inline void appendRounded(std::string& out, double value, int decimals) {
-  // The fast way: value·10^decimals to the nearest integer, printed with a point put in. It rounds as
-  // fmt does (the exact binary value, correctly) unless the product lies so close to half-way
-  // between two integers that its own rounding error (at most |scaled|·2^-53) could have moved it
-  // across; those, exact ties among them, and values too large for it go to fmt.
-  const double scaled = value * kPowersOf10[decimals];
-  const double nearest = std::nearbyint(scaled);
-  const double from_half = 0.5 - std::abs(scaled - nearest);
-  if (std::abs(scaled) < 0x1p52 && from_half > std::abs(scaled) * 0x1p-52) {
-    const auto n = static_cast<long long>(nearest);
-    char digits[24];
-    const std::size_t count =
-        static_cast<std::size_t>(std::to_chars(digits, digits + sizeof digits, n < 0 ? -n : n).ptr - digits);
-    const auto d = static_cast<std::size_t>(decimals);
-    const std::size_t whole = count > d ? count - d : 0;  // digits before the point
-    std::size_t last = count;                               // the fraction ends before trailing zeros
-    while (last > whole && digits[last - 1] == '0') --last;
-    char text[48];  // "-", the whole part ("0" below 1), ".", zeros after the point, the fraction
-    char* p = text;
-    if (n < 0) *p++ = '-';
-    if (whole == 0) {
-      *p++ = '0';
-    } else {
-      std::memcpy(p, digits, whole);
-      p += whole;
-    }
-    if (last > whole) {
-      *p++ = '.';
-      if (count < d) {
-        std::memset(p, '0', d - count);
-        p += d - count;
+/// Appends `value` with `decimals` (0..9) places, as fmt's "{:.Nf}" writes it: "1.5000", "-0.0000"
+/// for -0.00001, "nan" and "inf" for what is not finite.
+inline void appendFixed(std::string& out, double value, int decimals) {
+  static constexpr std::array<std::uint64_t, 10> kPow10 = {1,      10,      100,      1000,      10000,
+                                                           100000, 1000000, 10000000, 100000000, 1000000000};
+  if (decimals >= 0 && decimals <= 9 && std::isfinite(value)) {
+    const double a = std::fabs(value) * static_cast<double>(kPow10[static_cast<std::size_t>(decimals)]);
+    // a is |value|·10^d within half an ulp (10^d is exact): below 2^53 its fraction is exact, and
+    // where it is further than that from one half, it rounds as the exact product does.
+    if (a < 0x1p53) {
+      const double whole = std::floor(a);
+      const double fraction = a - whole;
+      if (std::fabs(fraction - 0.5) > a * 0x1p-52) {
+        const std::uint64_t n = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
+        const std::uint64_t scale = kPow10[static_cast<std::size_t>(decimals)];
+        char digits[24];
+        char* p = digits + sizeof digits;
+        std::uint64_t part = n % scale;
+        for (int k = 0; k < decimals; ++k, part /= 10) *--p = static_cast<char>('0' + part % 10);
+        if (decimals > 0) *--p = '.';
+        part = n / scale;
+        do {
+          *--p = static_cast<char>('0' + part % 10);
+          part /= 10;
+        } while (part > 0);
+        if (std::signbit(value)) *--p = '-';
+        out.append(p, digits + sizeof digits);
+        return;
       }
-      std::memcpy(p, digits + whole, last - whole);
-      p += last - whole;
     }
-    out.append(text, static_cast<std::size_t>(p - text));
-    return;
   }
-  const std::size_t start = out.size();
   fmt::format_to(std::back_inserter(out), "{:.{}f}", value, decimals);
-  if (decimals > 0) {  // trim trailing zeros, then a bare point
-    std::size_t end = out.size();
-    while (out[end - 1] == '0') --end;
-    if (out[end - 1] == '.') --end;
-    out.resize(end);
-  }
-  if (out.compare(start, std::string::npos, "-0") == 0) {  // a negative value rounded to zero
-    out.resize(start);
-    out += '0';
-  }
 }
-
-}  // namespace detail
 
 /// Appends `value` to `out` as JSON: rounded to `decimals` places (0..9) or in full.
 inline void appendJsonNumber(std::string& out, double value, int decimals, NumberPrecision precision) {
@@ -99,17 +81,31 @@ inline void appendJsonNumber(std::string& out, double value, int decimals, Numbe
     return;
   }
   if (precision == NumberPrecision::kFull) {
-    fmt::format_to(std::back_inserter(out), "{}", value);
+    char text[32];
+    out.append(text, fmt::format_to(text, "{}", value));
     return;
   }
-  detail::appendRounded(out, value, decimals);
+  const std::size_t start = out.size();
+  appendFixed(out, value, decimals);
+  if (decimals > 0) {  // trim trailing zeros, then a bare point
+    std::size_t end = out.size();
+    while (out[end - 1] == '0') --end;
+    if (out[end - 1] == '.') --end;
+    out.resize(end);
+  }
+  if (out.size() - start == 2 && out[start] == '-' && out[start + 1] == '0') {  // "-0": a negative value rounded to 0
+    out.resize(start);
+    out += '0';
+  }
 }
 
-/// Appends the integer `value` to `out` as JSON (counts, ids: no quantum).
-inline void appendJsonInteger(std::string& out, long long value) {
-  char digits[24];
-  const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
-  out.append(digits, static_cast<std::size_t>(end - digits));
+/// Appends an integer (an id, a count) as JSON: its decimal digits.
+template <typename Int>
+inline void appendJsonInt(std::string& out, Int value) {
+  static_assert(std::is_integral_v<Int>, "integers only: appendJsonNumber writes the others");
+  char text[24];
+  const char* end = std::to_chars(text, text + sizeof text, value).ptr;
+  out.append(text, static_cast<std::size_t>(end - text));
 }
 
 }  // namespace ssl

@@ -55,8 +55,8 @@ inline Vec2 vec2FromJson(const nlohmann::json& value, std::string_view label, st
 /// `v` as [x, y].
 inline nlohmann::json vec2ToJson(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
-/// Appends `v` as [x, y] to hand-written JSON, each number as appendJsonNumber writes it.
-inline void appendVec2Json(std::string& out, const Vec2& v, int decimals, NumberPrecision precision) {
+/// Appends `v` as [x,y] (compact) to `out`, each number as appendJsonNumber writes it.
+inline void appendJsonVec2(std::string& out, const Vec2& v, int decimals, NumberPrecision precision) {
   out += '[';
   appendJsonNumber(out, v.x(), decimals, precision);
   out += ',';

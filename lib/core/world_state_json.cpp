@@ -7,6 +7,7 @@
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_string.hpp"
 #include "ssltool/core/json_text.hpp"
 #include "ssltool/core/json_vec2.hpp"
 #include "ssltool/core/simdjson_view.hpp"
@@ -187,6 +188,56 @@ json toJson(const WorldState& state) {
                           {"blue_goalkeeper", state.referee->blue_goalkeeper}};
   }
   return out;
+}
+
+void appendWorldStateJson(std::string& out, const WorldState& state, NumberPrecision precision) {
+  // The keys in toJson()'s order: nlohmann's objects keep theirs sorted.
+  out += "{\"ball\":";
+  if (state.ball) {
+    out += "{\"pos\":";
+    appendJsonVec2(out, state.ball->pos, kPositionDecimals, precision);
+    out += ",\"vel\":";
+    appendJsonVec2(out, state.ball->vel, kSpeedDecimals, precision);
+    out += '}';
+  } else {
+    out += "null";
+  }
+  if (state.ours) {
+    out += ",\"ours\":\"";
+    out += toString(*state.ours);
+    out += '"';
+  }
+  if (state.referee) {
+    out += ",\"referee\":{\"blue_goalkeeper\":";
+    appendJsonInt(out, state.referee->blue_goalkeeper);
+    out += ",\"command\":";
+    appendJsonString(out, state.referee->command);
+    out += ",\"stage\":";
+    appendJsonString(out, state.referee->stage);
+    out += ",\"yellow_goalkeeper\":";
+    appendJsonInt(out, state.referee->yellow_goalkeeper);
+    out += '}';
+  }
+  out += ",\"robots\":[";
+  for (std::size_t k = 0; k < state.robots.size(); ++k) {
+    const RobotState& r = state.robots[k];
+    out += k == 0 ? "{\"angular_velocity\":" : ",{\"angular_velocity\":";
+    appendJsonNumber(out, r.angular_velocity, kSpeedDecimals, precision);
+    out += r.goalie ? ",\"goalie\":true,\"id\":" : ",\"goalie\":false,\"id\":";
+    appendJsonInt(out, r.id);
+    out += ",\"orientation\":";
+    appendJsonNumber(out, r.orientation, kAngleDecimals, precision);
+    out += ",\"pos\":";
+    appendJsonVec2(out, r.pos, kPositionDecimals, precision);
+    out += ",\"team\":\"";
+    out += toString(r.team);
+    out += "\",\"vel\":";
+    appendJsonVec2(out, r.vel, kSpeedDecimals, precision);
+    out += '}';
+  }
+  out += "],\"t\":";
+  appendJsonNumber(out, state.t, kTimeDecimals, precision);
+  out += '}';
 }
 
 }  // namespace ssl

@@ -134,6 +134,9 @@ class JsonLinesWriter {
   void writeLine(std::string_view line);
   /// Appends the error record {"error": message, "line": number} (keys in nlohmann's order).
   void writeError(std::size_t number, std::string_view message);
+  /// Appends `lines`: whole lines the caller wrote by hand, one compact JSON value and '\n' each
+  /// (the fast writers of `log export`). @throws std::runtime_error on a write error.
+  void writeLines(std::string_view lines) { out_.write(lines); }
   /// @throws std::runtime_error as TextOutput::commit().
   void commit() { out_.commit(); }
   const TextOutput& output() const { return out_; }

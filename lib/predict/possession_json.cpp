@@ -15,7 +15,7 @@ void appendName(std::string& out, std::string_view name) {
 
 void appendRobot(std::string& out, TeamColor team, int id) {
   out += "\"id\":";
-  appendJsonInteger(out, id);
+  appendJsonInt(out, id);
   out += ",\"team\":";
   appendName(out, toString(team));
 }
@@ -27,11 +27,11 @@ void appendCatch(std::string& out, const std::optional<RobotCatch>& c, NumberPre
     return;
   }
   out += "{\"id\":";
-  appendJsonInteger(out, c->id);
+  appendJsonInt(out, c->id);
   out += ",\"method\":";
   appendName(out, toString(c->result.mode));
   out += ",\"point\":";
-  appendVec2Json(out, c->result.point, kPositionDecimals, precision);
+  appendJsonVec2(out, c->result.point, kPositionDecimals, precision);
   out += ",\"reaction_delay\":";
   appendJsonNumber(out, c->delay, kTimeDecimals, precision);
   out += ",\"team\":";
@@ -44,7 +44,7 @@ void appendCatch(std::string& out, const std::optional<RobotCatch>& c, NumberPre
 // {"point", "time"}
 void appendTimeAndPoint(std::string& out, double time, const Vec2& point, NumberPrecision precision) {
   out += "{\"point\":";
-  appendVec2Json(out, point, kPositionDecimals, precision);
+  appendJsonVec2(out, point, kPositionDecimals, precision);
   out += ",\"time\":";
   appendJsonNumber(out, time, kTimeDecimals, precision);
   out += '}';
@@ -80,7 +80,7 @@ void appendPossessionJson(std::string& out, const PossessionResult& r, double t,
     for (std::size_t i = 0; i < r.robots.size(); ++i) {
       const RobotTimes& rt = r.robots[i];
       out += i == 0 ? "{\"id\":" : ",{\"id\":";
-      appendJsonInteger(out, rt.chosen.id);
+      appendJsonInt(out, rt.chosen.id);
       out += ",\"intercept\":";
       appendTimeAndPoint(out, rt.intercept_time, rt.intercept_point, precision);
       out += ",\"method\":";

@@ -61,11 +61,11 @@ void appendResultJson(std::string& out, const PursuitResult& r, NumberPrecision 
   out += "{\"ball_stopped\":";
   appendBool(out, r.ball_stopped);
   out += ",\"ball_velocity\":";
-  appendVec2Json(out, r.ball_velocity, kSpeedDecimals, precision);
+  appendJsonVec2(out, r.ball_velocity, kSpeedDecimals, precision);
   out += ",\"detour_cost\":";
   number(r.detour_cost, kTimeDecimals);
   out += ",\"iterations\":";
-  appendJsonInteger(out, r.iterations);
+  appendJsonInt(out, r.iterations);
   out += ",\"method\":\"";
   out += toString(r.method);
   out += "\",\"mode\":\"";
@@ -73,11 +73,11 @@ void appendResultJson(std::string& out, const PursuitResult& r, NumberPrecision 
   out += "\",\"out_of_field\":";
   appendBool(out, r.out_of_field);
   out += ",\"point\":";
-  appendVec2Json(out, r.point, kPositionDecimals, precision);
+  appendJsonVec2(out, r.point, kPositionDecimals, precision);
   out += ",\"robot_motion_time\":";
   number(r.robot_motion_time, kTimeDecimals);
   out += ",\"robot_velocity\":";
-  appendVec2Json(out, r.robot_velocity, kSpeedDecimals, precision);
+  appendJsonVec2(out, r.robot_velocity, kSpeedDecimals, precision);
   out += ",\"time\":";
   number(r.time, kTimeDecimals);
   if (trajectory != nullptr) {

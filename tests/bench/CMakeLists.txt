@@ -15,3 +15,8 @@ endforeach()
 # batch_bench runs the built binary, as a user does (the whole process, input to output).
 target_compile_definitions(batch_bench PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>")
 add_dependencies(batch_bench ssltool)
+
+# Whole processes: the built binary, run as a user runs it (heatmap and log export, issue #15).
+ssl_add_benchmark(process_bench)
+target_compile_definitions(process_bench PRIVATE SSLTOOL_BINARY="$<TARGET_FILE:ssltool>")
+add_dependencies(process_bench ssltool)
