@@ -1,5 +1,6 @@
 #include "ssltool/formats/json_lines.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -29,7 +30,8 @@ JsonLinesReader::JsonLinesReader(std::string_view option, const std::string& pat
 
 JsonLinesReader::JsonLinesReader(Text, std::string text, std::string source, JsonLinesLimits limits)
     : source_(std::move(source)), limits_(limits), text_(std::move(text)) {
-  capacity_ = limits_.bytes + kMaxJsonLineBytes + kReadChunk;
+  // All of a text fits in its own size (and a byte): no batch buffer needs more.
+  capacity_ = std::min(limits_.bytes + kMaxJsonLineBytes + kReadChunk, text_.size() + 1);
 }
 
 JsonLinesReader::~JsonLinesReader() = default;
