@@ -149,7 +149,7 @@ class JsonLinesWriter {
 struct JsonLinesRun {
   int threads = 0;                 ///< OpenMP threads (0: all)
   bool keep_going = false;         ///< a bad line becomes an error record instead of refusing the run
-  std::size_t lines_per_task = 16; ///< lines a thread converts with one worker before it takes the next ones
+  std::size_t lines_per_task = 16; ///< lines a task converts, one thread with one worker, before the next
 };
 
 /// What convertJsonLines read.
@@ -159,9 +159,10 @@ struct JsonLinesCount {
 };
 
 /// The batch loop: for every line of `in`, `convert(worker, line)` (parallel, on run.threads
-/// threads; `worker` from `make_worker()`, one for each run.lines_per_task lines, for what a thread
-/// reuses from line to line, e.g. a parser) returns an item, or throws InputError with a message
-/// that this function prefixes with the line's label; then, in input order and one at a time,
+/// threads, run.lines_per_task lines a task; `worker` from `make_worker()`, one a task of a batch,
+/// kept from batch to batch, for what is reused from line to line, e.g. a parser) returns an item,
+/// or throws InputError with a message that this function prefixes with the line's label; then, in
+/// input order and one at a time,
 /// `consume(item)` for each item, and for each bad line (a JsonLine::error or an InputError) either
 /// an error record in `out` (run.keep_going) or, after the lines before it, the InputError
 /// "<label><message>". On standard output the lines before it are then already written (`out` is
@@ -204,8 +205,11 @@ JsonLinesCount convertJsonLines(JsonLinesReader& in, JsonLinesWriter& out, const
     }
     slot.items.clear();
   };
+  std::vector<std::optional<Worker>> workers;  // task k of every batch uses workers[k]
   const auto convertTask = [&](Slot& slot, std::size_t task) {
-    Worker worker = make_worker();
+    std::optional<Worker>& made = workers[task];
+    if (!made) made.emplace(make_worker());
+    Worker& worker = *made;
     const std::span<const JsonLine> lines = slot.batch.lines();
     const std::size_t end = std::min(lines.size(), (task + 1) * run.lines_per_task);
     for (std::size_t i = task * run.lines_per_task; i < end; ++i) {
@@ -234,6 +238,7 @@ JsonLinesCount convertJsonLines(JsonLinesReader& in, JsonLinesWriter& out, const
     slot.numbers.resize(n);
     for (std::size_t i = 0; i < n; ++i) slot.numbers[i] = slot.batch.lines()[i].number;
     const std::size_t tasks = (n + run.lines_per_task - 1) / run.lines_per_task;
+    if (workers.size() < tasks) workers.resize(tasks);  // before the tasks: they only use their own
     bool next = false;
     // Task 0 consumes the batch before (it refuses first, as it comes first); task 1 reads the next
     // batch into the slot that batch leaves (its items, not its lines, are what task 0 reads).
