@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -30,6 +31,87 @@ void appendChunk(std::string& out, const char type[4], std::string_view data) {
   out.append(data);
   const auto* p = reinterpret_cast<const Bytef*>(out.data() + crc_from);
   appendBe32(out, static_cast<std::uint32_t>(crc32(0L, p, static_cast<uInt>(out.size() - crc_from))));
+}
+
+/// Code lengths of a Huffman code for symbols of the given frequencies (0: unused), at most 15 bits;
+/// a code of one symbol gets one bit. The tree of Huffman's algorithm: with the few symbols here
+/// (at most 19 used), its depth stays far below the limit.
+std::vector<int> huffmanLengths(const std::vector<std::uint64_t>& frequency) {
+  struct Node {
+    std::uint64_t weight;
+    int left, right;  // children, -1 for a leaf
+  };
+  std::vector<Node> nodes;
+  std::vector<int> leaf_of(frequency.size(), -1), alive;
+  for (std::size_t s = 0; s < frequency.size(); ++s) {
+    if (frequency[s] == 0) continue;
+    leaf_of[s] = static_cast<int>(nodes.size());
+    alive.push_back(static_cast<int>(nodes.size()));
+    nodes.push_back({frequency[s], -1, -1});
+  }
+  std::vector<int> lengths(frequency.size(), 0);
+  if (alive.size() == 1) {
+    for (std::size_t s = 0; s < frequency.size(); ++s) lengths[s] = leaf_of[s] >= 0 ? 1 : 0;
+    return lengths;
+  }
+  while (alive.size() > 1) {  // merge the two lightest (ties by index: deterministic)
+    std::sort(alive.begin(), alive.end(), [&](int a, int b) {
+      return nodes[static_cast<std::size_t>(a)].weight != nodes[static_cast<std::size_t>(b)].weight
+                 ? nodes[static_cast<std::size_t>(a)].weight > nodes[static_cast<std::size_t>(b)].weight
+                 : a > b;
+    });
+    const int a = alive.back();
+    alive.pop_back();
+    const int b = alive.back();
+    alive.pop_back();
+    alive.push_back(static_cast<int>(nodes.size()));
+    nodes.push_back({nodes[static_cast<std::size_t>(a)].weight + nodes[static_cast<std::size_t>(b)].weight, a, b});
+  }
+  std::vector<int> depth(nodes.size(), 0);
+  for (std::size_t n = nodes.size(); n-- > 0;) {  // parents come after their children
+    if (nodes[n].left >= 0) {
+      depth[static_cast<std::size_t>(nodes[n].left)] = depth[n] + 1;
+      depth[static_cast<std::size_t>(nodes[n].right)] = depth[n] + 1;
+    }
+  }
+  for (std::size_t s = 0; s < frequency.size(); ++s) {
+    if (leaf_of[s] >= 0) lengths[s] = depth[static_cast<std::size_t>(leaf_of[s])];
+  }
+  SSL_DEMAND(*std::max_element(lengths.begin(), lengths.end()) <= 15);
+  return lengths;
+}
+
+/// The canonical codes of `lengths` (RFC 1951, 3.2.2).
+std::vector<std::uint32_t> canonicalCodes(const std::vector<int>& lengths) {
+  std::uint32_t count[16] = {}, next[16] = {};
+  for (const int l : lengths) {
+    if (l > 0) ++count[l];
+  }
+  std::uint32_t code = 0;
+  for (int bits = 1; bits <= 15; ++bits) {
+    code = (code + count[bits - 1]) << 1;
+    next[bits] = code;
+  }
+  std::vector<std::uint32_t> codes(lengths.size(), 0);
+  for (std::size_t s = 0; s < lengths.size(); ++s) {
+    if (lengths[s] > 0) codes[s] = next[lengths[s]]++;
+  }
+  return codes;
+}
+
+/// A length code (257..285) for a match of 3..258 bytes: the code, its extra bits and their value.
+struct LengthCode {
+  int symbol, extra_bits;
+  std::uint32_t extra;
+};
+LengthCode lengthCode(std::size_t length) {
+  static constexpr std::uint16_t kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                              31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+  static constexpr std::uint8_t kExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                              2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+  int k = 28;
+  while (kBase[k] > length) --k;
+  return {257 + k, kExtra[k], static_cast<std::uint32_t>(length - kBase[k])};
 }
 
 /// A raw deflate stream (RFC 1951) being written into `out`: zlib's blocks for the rows that need a
@@ -66,26 +148,42 @@ class DeflateStream {
     } while (zs_.avail_out == 0);
   }
 
-  /// `rows` rows of `row_bytes` bytes each: the filter byte `filter`, then zeros. One block of fixed
-  /// Huffman codes (RFC 1951, 3.2.6): per row the filter byte and a zero as literals, the other zeros
-  /// as matches at distance 1.
+  /// `rows` rows of `row_bytes` (≥ 3) bytes each: the filter byte `filter` (below 256 − 2), then
+  /// zeros. One block of dynamic Huffman codes (RFC 1951, 3.2.7) made for these rows: per row the
+  /// filter byte and a zero as literals, the other zeros as matches at distance 1, 258 bytes each
+  /// in one bit.
   void zeroRows(unsigned char filter, std::size_t row_bytes, std::size_t rows) {
-    putBits(0b010, 3);  // not the last block; type 1, fixed codes (the type's bits low first)
+    const std::size_t zeros = row_bytes - 2, full = zeros / 258, rest = zeros % 258;
+    const LengthCode tail = lengthCode(rest >= 3 ? rest : 3);
+    // The literal/length alphabet up to code 285, and its uses in the block.
+    std::vector<std::uint64_t> frequency(286, 0);
+    frequency[filter] += rows;
+    frequency[0] += rows * (1 + (rest < 3 ? rest : 0));
+    frequency[285] += rows * full;
+    if (rest >= 3) frequency[static_cast<std::size_t>(tail.symbol)] += rows;
+    frequency[256] = 1;  // the end of the block
+    const std::vector<int> lengths = huffmanLengths(frequency);
+    const std::vector<std::uint32_t> codes = canonicalCodes(lengths);
+    const auto put = [&](std::size_t symbol) { putHuffman(codes[symbol], lengths[symbol]); };
+
+    putBits(0b100, 3);  // not the last block; type 2, dynamic codes
+    writeCodeLengths(lengths);
     for (std::size_t r = 0; r < rows; ++r) {
-      literal(filter);
-      literal(0);
-      std::size_t left = row_bytes - 2;
-      while (left >= 258) {
-        match(258);
-        left -= 258;
+      put(filter);
+      put(0);
+      for (std::size_t m = 0; m < full; ++m) {
+        put(285);  // 258 bytes, no extra bits
+        putBits(0, 1);  // distance code 0 (one bit: the only distance code): distance 1
       }
-      if (left >= 3) {
-        match(left);
+      if (rest >= 3) {
+        put(static_cast<std::size_t>(tail.symbol));
+        putBits(tail.extra, tail.extra_bits);
+        putBits(0, 1);
       } else {
-        for (; left > 0; --left) literal(0);
+        for (std::size_t z = 0; z < rest; ++z) put(0);
       }
     }
-    putHuffman(0, 7);  // end of block: code 256, seven zero bits
+    put(256);
     // An empty stored block brings the stream to a byte boundary for zlib's next part.
     putBits(0b000, 3);
     if (bit_count_ > 0) putBits(0, 8 - bit_count_);
@@ -96,14 +194,59 @@ class DeflateStream {
   /// The last block: empty, fixed codes.
   void finish() {
     putBits(0b011, 3);  // the last block, type 1
-    putHuffman(0, 7);
+    putHuffman(0, 7);   // end of block: code 256, seven zero bits
     if (bit_count_ > 0) putBits(0, 8 - bit_count_);
   }
 
  private:
-  /// `count` bits of `value`, low bit first (the order of headers and extra bits).
+  /// The header of a dynamic block after its type: the literal/length code lengths `lengths` (286)
+  /// and one distance code of one bit, run-length coded with the code length alphabet (3.2.7).
+  void writeCodeLengths(const std::vector<int>& lengths) {
+    std::vector<int> all(lengths);
+    all.push_back(1);  // distance code 0
+    // (symbol, extra bits, their value): 0..15 a length, 17 a run of 3..10 zeros, 18 of 11..138.
+    struct Item {
+      int symbol, extra_bits;
+      std::uint32_t extra;
+    };
+    std::vector<Item> items;
+    for (std::size_t i = 0; i < all.size();) {
+      std::size_t run = 1;
+      while (all[i] == 0 && i + run < all.size() && all[i + run] == 0 && run < 138) ++run;
+      if (all[i] == 0 && run >= 11) {
+        items.push_back({18, 7, static_cast<std::uint32_t>(run - 11)});
+      } else if (all[i] == 0 && run >= 3) {
+        items.push_back({17, 3, static_cast<std::uint32_t>(run - 3)});
+      } else {
+        run = 1;
+        items.push_back({all[i], 0, 0});
+      }
+      i += run;
+    }
+    std::vector<std::uint64_t> frequency(19, 0);
+    for (const Item& item : items) ++frequency[static_cast<std::size_t>(item.symbol)];
+    std::vector<int> cl_lengths = huffmanLengths(frequency);
+    if (std::count_if(cl_lengths.begin(), cl_lengths.end(), [](int l) { return l > 0; }) == 1) {
+      // One symbol would be an incomplete code, which inflate refuses here: give it a partner.
+      cl_lengths[cl_lengths[0] > 0 ? 1 : 0] = 1;
+    }
+    const std::vector<std::uint32_t> cl_codes = canonicalCodes(cl_lengths);
+    static constexpr int kOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
+    int count = 19;
+    while (count > 4 && cl_lengths[static_cast<std::size_t>(kOrder[count - 1])] == 0) --count;
+    putBits(286 - 257, 5);  // HLIT: codes 0..285
+    putBits(1 - 1, 5);      // HDIST: one distance code
+    putBits(static_cast<std::uint32_t>(count - 4), 4);
+    for (int k = 0; k < count; ++k) putBits(static_cast<std::uint32_t>(cl_lengths[static_cast<std::size_t>(kOrder[k])]), 3);
+    for (const Item& item : items) {
+      putHuffman(cl_codes[static_cast<std::size_t>(item.symbol)], cl_lengths[static_cast<std::size_t>(item.symbol)]);
+      putBits(item.extra, item.extra_bits);
+    }
+  }
+
+  /// `count` (0..16) bits of `value`, low bit first (the order of headers and extra bits).
   void putBits(std::uint32_t value, int count) {
-    bits_ |= value << bit_count_;
+    bits_ |= static_cast<std::uint64_t>(value) << bit_count_;
     bit_count_ += count;
     while (bit_count_ >= 8) {
       out_ += static_cast<char>(bits_ & 0xffU);
@@ -117,31 +260,11 @@ class DeflateStream {
     for (int b = 0; b < length; ++b) reversed |= ((code >> b) & 1U) << (length - 1 - b);
     putBits(reversed, length);
   }
-  /// A literal byte below 144: codes 0x30 + value, 8 bits.
-  void literal(unsigned char value) { putHuffman(0x30U + value, 8); }
-  /// A match of `length` (3..258) at distance 1.
-  void match(std::size_t length) {
-    // Length codes 257..285 (RFC 1951, 3.2.5): the first length of each and its extra bits.
-    static constexpr std::uint16_t kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                                31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-    static constexpr std::uint8_t kExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                                2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-    int k = 28;
-    while (kBase[k] > length) --k;
-    const std::uint32_t code = 257U + static_cast<std::uint32_t>(k);
-    if (code <= 279) {
-      putHuffman(code - 256U, 7);
-    } else {
-      putHuffman(0xc0U + (code - 280U), 8);
-    }
-    putBits(static_cast<std::uint32_t>(length - kBase[k]), kExtra[k]);
-    putHuffman(0, 5);  // distance code 0: distance 1
-  }
 
   std::string& out_;
   z_stream zs_{};
   bool reset_ = false;
-  std::uint32_t bits_ = 0;  // bits not yet written, low first
+  std::uint64_t bits_ = 0;  // bits not yet written, low first
   int bit_count_ = 0;
 };
 

@@ -10,8 +10,9 @@
 //   Z_RLE: three times faster than its default level, files about a quarter larger);
 // - encodeCellPng filters a block image as its blocks make it: the first pixel row of a block row
 //   with "Sub" (inside a cell the bytes repeat, so they filter to zeros), deflated by zlib, and the
-//   k − 1 rows below it with "Up" (equal to the row above: all zeros), written here as blocks of
-//   fixed Huffman codes without a compressor (RFC 1951).
+//   k − 1 rows below it with "Up" (equal to the row above: all zeros), written here without a
+//   compressor as blocks of Huffman codes made for them (RFC 1951: a run of 258 zeros in two bits),
+//   so the SVG is about as small as cairo made it (+18 % for a 601 × 601 map) in a tenth of the time.
 // Both: 8 bits a channel, not interlaced, one IDAT chunk.
 #pragma once
 
