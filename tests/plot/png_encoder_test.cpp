@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -104,6 +105,27 @@ TEST_CASE("encodeCellPng: each cell a block of k x k pixels of its colour", "[pl
         const std::uint32_t expected = cells[static_cast<std::size_t>(y) / k * 3 + static_cast<std::size_t>(x) / k];
         wrong += pixels[static_cast<std::size_t>(y * width + x)] != expected ? 1 : 0;
       }
+    }
+    CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("encodeCellPng: the zero rows' blocks at every kind of row length", "[plot][png]") {
+  // A zero row is 4·nx·k − 1 zeros after its filter byte and first zero: 1·2 pixels give 7 (one
+  // short match), 13·5 give 259 (a match of 258 and a literal), 601·6 give 14423 (55 matches of
+  // 258 and one of 233).
+  for (const auto& [nx, k] : {std::pair<std::size_t, std::size_t>{1, 2}, {13, 5}, {601, 6}, {2, 3}}) {
+    CAPTURE(nx, k);
+    std::vector<std::uint32_t> cells(nx * 3);
+    for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = 0xff000000u | static_cast<std::uint32_t>(c * 2654435761u % 0xffffff);
+    const std::string png = encodeCellPng(cells, nx, 3, k);
+    int width = 0, height = 0;
+    const std::vector<std::uint32_t> pixels = decode(png, width, height);
+    REQUIRE(width == static_cast<int>(nx * k));
+    REQUIRE(height == static_cast<int>(3 * k));
+    std::size_t wrong = 0;
+    for (std::size_t y = 0; y < 3 * k; ++y) {
+      for (std::size_t x = 0; x < nx * k; ++x) wrong += pixels[y * nx * k + x] != cells[y / k * nx + x / k] ? 1 : 0;
     }
     CHECK(wrong == 0);
   }
