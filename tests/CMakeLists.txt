@@ -47,7 +47,7 @@ ssl_add_test(core_test core/error_test.cpp core/angles_test.cpp core/field_test.
 ssl_add_test(formats_test formats/text_input_test.cpp formats/text_output_test.cpp formats/json_lines_test.cpp
              formats/csv_writer_test.cpp formats/pipelined_lines_test.cpp)
 ssl_add_test(model_test model/ball_params_test.cpp model/robot_params_test.cpp model/ball_model_test.cpp
-             model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp)
+             model/robot_motion_1d_test.cpp model/robot_motion_2d_test.cpp model/robot_motion_2d_reference_test.cpp)
 ssl_add_test(predict_test predict/pursuit_params_test.cpp predict/pursuit_test.cpp predict/scenario_json_test.cpp)
 ssl_add_test(possession_test predict/possession_params_test.cpp predict/possession_test.cpp predict/possession_timeline_test.cpp
              predict/possession_figure_test.cpp predict/possession_json_test.cpp)

@@ -50,8 +50,20 @@ struct BangBang1D {
   double time = 0;    // total [s]
 };
 
+// The limits of one solve with their inverses, so that the solve itself divides by nothing: the 2D
+// search, which solves many splits, computes the inverses of its split limits straight from the
+// split (in parallel with the limits), not from the limits.
+struct SolveLimits {
+  double v_max = 0, a_max = 0;  // [m/s], [m/s²]
+  double inv_v = 0, inv_a = 0;  // 1/v_max [s/m], 1/a_max [s²/m]; unused where a limit is ≤ 0
+};
+
+SSL_HD inline SolveLimits solveLimits(const MotionLimits1D& limits) {
+  return {limits.v_max, limits.a_max, 1.0 / limits.v_max, 1.0 / limits.a_max};
+}
+
 SSL_HD inline BangBang1D solveBangBang(double p0, double v0, double p_target, double v_target,
-                                       const MotionLimits1D& limits) {
+                                       const SolveLimits& limits) {
   BangBang1D b;
   const double a = limits.a_max;
   const double v_max = limits.v_max;
@@ -64,10 +76,11 @@ SSL_HD inline BangBang1D solveBangBang(double p0, double v0, double p_target, do
     b.time = std::numeric_limits<double>::infinity();
     return b;
   }
+  const double inv_a = limits.inv_a;
   double p = p0, v = v0;
   // Case: over-speed start. Brake at a_max to ±v_max before anything else.
   if (std::abs(v) > v_max) {
-    b.brake = (std::abs(v) - v_max) / a;
+    b.brake = (std::abs(v) - v_max) * inv_a;
     p += 0.5 * (v + sign(v) * v_max) * b.brake;
     v = sign(v) * v_max;
   }
@@ -75,26 +88,33 @@ SSL_HD inline BangBang1D solveBangBang(double p0, double v0, double p_target, do
   b.p_start = p;
   const double d = p_target - p;
   // Distance covered by changing v → v_target directly at full acceleration.
-  const double d_direct = 0.5 * (v + v_target) * std::abs(v_target - v) / a;
+  const double d_direct = 0.5 * (v + v_target) * std::abs(v_target - v) * inv_a;
   // s = +1: the peak velocity lies above both v and v_target (travel further than d_direct);
   // s = −1: below both. Distance for peak vp: D = s(2vp² − v² − v_target²)/(2a).
   const double s = d >= d_direct ? 1.0 : -1.0;
-  double vp = s * std::sqrt(std::max(0.0, 0.5 * (v * v + v_target * v_target + 2.0 * a * s * d)));
-  if (std::abs(vp) > v_max) {
+  const double vp_squared = 0.5 * (v * v + v_target * v_target) + a * s * d;
+  double vp;
+  if (vp_squared > v_max * v_max) {
     // Case: trapezoid. Peak capped; the rest of the distance is covered at ±v_max.
     vp = s * v_max;
-    const double d_ramps = s * (2.0 * vp * vp - v * v - v_target * v_target) / (2.0 * a);
-    b.cruise = std::max(0.0, (d - d_ramps) / vp);
+    const double d_ramps = s * (v_max * v_max - 0.5 * (v * v + v_target * v_target)) * inv_a;
+    b.cruise = std::max(0.0, s * (d - d_ramps) * limits.inv_v);
     b.shape = Profile1DShape::kTrapezoid;
   } else {
     // Case: triangle (includes the single-ramp case where vp equals v or v_target).
+    vp = s * std::sqrt(std::max(0.0, vp_squared));
     b.shape = Profile1DShape::kTriangle;
   }
   b.vp = vp;
-  b.ramp_up = std::abs(vp - v) / a;
-  b.ramp_down = std::abs(v_target - vp) / a;
+  b.ramp_up = std::abs(vp - v) * inv_a;
+  b.ramp_down = std::abs(v_target - vp) * inv_a;
   b.time = b.brake + b.ramp_up + b.cruise + b.ramp_down;
   return b;
+}
+
+SSL_HD inline BangBang1D solveBangBang(double p0, double v0, double p_target, double v_target,
+                                       const MotionLimits1D& limits) {
+  return solveBangBang(p0, v0, p_target, v_target, solveLimits(limits));
 }
 
 
@@ -146,16 +166,8 @@ SSL_HD inline double endOfShortfall(double v0, double v_target, double a, double
   return (2.0 * v_max - v0 - v_target) / a + (d - d_cap) / v_max;
 }
 
-}  // namespace detail::motion_1d
-
-SSL_HD inline double motionTime1D(double p0, double v0, double p_target, double v_target,
-                                  const MotionLimits1D& limits) {
-  return detail::motion_1d::solveBangBang(p0, v0, p_target, v_target, limits).time;
-}
-
-SSL_HD inline Profile1D planMotion1D(double p0, double v0, double p_target, double v_target,
-                                     const MotionLimits1D& limits) {
-  using namespace detail::motion_1d;
+// planMotion1D on limits whose inverses the caller has (the 2D search's splits).
+SSL_HD inline Profile1D planWith(double p0, double v0, double p_target, double v_target, const SolveLimits& limits) {
   SSL_DEMAND(std::isfinite(p0) && std::isfinite(v0) && std::isfinite(p_target) && std::isfinite(v_target));
   SSL_DEMAND(limits.v_max >= 0 && limits.a_max >= 0);
   const BangBang1D b = solveBangBang(p0, v0, p_target, v_target, limits);
@@ -185,6 +197,18 @@ SSL_HD inline Profile1D planMotion1D(double p0, double v0, double p_target, doub
   SSL_DEMAND(std::abs(p - p_target) <= kEndPositionTolerance_m_per_m * scale_p);
   SSL_DEMAND(std::abs(v - v_target) <= kEndVelocityTolerance_mps_per_mps * scale_v);
   return prof;
+}
+
+}  // namespace detail::motion_1d
+
+SSL_HD inline double motionTime1D(double p0, double v0, double p_target, double v_target,
+                                  const MotionLimits1D& limits) {
+  return detail::motion_1d::solveBangBang(p0, v0, p_target, v_target, limits).time;
+}
+
+SSL_HD inline Profile1D planMotion1D(double p0, double v0, double p_target, double v_target,
+                                     const MotionLimits1D& limits) {
+  return detail::motion_1d::planWith(p0, v0, p_target, v_target, detail::motion_1d::solveLimits(limits));
 }
 
 SSL_HD inline Profile1D planMotion1DTimed(double p0, double v0, double p_target, double v_target,

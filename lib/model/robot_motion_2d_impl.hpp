@@ -20,27 +20,49 @@ namespace detail::motion_2d {
 // axes' times agree within kSyncTolerance_s.
 inline constexpr double kSplitTolerance = 1e-10;
 inline constexpr int kMaxBisectionSteps = 64;
+// The search for the crossing stops when the axes' times agree within this [s]: far inside
+// kSyncTolerance_s, so the time is the crossing's own to about as much.
+inline constexpr double kSearchTolerance_s = 1e-9;
+// The first secant step from the starting split, against the sign of f [in u].
+inline constexpr double kFirstStep = 1e-3;
 // Splits sampled where the bisection's split cannot be used as it is.
 inline constexpr int kScanSplits = 32;
 // Golden-section steps that narrow the best sampled split where the axes cannot meet: the
 // bracket, two sample spacings wide, shrinks to 0.618^20 ≈ 1e-4 of that.
 inline constexpr int kGoldenSteps = 20;
 
-// The shares of the limits of split u = tan(α/2): x gets cos α, y gets sin α.
-struct SplitShares {
-  double x = 1;
-  double y = 0;
+// One query: its start and target, the robot's limits and their inverses (divided once a query).
+struct Query2D {
+  Vec2 p0, v0, pt, vt;  // [m], [m/s]
+  RobotParams robot;
+  double inv_v = 0, inv_a = 0;  // 1/v_max [s/m], 1/a_max [s²/m]
 };
 
-SSL_HD inline SplitShares splitShares(double u) {
-  const double w = 1.0 / (1.0 + u * u);
-  return {std::max(0.0, (1.0 - u * u) * w), std::max(0.0, 2.0 * u * w)};
+SSL_HD inline Query2D makeQuery(const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
+                                const RobotParams& robot) {
+  return {p0, v0, pt, vt, robot, 1.0 / robot.v_max, 1.0 / robot.a_max};
 }
 
-// One axis's limits under its share of the robot's.
-SSL_HD inline MotionLimits1D shareLimits(const RobotParams& robot, double share) {
-  return {robot.v_max * share, robot.a_max * share};
+using detail::motion_1d::SolveLimits;
+
+// The axes' limits under split u = tan(α/2): x gets cos α = (1 − u²)/(1 + u²), y gets
+// sin α = 2u/(1 + u²). The inverses of the shares, (1 + u²)/(1 − u²) and (1 + u²)/(2u), are
+// divided from u directly, beside the shares, so that solving a split waits for one division, not
+// two in a row. (A share of 0 gives limits of 0 and an unused, infinite inverse.)
+struct SplitLimits {
+  SolveLimits x, y;
+};
+
+SSL_HD inline SplitLimits splitLimits(const Query2D& q, double u) {
+  const double u2 = u * u;
+  const double w = 1.0 / (1.0 + u2);
+  const double share_x = std::max(0.0, (1.0 - u2) * w), share_y = std::max(0.0, 2.0 * u * w);
+  const double inv_x = (1.0 + u2) / (1.0 - u2), inv_y = (1.0 + u2) / (2.0 * u);
+  return {{q.robot.v_max * share_x, q.robot.a_max * share_x, q.inv_v * inv_x, q.inv_a * inv_x},
+          {q.robot.v_max * share_y, q.robot.a_max * share_y, q.inv_v * inv_y, q.inv_a * inv_y}};
 }
+
+SSL_HD inline MotionLimits1D motionLimits(const SolveLimits& limits) { return {limits.v_max, limits.a_max}; }
 
 // tan(α/2) of the angle with sin α = `sine`, cos α = `cosine` (both ≥ 0, not both 0).
 SSL_HD inline double halfTangent(double sine, double cosine) { return sine / (1.0 + cosine); }
@@ -52,30 +74,52 @@ struct AxisTimes {
   SSL_HD double slower() const { return std::max(x, y); }
 };
 
-SSL_HD inline AxisTimes axisTimes(double u, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
-                                  const RobotParams& robot) {
-  const SplitShares k = splitShares(u);
-  return {motionTime1D(p0.x(), v0.x(), pt.x(), vt.x(), shareLimits(robot, k.x)),
-          motionTime1D(p0.y(), v0.y(), pt.y(), vt.y(), shareLimits(robot, k.y))};
+// The two axes' bang-bang solutions for a split (the numbers of their profiles, no segments).
+struct SplitSolution {
+  detail::motion_1d::BangBang1D x, y;
+  SSL_HD AxisTimes times() const { return {x.time, y.time}; }
+};
+
+SSL_HD inline SplitSolution solveSplit(const Query2D& q, const SplitLimits& limits) {
+  using detail::motion_1d::solveBangBang;
+  return {solveBangBang(q.p0.x(), q.v0.x(), q.pt.x(), q.vt.x(), limits.x),
+          solveBangBang(q.p0.y(), q.v0.y(), q.pt.y(), q.vt.y(), limits.y)};
+}
+
+SSL_HD inline AxisTimes axisTimes(const Query2D& q, double u) { return solveSplit(q, splitLimits(q, u)).times(); }
+
+// An axis's velocity at time t [s] on its bang-bang solution from v0 to v_target: piecewise linear
+// through the ends of the brake, the ramp up, the cruise and the ramp down; v_target after.
+SSL_HD inline double velocityOn(const detail::motion_1d::BangBang1D& b, double v0, double v_target, double t) {
+  if (b.shape == Profile1DShape::kAtTarget) return v0;
+  const double t1 = b.brake, t2 = t1 + b.ramp_up, t3 = t2 + b.cruise, t4 = t3 + b.ramp_down;
+  if (t >= t4) return v_target;
+  if (t >= t3) return b.vp + (v_target - b.vp) * ((t - t3) / b.ramp_down);
+  if (t >= t2) return b.vp;
+  if (t >= t1) return b.v_start + (b.vp - b.v_start) * ((t - t1) / b.ramp_up);
+  return v0 + (b.v_start - v0) * (t / b.brake);
 }
 
 // Whether split u keeps the combined speed within v_max (+1e-9) until the slower axis arrives.
-// Both axes are piecewise linear in v, so |v|² is convex between segment ends: checking those is
-// exact. A split where no axis starts over its speed limit always passes (checked first, cheaply).
-SSL_HD inline bool keepsSpeedLimit(double u, const Vec2& p0, const Vec2& v0, const Vec2& pt, const Vec2& vt,
-                                   const RobotParams& robot) {
-  const SplitShares k = splitShares(u);
-  if (std::abs(v0.x()) <= robot.v_max * k.x && std::abs(v0.y()) <= robot.v_max * k.y) return true;
-  const Profile1D x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), shareLimits(robot, k.x));
-  const Profile1D y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), shareLimits(robot, k.y));
-  const double t_end = std::max(x.time, y.time);
+// Both axes are piecewise linear in v, so |v|² is convex between the ends of their pieces:
+// checking those is exact. A split where no axis starts over its speed limit always passes
+// (checked first, cheaply).
+SSL_HD inline bool keepsSpeedLimit(const Query2D& q, const SplitLimits& limits, const SplitSolution& sol) {
+  if (std::abs(q.v0.x()) <= limits.x.v_max && std::abs(q.v0.y()) <= limits.y.v_max) return true;
+  const double t_end = std::max(sol.x.time, sol.y.time);
   if (!std::isfinite(t_end)) return false;
-  auto within = [&](double t) { return std::hypot(velocityAt(x, t), velocityAt(y, t)) <= robot.v_max + 1e-9; };
+  const double bound = (q.robot.v_max + 1e-9) * (q.robot.v_max + 1e-9);
+  auto within = [&](double t) {
+    const double vx = velocityOn(sol.x, q.v0.x(), q.vt.x(), t), vy = velocityOn(sol.y, q.v0.y(), q.vt.y(), t);
+    return vx * vx + vy * vy <= bound;
+  };
   if (!within(0.0)) return false;
-  for (const Profile1D* axis : {&x, &y}) {
-    for (std::size_t i = 0; i < axis->count; ++i) {
-      const double end = axis->segments[i].t_start + axis->segments[i].duration;
-      if (end <= t_end && !within(end * (1 - 1e-15))) return false;  // the left limit at the end
+  for (const detail::motion_1d::BangBang1D* axis : {&sol.x, &sol.y}) {
+    if (axis->shape == Profile1DShape::kAtTarget) continue;
+    double end = 0;
+    for (double piece : {axis->brake, axis->ramp_up, axis->cruise, axis->ramp_down}) {
+      end += piece;
+      if (piece > 0 && end <= t_end && !within(end)) return false;
     }
   }
   return true;
@@ -92,12 +136,11 @@ struct AlphaSearch {
 // `times` there (∞ when never). An axis fits from its time-optimal time on, except in at most one
 // gap where, moving fast close to its target, it must turn and come back (firstTimedArrival1D):
 // where the slower time falls in the early axis's gap, step past it, and on until both fit.
-SSL_HD inline double commonArrivalTime(double u, const AxisTimes& times, const Vec2& p0, const Vec2& v0,
-                                       const Vec2& pt, const Vec2& vt, const RobotParams& robot) {
-  const SplitShares k = splitShares(u);
-  const MotionLimits1D limits_x = shareLimits(robot, k.x), limits_y = shareLimits(robot, k.y);
+SSL_HD inline double commonArrivalTime(const Query2D& q, const SplitLimits& limits, const AxisTimes& times) {
   double t_fit = times.slower();
   if (std::abs(times.x - times.y) <= kSyncTolerance_s) return t_fit;  // they meet: nothing to stretch
+  const MotionLimits1D limits_x = motionLimits(limits.x), limits_y = motionLimits(limits.y);
+  const Vec2 &p0 = q.p0, &v0 = q.v0, &pt = q.pt, &vt = q.vt;
   for (int round = 0; round < 4 && std::isfinite(t_fit); ++round) {  // one gap an axis: two rounds suffice
     const double tx = times.x == t_fit ? t_fit : firstTimedArrival1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x, t_fit);
     const double ty = times.y == t_fit ? t_fit : firstTimedArrival1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y, t_fit);
@@ -108,14 +151,18 @@ SSL_HD inline double commonArrivalTime(double u, const AxisTimes& times, const V
   return t_fit;
 }
 
+// Whether an axis starts faster than its share of v_max for some split in [lo, hi]: x's share is
+// smallest at hi, y's at lo.
+SSL_HD inline bool overShareInRange(const Query2D& q, double lo, double hi) {
+  return std::abs(q.v0.x()) > splitLimits(q, hi).x.v_max || std::abs(q.v0.y()) > splitLimits(q, lo).y.v_max;
+}
+
 // The split angle whose axes' times are closest to equal (or, without a crossing, the end where
 // the slower axis is fastest).
-SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const Vec2& p_target_F,
-                                      const Vec2& v_target_F, const RobotParams& robot) {
+SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
   AlphaSearch result;
-
-  SSL_DEMAND(allFinite(p0_F) && allFinite(v0_F) && allFinite(p_target_F) && allFinite(v_target_F));
-  SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
+  const RobotParams& robot = q.robot;
+  const Vec2& v_target_F = q.vt;
   if (v_target_F.norm() > robot.v_max) {
     result.reachable = false;
     result.times = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -135,63 +182,110 @@ SSL_HD inline AlphaSearch searchAlpha(const Vec2& p0_F, const Vec2& v0_F, const 
   result.range_lo = lo;
   result.range_hi = hi;
 
-  // Tx never decreases with α (x's limits shrink), Ty never increases: find the root of
-  // f(u) = Tx − Ty by regula falsi (Illinois variant), with a bisection step whenever a value is
-  // infinite or the bracket fails to shrink by half, so a jump in f is bracketed like a root.
-  const Vec2 &p0 = p0_F, &v0 = v0_F, &pt = p_target_F, &vt = v_target_F;
-  AxisTimes t_lo = axisTimes(lo, p0, v0, pt, vt, robot);
-  AxisTimes t_hi = axisTimes(hi, p0, v0, pt, vt, robot);
+  // Tx never decreases with u (x's limits shrink), Ty never increases, from a start within v_max:
+  // f(u) = Tx − Ty changes sign between the ends where the axes can cross. Find the root by
+  // secant steps from the last two splits, starting at the direction of the move (exact for moves
+  // from and to rest, the axes' distances in the ratio tan α), within a bracket [a, b] with
+  // f(a) < 0 < f(b) kept for regula falsi (Illinois) or bisection where a secant step leaves it, a
+  // value is infinite or the bracket fails to halve in three steps, so a jump in f is bracketed
+  // like a root. Without a sign change, the better end. It stops when the axes' times agree within
+  // kSearchTolerance_s or the bracket is kSplitTolerance narrow.
+  // Where an axis starts faster than its share of v_max for some split of the range (always from
+  // a start over v_max), its brake makes f jump and turn: f may cross zero more than once, and
+  // which crossing a search finds depends on its steps. There the steps stay those of the search
+  // before issue #16 (regula falsi from the guess, to kSyncTolerance_s), and so do its answers.
+  // Elsewhere f is monotone: each axis's time is the time-optimal one within its limits, which
+  // shrink as its share does.
+  const AxisTimes t_lo = axisTimes(q, lo);
+  const AxisTimes t_hi = axisTimes(q, hi);
   AxisTimes best = t_lo.slower() <= t_hi.slower() ? t_lo : t_hi;
   double best_u = t_lo.slower() <= t_hi.slower() ? lo : hi;
-  double f_lo = t_lo.x - t_lo.y;
-  double f_hi = t_hi.x - t_hi.y;
-  if (f_lo < 0 && f_hi > 0) {
-    // First guess: the direction of the move, exact for moves from and to rest with the axes'
-    // distances in the ratio tan α; it splits the bracket before regula falsi starts.
-    const Vec2 d = pt - p0;
-    const double distance = d.norm();
-    const double guess = distance > 0 ? halfTangent(std::abs(d.y()) / distance, std::abs(d.x()) / distance) : 0.0;
-    if (guess > lo && guess < hi) {
-      const AxisTimes t = axisTimes(guess, p0, v0, pt, vt, robot);
-      if (t.slower() < best.slower()) {
-        best = t;
-        best_u = guess;
-      }
-      const double f = t.x - t.y;
-      if (f > 0) {
-        hi = guess;
-        f_hi = f;
-      } else {
-        lo = guess;
-        f_lo = f;
-      }
+  double a = lo, b = hi;
+  double fa = t_lo.x - t_lo.y, fb = t_hi.x - t_hi.y;
+  auto evaluate = [&](double u) {
+    const AxisTimes t = axisTimes(q, u);
+    if (t.slower() < best.slower()) {
+      best = t;
+      best_u = u;
     }
-  }
-  if (f_lo < 0 && f_hi > 0 && std::abs(best.x - best.y) > kSyncTolerance_s) {
+    return t.x - t.y;
+  };
+  if (!(fa < 0 && fb > 0)) {
+    // no sign change: the better end
+  } else if (!overShareInRange(q, lo, hi)) {
+    const Vec2 d = q.pt - q.p0;
+    const double distance = d.norm();
+    const double guess = distance > 0 ? halfTangent(std::abs(d.y()) / distance, std::abs(d.x()) / distance) : lo;
+    double u = guess > a && guess < b ? guess : 0.5 * (a + b);
+    double u_prev = 0, f_prev = std::numeric_limits<double>::quiet_NaN();
+    double width = b - a;
     int side = 0;
-    double width = hi - lo;
-    for (int step = 0; step < kMaxBisectionSteps && hi - lo > kSplitTolerance; ++step) {
-      const bool finite = std::isfinite(f_lo) && std::isfinite(f_hi);
-      double mid = finite ? (lo * f_hi - hi * f_lo) / (f_hi - f_lo) : 0.5 * (lo + hi);
-      if (!(mid > lo && mid < hi) || (step % 4 == 3 && hi - lo > 0.5 * width)) mid = 0.5 * (lo + hi);
-      if (step % 4 == 3) width = hi - lo;
-      const AxisTimes t = axisTimes(mid, p0, v0, pt, vt, robot);
-      if (t.slower() < best.slower()) {
-        best = t;
-        best_u = mid;
-      }
-      const double f = t.x - t.y;
-      if (std::abs(f) <= kSyncTolerance_s) break;
+    for (int step = 0; step < kMaxBisectionSteps; ++step) {
+      const double f = evaluate(u);
+      if (std::abs(f) <= kSearchTolerance_s) break;
       if (f > 0) {
-        hi = mid;
-        f_hi = f;
-        if (side == 1) f_lo *= 0.5;
+        b = u;
+        fb = f;
+        if (side == 1) fa *= 0.5;
         side = 1;
       } else {
-        lo = mid;
-        f_lo = f;
-        if (side == -1) f_hi *= 0.5;
+        a = u;
+        fa = f;
+        if (side == -1) fb *= 0.5;
         side = -1;
+      }
+      if (b - a <= kSplitTolerance) break;
+      double next = std::numeric_limits<double>::quiet_NaN();
+      if (std::isfinite(f) && std::isfinite(f_prev) && f != f_prev) {
+        next = u - f * (u - u_prev) / (f - f_prev);
+      } else if (step == 0 && std::isfinite(f)) {
+        next = u - std::copysign(kFirstStep * (b - a), f);  // the first secant pair
+      }
+      const bool halving_due = step % 3 == 2 && b - a > 0.5 * width;
+      if (step % 3 == 2) width = b - a;
+      if (!(next > a && next < b) || halving_due) {
+        next = std::isfinite(fa) && std::isfinite(fb) && !halving_due ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
+        if (!(next > a && next < b)) next = 0.5 * (a + b);
+      }
+      u_prev = u;
+      f_prev = f;
+      u = next;
+    }
+  } else {
+    const Vec2 d = q.pt - q.p0;
+    const double distance = d.norm();
+    const double guess = distance > 0 ? halfTangent(std::abs(d.y()) / distance, std::abs(d.x()) / distance) : 0.0;
+    if (guess > a && guess < b) {
+      const double f = evaluate(guess);
+      if (f > 0) {
+        b = guess;
+        fb = f;
+      } else {
+        a = guess;
+        fa = f;
+      }
+    }
+    if (fa < 0 && fb > 0 && std::abs(best.x - best.y) > kSyncTolerance_s) {
+      int side = 0;
+      double width = b - a;
+      for (int step = 0; step < kMaxBisectionSteps && b - a > kSplitTolerance; ++step) {
+        const bool finite = std::isfinite(fa) && std::isfinite(fb);
+        double mid = finite ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
+        if (!(mid > a && mid < b) || (step % 4 == 3 && b - a > 0.5 * width)) mid = 0.5 * (a + b);
+        if (step % 4 == 3) width = b - a;
+        const double f = evaluate(mid);
+        if (std::abs(f) <= kSyncTolerance_s) break;
+        if (f > 0) {
+          b = mid;
+          fb = f;
+          if (side == 1) fa *= 0.5;
+          side = 1;
+        } else {
+          a = mid;
+          fa = f;
+          if (side == -1) fb *= 0.5;
+          side = -1;
+        }
       }
     }
   }
@@ -209,28 +303,40 @@ struct SplitChoice {
 
 // The split searchAlpha found where its axes can arrive together as they are; else the best split
 // by common arrival time. Splits that leave |v| ≤ v_max from a start within it do not count.
-SSL_HD inline SplitChoice chooseSplit(const AlphaSearch& found, const Vec2& p0, const Vec2& v0, const Vec2& pt,
-                                      const Vec2& vt, const RobotParams& robot) {
-  const bool check_speed = v0.norm() <= robot.v_max;
-  auto commonOf = [&](double u, const AxisTimes& t) {
-    if (check_speed && !keepsSpeedLimit(u, p0, v0, pt, vt, robot)) return std::numeric_limits<double>::infinity();
-    return commonArrivalTime(u, t, p0, v0, pt, vt, robot);
+SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found) {
+  const bool check_speed = q.v0.norm() <= q.robot.v_max;
+  // The common arrival time of split u whose limits and solution are given; ∞ where it leaves the
+  // circle from a start within it.
+  auto commonOf = [&](const SplitLimits& limits, const SplitSolution& sol) {
+    if (check_speed && !keepsSpeedLimit(q, limits, sol)) return std::numeric_limits<double>::infinity();
+    return commonArrivalTime(q, limits, sol.times());
   };
-  SplitChoice best{found.u, found.times, commonOf(found.u, found.times)};
+  const SplitLimits found_limits = splitLimits(q, found.u);
+  SplitChoice best{found.u, found.times, commonOf(found_limits, solveSplit(q, found_limits))};
   if (best.t_common <= found.times.slower()) return best;
   // The split found cannot be used as it is: the early axis cannot wait for the slower one
   // without turning back, or the split leaves the circle. Another split, slower in its slower
   // axis, may let both arrive together sooner: take the best of kScanSplits + 1 splits evenly
   // spaced in u, then narrow the best one's neighbourhood by golden-section steps.
   auto consider = [&](double u) {
-    const AxisTimes t = axisTimes(u, p0, v0, pt, vt, robot);
-    const double common = commonOf(u, t);
-    if (common < best.t_common) best = {u, t, common};
+    const SplitLimits limits = splitLimits(q, u);
+    const SplitSolution sol = solveSplit(q, limits);
+    const double common = commonOf(limits, sol);
+    if (common < best.t_common) best = {u, sol.times(), common};
     return common;
   };
   const double lo = found.range_lo, hi = found.range_hi;
   const double width = (hi - lo) / kScanSplits;
-  for (int i = 0; i <= kScanSplits; ++i) consider(lo + (hi - lo) * i / kScanSplits);
+  for (int i = 0; i <= kScanSplits; ++i) {
+    // A split whose slower axis is no sooner than the best common time so far cannot be better:
+    // its common time is at least its slower axis's (the samples' values are not used further).
+    const double u = lo + (hi - lo) * i / kScanSplits;
+    const SplitLimits limits = splitLimits(q, u);
+    const SplitSolution sol = solveSplit(q, limits);
+    if (!(sol.times().slower() < best.t_common)) continue;
+    const double common = commonOf(limits, sol);
+    if (common < best.t_common) best = {u, sol.times(), common};
+  }
   if (width > 0) {
     // Golden-section search around the best so far: one new split a step, the other kept.
     constexpr double kGolden = 0.6180339887498949;
@@ -257,36 +363,58 @@ SSL_HD inline SplitChoice chooseSplit(const AlphaSearch& found, const Vec2& p0, 
   return best;
 }
 
-// The profiles for the chosen split, the axes stretched to their common arrival time where needed.
-SSL_HD inline Profile2D buildProfile(const SplitChoice& choice, const Vec2& p0, const Vec2& v0, const Vec2& pt,
-                                     const Vec2& vt, const RobotParams& robot) {
-  Profile2D out;
-  const double u = choice.u;
-  const AxisTimes& times = choice.times;
+// The axes of the chosen split stretched to their common arrival time: each arrives at exactly
+// then within its split limits (planMotion1DTimed; the axis whose own time it is keeps its
+// time-optimal profile). On a gap's edge the closed form may miss by rounding: nudged later a
+// little if it does. Returns the time, or ∞ where they cannot be stretched; `x` and `y`, where
+// given, receive the profiles (predictRobotArrivalTime needs the time only).
+SSL_HD inline double stretchAxes(const Query2D& q, const SplitChoice& choice, Profile1D* x, Profile1D* y) {
+  const Vec2 &p0 = q.p0, &v0 = q.v0, &pt = q.pt, &vt = q.vt;
+  const SplitLimits limits = splitLimits(q, choice.u);
+  const MotionLimits1D limits_x = motionLimits(limits.x), limits_y = motionLimits(limits.y);
+  auto fits = [&](double duration) {
+    bool fit = true;
+    if (choice.times.x == duration) {
+      if (x != nullptr) *x = detail::motion_1d::planWith(p0.x(), v0.x(), pt.x(), vt.x(), limits.x);
+    } else {
+      const Profile1D timed = planMotion1DTimed(p0.x(), v0.x(), pt.x(), vt.x(), limits_x, duration);
+      fit = std::isfinite(timed.time);
+      if (x != nullptr) *x = timed;
+    }
+    if (!fit) return false;
+    if (choice.times.y == duration) {
+      if (y != nullptr) *y = detail::motion_1d::planWith(p0.y(), v0.y(), pt.y(), vt.y(), limits.y);
+    } else {
+      const Profile1D timed = planMotion1DTimed(p0.y(), v0.y(), pt.y(), vt.y(), limits_y, duration);
+      fit = std::isfinite(timed.time);
+      if (y != nullptr) *y = timed;
+    }
+    return fit;
+  };
   double t_common = choice.t_common;
-  const SplitShares k = splitShares(u);
-  const MotionLimits1D limits_x = shareLimits(robot, k.x), limits_y = shareLimits(robot, k.y);
-  out.x = planMotion1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x);
-  out.y = planMotion1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y);
-  out.alpha = 2.0 * std::atan(u);
+  if (!std::isfinite(t_common)) return t_common;
+  if (fits(t_common)) return t_common;
+  for (int nudge = 0; nudge < 3; ++nudge) {
+    t_common += 1e-9 * (1.0 + t_common);
+    if (fits(t_common)) return t_common;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// The profiles for the chosen split, the axes stretched to their common arrival time where needed.
+SSL_HD inline Profile2D buildProfile(const Query2D& q, const SplitChoice& choice) {
+  Profile2D out;
+  const AxisTimes& times = choice.times;
+  const SplitLimits limits = splitLimits(q, choice.u);
+  out.x = detail::motion_1d::planWith(q.p0.x(), q.v0.x(), q.pt.x(), q.vt.x(), limits.x);
+  out.y = detail::motion_1d::planWith(q.p0.y(), q.v0.y(), q.pt.y(), q.vt.y(), limits.y);
+  out.alpha = 2.0 * std::atan(choice.u);
   out.time = times.slower();
   out.synchronized = std::abs(times.x - times.y) <= kSyncTolerance_s;
-  if (!out.synchronized && std::isfinite(t_common)) {
-    // Stretch the axes to the common time: within its split limits, each arrives at exactly then.
-    const Profile1D best_x = out.x, best_y = out.y;
-    auto fitAxes = [&](double duration, Profile1D& x, Profile1D& y) {
-      x = best_x.time == duration ? best_x : planMotion1DTimed(p0.x(), v0.x(), pt.x(), vt.x(), limits_x, duration);
-      y = best_y.time == duration ? best_y : planMotion1DTimed(p0.y(), v0.y(), pt.y(), vt.y(), limits_y, duration);
-      return std::isfinite(x.time) && std::isfinite(y.time);
-    };
+  if (!out.synchronized) {
     Profile1D x, y;
-    // On a gap's edge the closed form may miss by rounding: nudge later a little if it does.
-    bool fits = fitAxes(t_common, x, y);
-    for (int nudge = 0; nudge < 3 && !fits; ++nudge) {
-      t_common += 1e-9 * (1.0 + t_common);
-      fits = fitAxes(t_common, x, y);
-    }
-    if (fits) {
+    const double t_common = stretchAxes(q, choice, &x, &y);
+    if (std::isfinite(t_common)) {
       out.x = x;
       out.y = y;
       out.time = t_common;
@@ -303,7 +431,8 @@ SSL_HD inline Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const V
   using namespace detail::motion_2d;
   SSL_DEMAND(allFinite(p0_F) && allFinite(v0_F) && allFinite(p_target_F) && allFinite(v_target_F));
   SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
-  const AlphaSearch found = searchAlpha(p0_F, v0_F, p_target_F, v_target_F, robot);
+  const Query2D q = makeQuery(p0_F, v0_F, p_target_F, v_target_F, robot);
+  const AlphaSearch found = searchAlpha(q);
   if (!found.reachable) {
     Profile2D out;
     out.reachable = false;
@@ -311,8 +440,7 @@ SSL_HD inline Profile2D planMotion2D(const Vec2& p0_F, const Vec2& v0_F, const V
     out.time = std::numeric_limits<double>::infinity();
     return out;
   }
-  return buildProfile(chooseSplit(found, p0_F, v0_F, p_target_F, v_target_F, robot), p0_F, v0_F, p_target_F,
-                      v_target_F, robot);
+  return buildProfile(q, chooseSplit(q, found));
 }
 
 SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
@@ -322,11 +450,13 @@ SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& 
   SSL_DEMAND(robot.v_max > 0 && robot.a_max > 0);
   // Times only; the profiles are built (and the axes stretched) only when the axes do not meet,
   // where the stretching may move the arrival time.
-  const AlphaSearch found = searchAlpha(p_robot_F, v_robot_F, p_target_F, v_target_F, robot);
+  const Query2D q = makeQuery(p_robot_F, v_robot_F, p_target_F, v_target_F, robot);
+  const AlphaSearch found = searchAlpha(q);
   if (!found.reachable) return std::numeric_limits<double>::infinity();
-  const SplitChoice choice = chooseSplit(found, p_robot_F, v_robot_F, p_target_F, v_target_F, robot);
+  const SplitChoice choice = chooseSplit(q, found);
   if (std::abs(choice.times.x - choice.times.y) <= kSyncTolerance_s) return choice.times.slower();
-  return buildProfile(choice, p_robot_F, v_robot_F, p_target_F, v_target_F, robot).time;
+  const double t_common = stretchAxes(q, choice, nullptr, nullptr);
+  return std::isfinite(t_common) ? t_common : choice.times.slower();
 }
 
 SSL_HD inline double robotArrivalTimeLowerBound(const Vec2& p_robot_F, const Vec2& v_robot_F, const Vec2& p_target_F,
