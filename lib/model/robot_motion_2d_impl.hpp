@@ -23,8 +23,6 @@ inline constexpr int kMaxBisectionSteps = 64;
 // The search for the crossing stops when the axes' times agree within this [s]: far inside
 // kSyncTolerance_s, so the time is the crossing's own to about as much.
 inline constexpr double kSearchTolerance_s = 1e-9;
-// The first secant step from the starting split, against the sign of f [in u].
-inline constexpr double kFirstStep = 1e-3;
 // Splits sampled where the bisection's split cannot be used as it is.
 inline constexpr int kScanSplits = 32;
 // Golden-section steps that narrow the best sampled split where the axes cannot meet: the
@@ -151,10 +149,17 @@ SSL_HD inline double commonArrivalTime(const Query2D& q, const SplitLimits& limi
   return t_fit;
 }
 
-// Whether an axis starts faster than its share of v_max for some split in [lo, hi]: x's share is
-// smallest at hi, y's at lo.
-SSL_HD inline bool overShareInRange(const Query2D& q, double lo, double hi) {
-  return std::abs(q.v0.x()) > splitLimits(q, hi).x.v_max || std::abs(q.v0.y()) > splitLimits(q, lo).y.v_max;
+// From a start within v_max, the splits where neither axis starts faster than its share of v_max:
+// u ∈ [y_capped, x_capped], where sin α = |v0_y|/v_max and cos α = |v0_x|/v_max (y_capped ≤
+// x_capped, since |v0| ≤ v_max). Below it y brakes first, above it x does.
+struct UncappedSplits {
+  double y_capped = 0, x_capped = 1;
+};
+
+SSL_HD inline UncappedSplits uncappedSplits(const Query2D& q) {
+  const double sin_y = std::min(1.0, std::abs(q.v0.y()) * q.inv_v), cos_x = std::min(1.0, std::abs(q.v0.x()) * q.inv_v);
+  return {halfTangent(sin_y, std::sqrt(std::max(0.0, 1.0 - sin_y * sin_y))),
+          halfTangent(std::sqrt(std::max(0.0, 1.0 - cos_x * cos_x)), cos_x)};
 }
 
 // The split angle whose axes' times are closest to equal (or, without a crossing, the end where
@@ -182,26 +187,25 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
   result.range_lo = lo;
   result.range_hi = hi;
 
-  // Tx never decreases with u (x's limits shrink), Ty never increases, from a start within v_max:
-  // f(u) = Tx − Ty changes sign between the ends where the axes can cross. Find the root by
-  // secant steps from the last two splits, starting at the direction of the move (exact for moves
-  // from and to rest, the axes' distances in the ratio tan α), within a bracket [a, b] with
-  // f(a) < 0 < f(b) kept for regula falsi (Illinois) or bisection where a secant step leaves it, a
-  // value is infinite or the bracket fails to halve in three steps, so a jump in f is bracketed
-  // like a root. Without a sign change, the better end. It stops when the axes' times agree within
-  // kSearchTolerance_s or the bracket is kSplitTolerance narrow.
-  // Where an axis starts faster than its share of v_max for some split of the range (always from
-  // a start over v_max), its brake makes f jump and turn: f may cross zero more than once, and
-  // which crossing a search finds depends on its steps. There the steps stay those of the search
-  // before issue #16 (regula falsi from the guess, to kSyncTolerance_s), and so do its answers.
-  // Elsewhere f is monotone: each axis's time is the time-optimal one within its limits, which
-  // shrink as its share does.
-  const AxisTimes t_lo = axisTimes(q, lo);
-  const AxisTimes t_hi = axisTimes(q, hi);
-  AxisTimes best = t_lo.slower() <= t_hi.slower() ? t_lo : t_hi;
-  double best_u = t_lo.slower() <= t_hi.slower() ? lo : hi;
-  double a = lo, b = hi;
-  double fa = t_lo.x - t_lo.y, fb = t_hi.x - t_hi.y;
+  // The best split is where f(u) = Tx − Ty crosses zero, the slower axis fastest there; without a
+  // sign change between the ends, the better end. It is found by regula falsi (Illinois) from the
+  // direction of the move, in a bracket [a, b] with f(a) < 0 < f(b):
+  // - From a start within v_max, on the splits where neither axis starts faster than its share of
+  //   v_max (uncappedSplits), each axis's time is the time-optimal one within its limits, which
+  //   shrink with its share: Tx never decreases with u, Ty never increases, and f has one crossing
+  //   there if it changes sign. Nor can a split outside do better: where y starts over its share
+  //   it brakes first, which keeps |v_y| ≤ |v0_y| and |a_y| ≤ its share of a_max, so Ty there is no
+  //   less than at the split where |v0_y| is exactly y's share (the time-optimal time under those
+  //   limits), which is no less than at the crossing; likewise x. So where f changes sign there,
+  //   that is the bracket (the ends of the range need not be evaluated), and the search goes on to
+  //   kSearchTolerance_s: the time is the crossing's, to about as much.
+  // - Otherwise (a start over v_max, or no sign change where no axis brakes), the brakes make f
+  //   jump and turn: it may cross zero more than once, and which crossing a search finds depends
+  //   on its steps. There the bracket is the range and the search stops at kSyncTolerance_s, as
+  //   before issue #16: the same steps, and so the same answers.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  AxisTimes best{kInf, kInf};
+  double best_u = lo;
   auto evaluate = [&](double u) {
     const AxisTimes t = axisTimes(q, u);
     if (t.slower() < best.slower()) {
@@ -210,48 +214,40 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
     }
     return t.x - t.y;
   };
-  if (!(fa < 0 && fb > 0)) {
-    // no sign change: the better end
-  } else if (!overShareInRange(q, lo, hi)) {
-    const Vec2 d = q.pt - q.p0;
-    const double distance = d.norm();
-    const double guess = distance > 0 ? halfTangent(std::abs(d.y()) / distance, std::abs(d.x()) / distance) : lo;
-    double u = guess > a && guess < b ? guess : 0.5 * (a + b);
-    double u_prev = 0, f_prev = std::numeric_limits<double>::quiet_NaN();
-    double width = b - a;
-    int side = 0;
-    for (int step = 0; step < kMaxBisectionSteps; ++step) {
-      const double f = evaluate(u);
-      if (std::abs(f) <= kSearchTolerance_s) break;
-      if (f > 0) {
-        b = u;
-        fb = f;
-        if (side == 1) fa *= 0.5;
-        side = 1;
-      } else {
-        a = u;
-        fa = f;
-        if (side == -1) fb *= 0.5;
-        side = -1;
-      }
-      if (b - a <= kSplitTolerance) break;
-      double next = std::numeric_limits<double>::quiet_NaN();
-      if (std::isfinite(f) && std::isfinite(f_prev) && f != f_prev) {
-        next = u - f * (u - u_prev) / (f - f_prev);
-      } else if (step == 0 && std::isfinite(f)) {
-        next = u - std::copysign(kFirstStep * (b - a), f);  // the first secant pair
-      }
-      const bool halving_due = step % 3 == 2 && b - a > 0.5 * width;
-      if (step % 3 == 2) width = b - a;
-      if (!(next > a && next < b) || halving_due) {
-        next = std::isfinite(fa) && std::isfinite(fb) && !halving_due ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
-        if (!(next > a && next < b)) next = 0.5 * (a + b);
-      }
-      u_prev = u;
-      f_prev = f;
-      u = next;
+  // The bracket [a, b], f(a) < 0 < f(b) once the search runs: first, from a start within v_max,
+  // the splits where neither axis brakes, if f changes sign there (whatever its sign at the ends
+  // of the range: the crossing there is the best split); else the range, as before issue #16.
+  double a = 1, b = 0, fa = 0, fb = 0;
+  if (q.v0.norm() <= robot.v_max) {
+    const UncappedSplits uncapped = uncappedSplits(q);
+    a = std::max(lo, uncapped.y_capped);
+    b = std::min(hi, uncapped.x_capped);
+    if (a < b) {
+      fa = evaluate(a);
+      fb = evaluate(b);
     }
-  } else {
+  }
+  double tolerance = kSearchTolerance_s;
+  // A bisection at least every `halving_steps` steps and at most `max_steps` steps: to a
+  // kSplitTolerance bracket even on a jump of f (which regula falsi alone narrows slowly), where
+  // the answer must be the crossing's own; as before issue #16 otherwise.
+  int halving_steps = 2, max_steps = 2 * kMaxBisectionSteps;
+  if (!(a < b && fa < 0 && fb > 0)) {
+    const AxisTimes t_lo = axisTimes(q, lo);
+    const AxisTimes t_hi = axisTimes(q, hi);
+    best = t_lo.slower() <= t_hi.slower() ? t_lo : t_hi;
+    best_u = t_lo.slower() <= t_hi.slower() ? lo : hi;
+    a = lo;
+    b = hi;
+    fa = t_lo.x - t_lo.y;
+    fb = t_hi.x - t_hi.y;
+    tolerance = kSyncTolerance_s;
+    halving_steps = 4;
+    max_steps = kMaxBisectionSteps;
+  }
+  if (fa < 0 && fb > 0) {
+    // First guess: the direction of the move, exact for moves from and to rest with the axes'
+    // distances in the ratio tan α; it splits the bracket before regula falsi starts.
     const Vec2 d = q.pt - q.p0;
     const double distance = d.norm();
     const double guess = distance > 0 ? halfTangent(std::abs(d.y()) / distance, std::abs(d.x()) / distance) : 0.0;
@@ -265,27 +261,30 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
         fa = f;
       }
     }
-    if (fa < 0 && fb > 0 && std::abs(best.x - best.y) > kSyncTolerance_s) {
-      int side = 0;
-      double width = b - a;
-      for (int step = 0; step < kMaxBisectionSteps && b - a > kSplitTolerance; ++step) {
-        const bool finite = std::isfinite(fa) && std::isfinite(fb);
-        double mid = finite ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
-        if (!(mid > a && mid < b) || (step % 4 == 3 && b - a > 0.5 * width)) mid = 0.5 * (a + b);
-        if (step % 4 == 3) width = b - a;
-        const double f = evaluate(mid);
-        if (std::abs(f) <= kSyncTolerance_s) break;
-        if (f > 0) {
-          b = mid;
-          fb = f;
-          if (side == 1) fa *= 0.5;
-          side = 1;
-        } else {
-          a = mid;
-          fa = f;
-          if (side == -1) fb *= 0.5;
-          side = -1;
-        }
+  }
+  if (fa < 0 && fb > 0 && std::abs(best.x - best.y) > tolerance) {
+    // Regula falsi (Illinois), with a bisection step whenever a value is infinite or the bracket
+    // fails to halve in `halving_steps` steps, so a jump in f is bracketed like a root.
+    int side = 0;
+    double width = b - a;
+    for (int step = 0; step < max_steps && b - a > kSplitTolerance; ++step) {
+      const bool finite = std::isfinite(fa) && std::isfinite(fb);
+      double mid = finite ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
+      const bool halving_due = step % halving_steps == halving_steps - 1;
+      if (!(mid > a && mid < b) || (halving_due && b - a > 0.5 * width)) mid = 0.5 * (a + b);
+      if (halving_due) width = b - a;
+      const double f = evaluate(mid);
+      if (std::abs(f) <= tolerance) break;
+      if (f > 0) {
+        b = mid;
+        fb = f;
+        if (side == 1) fa *= 0.5;
+        side = 1;
+      } else {
+        a = mid;
+        fa = f;
+        if (side == -1) fb *= 0.5;
+        side = -1;
       }
     }
   }
