@@ -228,10 +228,10 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
     }
   }
   double tolerance = kSearchTolerance_s;
-  // A bisection at least every `halving_steps` steps and at most `max_steps` steps: to a
-  // kSplitTolerance bracket even on a jump of f (which regula falsi alone narrows slowly), where
-  // the answer must be the crossing's own; as before issue #16 otherwise.
-  int halving_steps = 2, max_steps = 2 * kMaxBisectionSteps;
+  // At most `max_steps` steps: enough for a kSplitTolerance bracket even on a jump of f (which
+  // regula falsi narrows by the bisections alone), where the answer must be the crossing's own; as
+  // before issue #16 otherwise.
+  int max_steps = 2 * kMaxBisectionSteps;
   if (!(a < b && fa < 0 && fb > 0)) {
     const AxisTimes t_lo = axisTimes(q, lo);
     const AxisTimes t_hi = axisTimes(q, hi);
@@ -242,7 +242,6 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
     fa = t_lo.x - t_lo.y;
     fb = t_hi.x - t_hi.y;
     tolerance = kSyncTolerance_s;
-    halving_steps = 4;
     max_steps = kMaxBisectionSteps;
   }
   if (fa < 0 && fb > 0) {
@@ -262,17 +261,59 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
       }
     }
   }
-  if (fa < 0 && fb > 0 && std::abs(best.x - best.y) > tolerance) {
+  if (tolerance == kSearchTolerance_s && fa < 0 && fb > 0 && std::abs(best.x - best.y) > tolerance) {
+    // Brent's method: inverse quadratic interpolation or a secant step where it stays well inside
+    // the bracket and shrinks it fast enough, else bisection (so a jump in f is bracketed like a
+    // root, and every value used is finite).
+    double c = a, fc = fa, e = b - a;  // c: the previous b; e: the step before the last
+    bool bisected = true;
+    for (int step = 0; step < max_steps && b - a > kSplitTolerance; ++step) {
+      // The end with the smaller |f| is the current estimate.
+      const bool b_better = std::abs(fb) <= std::abs(fa);
+      const double x = b_better ? b : a, fx = b_better ? fb : fa;
+      const double y = b_better ? a : b, fy = b_better ? fa : fb;
+      double next = 0.5 * (a + b);
+      bool bisect = true;
+      if (std::isfinite(fx) && std::isfinite(fy) && std::isfinite(fc)) {
+        double trial;
+        if (fc != fx && fc != fy && c != x && c != y) {
+          trial = x * fy * fc / ((fx - fy) * (fx - fc)) + y * fx * fc / ((fy - fx) * (fy - fc)) +
+                  c * fx * fy / ((fc - fx) * (fc - fy));
+        } else {
+          trial = x - fx * (x - y) / (fx - fy);
+        }
+        const double inner = x + 0.75 * (y - x);  // within 3/4 of the bracket from the estimate
+        const bool inside = (trial - x) * (trial - inner) < 0;
+        const double limit = 0.5 * std::abs(bisected ? b - a : e);
+        if (inside && std::abs(trial - x) < limit) {
+          next = trial;
+          bisect = false;
+        }
+      }
+      e = std::abs(next - x);
+      bisected = bisect;
+      c = x;
+      fc = fx;
+      const double f = evaluate(next);
+      if (std::abs(f) <= tolerance) break;
+      if (f > 0) {
+        b = next;
+        fb = f;
+      } else {
+        a = next;
+        fa = f;
+      }
+    }
+  } else if (fa < 0 && fb > 0 && std::abs(best.x - best.y) > tolerance) {
     // Regula falsi (Illinois), with a bisection step whenever a value is infinite or the bracket
-    // fails to halve in `halving_steps` steps, so a jump in f is bracketed like a root.
+    // fails to halve in four steps, so a jump in f is bracketed like a root.
     int side = 0;
     double width = b - a;
     for (int step = 0; step < max_steps && b - a > kSplitTolerance; ++step) {
       const bool finite = std::isfinite(fa) && std::isfinite(fb);
       double mid = finite ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
-      const bool halving_due = step % halving_steps == halving_steps - 1;
-      if (!(mid > a && mid < b) || (halving_due && b - a > 0.5 * width)) mid = 0.5 * (a + b);
-      if (halving_due) width = b - a;
+      if (!(mid > a && mid < b) || (step % 4 == 3 && b - a > 0.5 * width)) mid = 0.5 * (a + b);
+      if (step % 4 == 3) width = b - a;
       const double f = evaluate(mid);
       if (std::abs(f) <= tolerance) break;
       if (f > 0) {
