@@ -8,7 +8,7 @@
 // 1e-6 s is allowed only where the old answer came from a rounding accident: its search ended on a
 // split where the axes do not meet but the early one can wait (so that split is the answer), and
 // the common time came out 1 ulp above the slower axis's, which sent it to scan the other splits
-// and find a better one. There must be at most 1 in 50,000 of those (14 in this million).
+// and find a better one. There must be at most 1 in 50,000 of those (17 in this million).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
