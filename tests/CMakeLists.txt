@@ -89,3 +89,9 @@ catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:" WORKING_DIRECTOR
 add_subdirectory(architecture)
 add_subdirectory(install)
 add_subdirectory(bench)
+
+# The demo's jobs (scripts/demo.d) with the built binary: scripts/demo must keep working.
+add_test(NAME demo_parts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_parts_test.sh $<TARGET_FILE:ssltool>
+                                 ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${SSL_TEST_TMPDIR})
+set_tests_properties(demo_parts PROPERTIES TIMEOUT 300 ${SSL_TEST_PROPERTIES})

@@ -9,7 +9,7 @@ echo "robot at rest. Default parameters. Each scenario's JSON, with the robot's 
 echo "every 10 ms, is in out/predict/NAME.json."
 while read -r name robot ball_vel mode; do
   "$tool" predict --json --trajectory --mode "$mode" --ball-pos 0,0 --ball-vel "$ball_vel" \
-    --robot-pos "$robot" --robot-vel 0,0 --output - >"out/predict/$name.json.tmp"
+    --robot-pos "$robot" --robot-vel 0,0 >"out/predict/$name.json.tmp"
   mv "out/predict/$name.json.tmp" "out/predict/$name.json"
   echo
   echo "### $name: robot at ($robot), --mode $mode"
