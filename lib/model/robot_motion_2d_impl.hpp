@@ -22,7 +22,7 @@ inline constexpr double kSplitTolerance = 1e-10;
 inline constexpr int kMaxBisectionSteps = 64;
 // The search for the crossing stops when the axes' times agree within this [s]: far inside
 // kSyncTolerance_s, so the time is the crossing's own to about as much.
-inline constexpr double kSearchTolerance_s = 1e-9;
+inline constexpr double kSearchTolerance_s = 1e-7;
 // Splits sampled where the bisection's split cannot be used as it is.
 inline constexpr int kScanSplits = 32;
 // Golden-section steps that narrow the best sampled split where the axes cannot meet: the
