@@ -2,10 +2,12 @@
 //
 // The limits are split between the field axes by an angle α ∈ [0, π/2]: x gets (v_max·cos α,
 // a_max·cos α), y gets (v_max·sin α, a_max·sin α), so the combined velocity and acceleration stay
-// within the circles |v| ≤ v_max and |a| ≤ a_max. α is found by bisection so that both axes arrive
-// together (Purwin & D'Andrea 2006; TIGERs' BangBangTrajectory2D and RoboTeam Twente bisect α the
-// same way, ssl-facts.md §3). α is restricted to the range where each axis can still reach its
-// component of the target velocity (cos α ≥ |vt_x|/v_max, sin α ≥ |vt_y|/v_max).
+// within the circles |v| ≤ v_max and |a| ≤ a_max. α is found by a root search so that both axes
+// arrive together (Purwin & D'Andrea 2006; TIGERs' BangBangTrajectory2D and RoboTeam Twente bisect
+// α the same way, ssl-facts.md §3): Brent's method where neither axis starts over its share of
+// v_max and the crossing is provably the best split, regula falsi elsewhere (impl.hpp says why).
+// α is restricted to the range where each axis can still reach its component of the target
+// velocity (cos α ≥ |vt_x|/v_max, sin α ≥ |vt_y|/v_max).
 //
 // The time is the earliest at which both axes of one split arrive together, each within its share
 // of the limits, minimised over the splits. Usually that is where the bisection ends: the axes'
