@@ -74,6 +74,19 @@ SSL_HD inline double timeBallSlowerThan(const BallPath& path, double speed) {
   return ph.switch_time + (ph.switch_speed - speed) / -path.params.acc_roll;
 }
 
+// The ball's state at one time t of the search, and the robot's time to it once evaluated: what
+// resultAt reports when t is accepted, so that nothing is computed twice.
+struct Sample {
+  double t = 0;                   ///< [s]
+  double speed = 0;               ///< the ball's speed [m/s]
+  Vec2 point = Vec2::Zero();      ///< P(t) [m]
+  Vec2 ball_vel = Vec2::Zero();   ///< v(t) [m/s]
+  bool matchable = false;         ///< |v(t)| within v_max (by kSpeedMargin_mps): the robot can match it
+  bool evaluated = false;         ///< motion_time holds the full evaluation
+  double motion_time = kInf;      ///< the robot's time to P(t), arriving with the target velocity of
+                                  ///< the method (pursuit: v(t), ∞ when not matchable; else at rest) [s]
+};
+
 // T(t) − t for one of the two methods, counting evaluations.
 struct Gap {
   const PredictParams* params;
@@ -83,54 +96,72 @@ struct Gap {
   double detour;
   int* evaluations;
 
-  SSL_HD double robotTime(double t) const {
-    ++*evaluations;
-    const Vec2 target_vel = pursuit ? path->velocityAt(t) : Vec2::Zero();
-    if (pursuit && target_vel.norm() > params->robot.v_max - kSpeedMargin_mps) return kInf;
-    return predictRobotArrivalTime(sc->robot_pos, sc->robot_vel, path->positionAt(t), target_vel, params->robot) +
-           detour;
+  SSL_HD Sample ballAt(double t) const {
+    Sample s;
+    s.t = t;
+    s.point = path->positionAt(t);
+    s.speed = ballSpeedAt(path->phases, path->params, t);
+    s.ball_vel = path->dir * s.speed;  // path->velocityAt(t)
+    s.matchable = s.ball_vel.norm() <= params->robot.v_max - kSpeedMargin_mps;
+    return s;
   }
-  SSL_HD double operator()(double t) const { return robotTime(t) - t; }
+  // The velocity the method arrives with at s (pursuit: the ball's; interception: at rest).
+  SSL_HD Vec2 targetVelocity(const Sample& s) const { return pursuit ? s.ball_vel : Vec2::Zero(); }
 
-  // A lower bound on T(t) − t, cheap (no search over the split), where the robot starts within
-  // v_max; else the exact value.
-  SSL_HD double lowerBound(double t) const {
-    if (sc->robot_vel.norm() > params->robot.v_max) return (*this)(t);
-    const Vec2 target_vel = pursuit ? path->velocityAt(t) : Vec2::Zero();
-    if (pursuit && target_vel.norm() > params->robot.v_max - kSpeedMargin_mps) return kInf;
-    return robotArrivalTimeLowerBound(sc->robot_pos, sc->robot_vel, path->positionAt(t), target_vel,
-                                      params->robot) +
-           detour - t;
+  // The full evaluation of T at s (counted): its motion time.
+  SSL_HD void evaluate(Sample& s) const {
+    ++*evaluations;
+    s.evaluated = true;
+    s.motion_time = pursuit && !s.matchable ? kInf
+                                            : predictRobotArrivalTime(sc->robot_pos, sc->robot_vel, s.point,
+                                                                      targetVelocity(s), params->robot);
+  }
+  // T(t) − t of an evaluated sample.
+  SSL_HD double value(const Sample& s) const { return (s.motion_time + detour) - s.t; }
+
+  // A lower bound on T(t) − t at s, cheap (no search over the split), where the robot starts within
+  // v_max; else the exact value (s evaluated then).
+  SSL_HD double lowerBound(Sample& s) const {
+    if (sc->robot_vel.norm() > params->robot.v_max) {
+      evaluate(s);
+      return value(s);
+    }
+    if (pursuit && !s.matchable) return kInf;
+    return robotArrivalTimeLowerBound(sc->robot_pos, sc->robot_vel, s.point, targetVelocity(s), params->robot) +
+           detour - s.t;
   }
 };
 
-SSL_HD inline PursuitResult resultAt(const Gap& gap, double t, SearchMethod method) {
+// The result at an accepted sample: its own evaluation where it has one with the arrival velocity
+// reported (bit for bit what evaluating again would give), else the robot's time computed here.
+SSL_HD inline PursuitResult resultAt(const Gap& gap, const Sample& s, SearchMethod method) {
   PursuitResult r;
   r.method = method;
   r.mode = gap.pursuit ? PredictMode::kPursuit : PredictMode::kIntercept;
-  r.point = gap.path->positionAt(t);
-  r.ball_velocity = gap.path->velocityAt(t);
-  const bool matchable = r.ball_velocity.norm() <= gap.params->robot.v_max - kSpeedMargin_mps;
-  r.robot_velocity = gap.pursuit && matchable ? r.ball_velocity : Vec2::Zero();
+  r.point = s.point;
+  r.ball_velocity = s.ball_vel;
+  r.robot_velocity = gap.pursuit && s.matchable ? s.ball_vel : Vec2::Zero();
   r.detour_cost = gap.detour;
-  r.robot_motion_time = predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point, r.robot_velocity,
-                                                gap.params->robot);
+  r.robot_motion_time = s.evaluated && (s.matchable || !gap.pursuit)
+                            ? s.motion_time
+                            : predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point,
+                                                      r.robot_velocity, gap.params->robot);
   // The robot has the ball when both are there: T_k (the paper's T_best) when the robot is the
   // later one, the ball's time t when the robot waits for it.
-  r.time = std::max(r.robot_motion_time + gap.detour, t);
+  r.time = std::max(r.robot_motion_time + gap.detour, s.t);
   return r;
 }
 
 // Special cases: the ball stops, or leaves the field, first. The point is the stop point (reached
 // at rest) or the last point inside (reached as the method would: with the ball's velocity for
-// pursuit when the robot can match it, else at rest).
-SSL_HD inline PursuitResult resultUncaught(const Gap& gap, double t_last, SearchMethod method) {
-  PursuitResult r = resultAt(gap, t_last, method);
+// pursuit when the robot can match it, else at rest). `last` is the sample at the path's end.
+SSL_HD inline PursuitResult resultUncaught(const Gap& gap, const Sample& last, SearchMethod method) {
+  PursuitResult r = resultAt(gap, last, method);
   if (!std::isfinite(r.time)) {
     r.robot_velocity = Vec2::Zero();
     r.robot_motion_time = predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point, Vec2::Zero(),
                                                   gap.params->robot);
-    r.time = std::max(r.robot_motion_time + gap.detour, t_last);
+    r.time = std::max(r.robot_motion_time + gap.detour, last.t);
   }
   r.out_of_field = gap.path->leaves_field;
   r.ball_stopped = !gap.path->leaves_field;
@@ -148,10 +179,12 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
     if (t > path.t_end) {
       // P_k has left the field (or the ball has stopped): the last point inside is where the path
       // crosses the field line, between P_(k-1) and P_k; or the stop point.
-      return resultUncaught(gap, path.t_end, SearchMethod::kScan);
+      return resultUncaught(gap, gap.ballAt(path.t_end), SearchMethod::kScan);
     }
-    if (gap(t) <= threshold) {
-      return resultAt(gap, t, SearchMethod::kScan);
+    Sample s = gap.ballAt(t);
+    gap.evaluate(s);
+    if (gap.value(s) <= threshold) {
+      return resultAt(gap, s, SearchMethod::kScan);
     }
   }
 }
@@ -179,22 +212,26 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
 //   methods or by neither.
 SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
   const BallPath& path = *gap.path;
-  auto open = [&](double t) { return gap(t) - threshold; };  // > 0 while not yet accepted
+  // > 0 while not yet accepted.
+  auto open = [&](Sample& s) {
+    gap.evaluate(s);
+    return gap.value(s) - threshold;
+  };
   // While the cheap lower bound already keeps the gap open, it stands in for the gap: the steps
   // it gives are no longer than the true gap would give.
-  auto openBound = [&](double t) {
-    const double bound = gap.lowerBound(t) - threshold;
-    return bound > 0 ? bound : open(t);
+  auto openBound = [&](Sample& s) {
+    const double bound = gap.lowerBound(s) - threshold;
+    return bound > 0 || s.evaluated ? bound : open(s);
   };
-  double t_lo = std::min(t_begin, path.t_end);
-  double g_lo = openBound(t_lo);
-  if (g_lo <= 0) return resultAt(gap, t_lo, SearchMethod::kFast);
+  Sample lo = gap.ballAt(std::min(t_begin, path.t_end));
+  double g_lo = openBound(lo);
+  if (g_lo <= 0) return resultAt(gap, lo, SearchMethod::kFast);
   double closing_rate = 0;  // how fast the gap closed over the last step [s/s]
   const double max_step = kFastMaxStep_s;  // a copy: std::min takes references, which device
                                            // code cannot bind to a namespace-scope constant
   for (;;) {
-    if (t_lo >= path.t_end) return resultUncaught(gap, path.t_end, SearchMethod::kFast);
-    const double ball_speed = ballSpeedAt(path.phases, path.params, t_lo);
+    if (lo.t >= path.t_end) return resultUncaught(gap, lo, SearchMethod::kFast);
+    const double ball_speed = lo.speed;
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
     double step = std::isfinite(g_lo) ? std::min(g_lo / rate, max_step) : max_step;
     if (!gap.pursuit && std::isfinite(g_lo)) {
@@ -203,23 +240,25 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
       step = std::min(step, root * root);
     }
     // On the scan's grid: the last grid point within the step, or the next one.
-    const double next = std::floor(t_lo / h_min + 1e-9) + 1.0;
-    double t_hi = std::max(next, std::floor((t_lo + step) / h_min + 1e-9)) * h_min;
-    t_hi = std::min(t_hi, path.t_end);
-    const double g_hi = openBound(t_hi);
-    closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (t_hi - t_lo) : 0.0;
+    const double next = std::floor(lo.t / h_min + 1e-9) + 1.0;
+    double t_hi = std::max(next, std::floor((lo.t + step) / h_min + 1e-9)) * h_min;
+    Sample hi = gap.ballAt(std::min(t_hi, path.t_end));
+    const double g_hi = openBound(hi);
+    closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (hi.t - lo.t) : 0.0;
     if (g_hi <= 0) {
-      // Bracket [t_lo, t_hi] with g_lo > 0 ≥ g_hi: refine.
-      double a = t_lo, fa = g_lo, b = t_hi, fb = g_hi;
+      // Bracket [lo, hi] with g_lo > 0 ≥ g_hi: refine; `hi` stays the accepted end.
+      double a = lo.t, fa = g_lo, fb = g_hi;
       int side = 0;
-      while (b - a > kFastTimeTolerance_s) {
+      while (hi.t - a > kFastTimeTolerance_s) {
+        const double b = hi.t;
         double c = std::isfinite(fa) ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
         // Keep c inside and away from the ends by a fraction of the bracket.
         const double guard = 0.05 * (b - a);
         c = std::clamp(c, a + guard, b - guard);
-        const double fc = open(c);
+        Sample mid = gap.ballAt(c);
+        const double fc = open(mid);
         if (fc <= 0) {
-          b = c;
+          hi = mid;
           fb = fc;
           if (side == -1 && std::isfinite(fa)) fa *= 0.5;
           side = -1;
@@ -230,9 +269,9 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
           side = 1;
         }
       }
-      return resultAt(gap, b, SearchMethod::kFast);
+      return resultAt(gap, hi, SearchMethod::kFast);
     }
-    t_lo = t_hi;
+    lo = hi;
     g_lo = g_hi;
   }
 }

@@ -182,6 +182,27 @@ TEST_CASE("scan and fast agree on random scenarios", "[predict][pursuit][propert
   CHECK(disagreements == 0);
 }
 
+TEST_CASE("the robot's motion time reported is the robot's time to the point, bit for bit", "[predict][pursuit][property]") {
+  // The search hands its own evaluation at the accepted point to the result instead of computing it
+  // again: it must be the very number a fresh query gives (robots over v_max included).
+  const Params params = Params::defaults();
+  std::mt19937_64 rng(propertySeed());
+  const int n = propertyCount(2000);
+  for (int i = 0; i < n; ++i) {
+    PursuitScenario sc = randomScenario(rng);
+    if (i % 3 == 0) sc.robot_vel *= 2.5;  // up to 5 m/s: starts above v_max
+    for (SearchMethod method : {SearchMethod::kScan, SearchMethod::kFast}) {
+      for (PredictMode mode : {PredictMode::kPursuit, PredictMode::kIntercept}) {
+        const PursuitResult r = predict(params, sc, mode, method);
+        CAPTURE(i, toString(method), toString(mode), r.time, r.robot_motion_time);
+        const double fresh = predictRobotArrivalTime(sc.robot_pos, sc.robot_vel, r.point, r.robot_velocity, params.robot);
+        REQUIRE(r.robot_motion_time == fresh);
+        REQUIRE(r.time >= r.robot_motion_time + r.detour_cost);
+      }
+    }
+  }
+}
+
 TEST_CASE("batch results do not depend on the thread count", "[predict][pursuit]") {
   const Params params = Params::defaults();
   std::mt19937_64 rng(5);
