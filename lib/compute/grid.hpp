@@ -53,14 +53,18 @@ std::string_view toString(Backend backend);
 using ProgressFn = std::function<void(double fraction_done)>;
 
 /// values[j·nx + i] = cell(cellCenter(i, j)) for every cell, on `backend` (kSerial or kOmp) with
-/// `threads` OpenMP threads (0: all). `cell` must be safe to call from several threads at once.
+/// `threads` OpenMP threads (0: all). Each row is computed, i = 0 to nx − 1, by its own copy of
+/// `cell`, so a cell function may carry state from one cell to the next along a row (a warm start,
+/// compute/heatmap.hpp): each row starts from `cell` as given, whatever thread runs it, and the
+/// results do not depend on the backend or thread count. Copies on different threads run at once.
 template <class CellFn>
 std::vector<double> evaluateGrid(const GridSpec& grid, Backend backend, int threads, const CellFn& cell,
                                  const ProgressFn& progress = {}) {
   std::vector<double> values(grid.cells());
   std::atomic<std::size_t> rows_done{0};
   auto row = [&](std::size_t j) {
-    for (std::size_t i = 0; i < grid.nx; ++i) values[j * grid.nx + i] = cell(grid.cellCenter(i, j));
+    CellFn row_cell = cell;
+    for (std::size_t i = 0; i < grid.nx; ++i) values[j * grid.nx + i] = row_cell(grid.cellCenter(i, j));
     const std::size_t done = rows_done.fetch_add(1, std::memory_order_relaxed) + 1;
     if (progress && (backend == Backend::kSerial || omp_get_thread_num() == 0)) {
       progress(static_cast<double>(done) / static_cast<double>(grid.ny));

@@ -40,9 +40,13 @@ HeatmapResult computeHeatmap(const PredictParams& params, const HeatmapRequest& 
   }
   result.threads = backend == Backend::kSerial ? 1 : parallelThreads(threads);
   const auto start = std::chrono::steady_clock::now();
+  // Each row's copy of the cell function carries the warm start along its row (evaluateGrid).
   result.time = evaluateGrid(
       request.grid, backend, result.threads,
-      [&](const Vec2& robot_pos) { return heatmapCell(predict_params, request, robot_pos); }, progress);
+      [&predict_params, &request, hint = PursuitHint{}](const Vec2& robot_pos) mutable {
+        return heatmapCell(predict_params, request, robot_pos, &hint);
+      },
+      progress);
   result.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -7,7 +7,9 @@
 //
 // heatmapCell is the one cell function of every backend: SSL_HD, so the serial and OpenMP
 // backends call it on the host and the CUDA backend (compute/cuda_heatmap.cu) runs it, compiled by
-// nvcc, in one device thread per cell.
+// nvcc, in one device thread per cell. The CPU backends warm-start each cell's pursuit search from
+// the previous cell of its row (each row starts cold: serial and OpenMP agree bit for bit); the
+// CUDA backend computes every cell cold. Both are the cold time within kFastTimeTolerance_s.
 #pragma once
 
 #include <limits>
@@ -36,18 +38,35 @@ struct HeatmapResult {
                                 ///< thread per cell for cuda
 };
 
-/// The predicted time with the robot starting at `robot_pos`; NaN for the cells without a time.
-SSL_HD inline double heatmapCell(const PredictParams& params, const HeatmapRequest& request, const Vec2& robot_pos) {
-  if (!isInsideBoundary(params.field, robot_pos) ||
-      (robot_pos - request.ball_pos).norm() < params.field.robot_radius + params.field.ball_radius) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
+/// Whether the cell with the robot starting at `robot_pos` gets a time: inside the field and its
+/// boundary, and not overlapping the ball.
+SSL_HD inline bool heatmapCellHasTime(const PredictParams& params, const HeatmapRequest& request,
+                                      const Vec2& robot_pos) {
+  return isInsideBoundary(params.field, robot_pos) &&
+         !((robot_pos - request.ball_pos).norm() < params.field.robot_radius + params.field.ball_radius);
+}
+
+/// The prediction problem of the cell with the robot starting at `robot_pos`.
+SSL_HD inline PursuitScenario heatmapScenario(const HeatmapRequest& request, const Vec2& robot_pos) {
   PursuitScenario sc;
   sc.ball_pos = request.ball_pos;
   sc.ball_vel = request.ball_vel;
   sc.robot_pos = robot_pos;
   sc.robot_vel = request.robot_vel;
-  return predict(params, sc, request.mode, SearchMethod::kFast).time;
+  return sc;
+}
+
+/// The predicted time with the robot starting at `robot_pos`; NaN for the cells without a time.
+/// `hint` (may be null): the pursuit search's warm start from the previous cell of the row (see
+/// PursuitHint, predict/pursuit.hpp), cleared at a cell without a time; the answer is then the
+/// cold one's (the same first accepted grid point, the crossing within kFastTimeTolerance_s).
+SSL_HD inline double heatmapCell(const PredictParams& params, const HeatmapRequest& request, const Vec2& robot_pos,
+                                 PursuitHint* hint = nullptr) {
+  if (!heatmapCellHasTime(params, request, robot_pos)) {
+    if (hint != nullptr) hint->clear();
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return predict(params, heatmapScenario(request, robot_pos), request.mode, SearchMethod::kFast, hint).time;
 }
 
 /// Refuses a request that predict could not take: a ball outside the field and its boundary, or a

@@ -20,6 +20,7 @@
 // a Params (params/params.hpp) is a PredictParams, so it is passed to them as is.
 #pragma once
 
+#include <limits>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -65,23 +66,45 @@ struct PursuitResult {
                                        ///< cheap lower bound of T between them, not counted)
 };
 
+/// A warm start for the fast pursuit search over a sequence of neighbouring problems (a heatmap's
+/// row: the robot's start one cell further each time): the crossings (the ball's time at the accepted
+/// point) of the latest problems, and the gap's slope there. predictPursuit reads its estimate and
+/// records its own crossing (∞ where the ball got away: stopped or out before it could be caught);
+/// an empty hint gives the cold search, and so does one cleared by a problem accepted at the
+/// search's start or by the caller (heatmapCell, at a cell without a time). The answer
+/// is the cold search's within kFastTimeTolerance_s, with the same first accepted grid point
+/// (predict/pursuit_impl.hpp, searchFastWarm, says why); interception ignores it.
+struct PursuitHint {
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  double t[3] = {kNone, kNone, kNone};  ///< the latest crossings, t[0] the latest; NaN: none, ∞: no
+                                        ///< crossing before the ball stopped or left [s]
+  double slope = kNone;                 ///< d(T(t) − t)/dt at the latest crossing [s/s]; NaN: unknown
+
+  /// The next problem's crossing, extrapolated from the latest ones (NaN: none) [s].
+  SSL_HD double estimate() const;
+  SSL_HD void push(double crossing_s, double slope_sps);
+  SSL_HD void clear();
+};
+
 /// Eq. (4): ω1·e^(−r/ω2)·(1 − cos θ) [s], r = |robot − ball|, θ the angle between the ball's
 /// velocity and the vector from the robot to the ball (0 behind the ball, π in front of it).
 /// 0 when the ball does not move or the robot is on the ball (θ undefined).
 SSL_HD inline double detourCost(const PursuitParams& params, const Vec2& robot_pos, const Vec2& ball_pos,
                                 const Vec2& ball_vel);
 
-/// Pursuit (Algorithm 1). @pre the scenario is finite (see validateScenario).
+/// Pursuit (Algorithm 1). @pre the scenario is finite (see validateScenario). `hint` (kFast only;
+/// may be null): a warm start, read and updated (see PursuitHint).
 SSL_HD inline PursuitResult predictPursuit(const PredictParams& params, const PursuitScenario& scenario,
-                                           SearchMethod method);
+                                           SearchMethod method, PursuitHint* hint = nullptr);
 
 /// Interception: the robot waits at rest on the path. @pre as predictPursuit.
 SSL_HD inline PursuitResult predictInterception(const PredictParams& params, const PursuitScenario& scenario,
                                                 SearchMethod method);
 
 /// `mode` kBest runs both and returns the one with the smaller time (its `mode` says which).
+/// `hint`: predictPursuit's, for the pursuit part (kPursuit, kBest).
 SSL_HD inline PursuitResult predict(const PredictParams& params, const PursuitScenario& scenario, PredictMode mode,
-                                    SearchMethod method);
+                                    SearchMethod method, PursuitHint* hint = nullptr);
 
 /// How validateScenario names the four quantities: JSON keys (ball_pos) or CLI options (--ball-pos).
 enum class ScenarioNames { kJsonKeys, kOptions };

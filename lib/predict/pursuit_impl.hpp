@@ -87,6 +87,20 @@ struct Sample {
                                   ///< the method (pursuit: v(t), ∞ when not matchable; else at rest) [s]
 };
 
+// The full evaluations of one search: how many, and the latest few (t, T(t) − t).
+struct EvaluationLog {
+  static constexpr int kSize = 8;
+  int count = 0;
+  double t[kSize] = {};      ///< [s]
+  double value[kSize] = {};  ///< T(t) − t [s]
+
+  SSL_HD void add(double t_s, double value_s) {
+    t[count % kSize] = t_s;
+    value[count % kSize] = value_s;
+    ++count;
+  }
+};
+
 // T(t) − t for one of the two methods, counting evaluations.
 struct Gap {
   const PredictParams* params;
@@ -94,7 +108,7 @@ struct Gap {
   const BallPath* path;
   bool pursuit;
   double detour;
-  int* evaluations;
+  EvaluationLog* log;
 
   SSL_HD Sample ballAt(double t) const {
     Sample s;
@@ -110,11 +124,11 @@ struct Gap {
 
   // The full evaluation of T at s (counted): its motion time.
   SSL_HD void evaluate(Sample& s) const {
-    ++*evaluations;
     s.evaluated = true;
     s.motion_time = pursuit && !s.matchable ? kInf
                                             : predictRobotArrivalTime(sc->robot_pos, sc->robot_vel, s.point,
                                                                       targetVelocity(s), params->robot);
+    log->add(s.t, value(s));
   }
   // T(t) − t of an evaluated sample.
   SSL_HD double value(const Sample& s) const { return (s.motion_time + detour) - s.t; }
@@ -189,10 +203,49 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
   }
 }
 
-// Case: fast. The same acceptance rule as the scan, found without evaluating every grid point:
-// step forward while the gap is open, with steps that cannot jump over the acceptance, then
-// refine the bracket by regula falsi (Illinois) to kFastTimeTolerance_s and report its accepted
-// end.
+// The fast search's view of the gap: open(s) > 0 while s is not yet accepted.
+struct FastGap {
+  const Gap* gap;
+  double threshold;
+  double h_min;  ///< the scan's grid step Δt [s]
+  double t_start;  ///< the search's first point [s]
+
+  SSL_HD double open(Sample& s) const {
+    gap->evaluate(s);
+    return gap->value(s) - threshold;
+  }
+  // While the cheap lower bound already keeps the gap open, it stands in for the gap: the steps
+  // it gives are no longer than the true gap would give.
+  SSL_HD double openBound(Sample& s) const {
+    const double bound = gap->lowerBound(s) - threshold;
+    return bound > 0 || s.evaluated ? bound : open(s);
+  }
+};
+
+// The slope of the gap at an accepted crossing, for the next problem's warm start: the secant to
+// the nearest full evaluation at least kSlopeBase_s away (closer ones are dominated by the 2D
+// model's own tolerance); NaN when there is none.
+inline constexpr double kSlopeBase_s = 1e-3;
+
+SSL_HD inline void recordCrossing(PursuitHint* hint, const Gap& gap, const Sample& accepted) {
+  if (hint == nullptr) return;
+  double slope = std::numeric_limits<double>::quiet_NaN();
+  double nearest = kInf;
+  const EvaluationLog& log = *gap.log;
+  const int kept = log.count < EvaluationLog::kSize ? log.count : EvaluationLog::kSize;
+  for (int k = 0; k < kept; ++k) {
+    const double dt = accepted.t - log.t[k];
+    if (std::abs(dt) >= kSlopeBase_s && std::abs(dt) < nearest && std::isfinite(log.value[k])) {
+      nearest = std::abs(dt);
+      slope = (gap.value(accepted) - log.value[k]) / dt;
+    }
+  }
+  hint->push(accepted.t, slope);
+}
+
+// Case: fast, from an open sample `lo` on (every grid point before it is open then: see below).
+// Step forward while the gap is open, with steps that cannot jump over the acceptance, then refine
+// the bracket by regula falsi (Illinois) to kFastTimeTolerance_s and report its accepted end.
 // How far may a step go? The steps land on points of the scan's own grid (t = kΔt: the last one
 // within the step, at least the next one), so the method evaluates only points the scan evaluates.
 // - Pursuit: the gap does not reopen once closed. A robot that reaches the ball's state at some
@@ -210,27 +263,18 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
 //   sqrt(h) = sqrt(b² + gap) − b, b = sqrt(s/a_max). Close to a crossing that is shorter than Δt
 //   and the method walks the grid point by point: a window shorter than Δt is found by both
 //   methods or by neither.
-SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
+SSL_HD inline PursuitResult searchFastFrom(const FastGap& f, Sample lo, double g_lo, PursuitHint* hint) {
+  const Gap& gap = *f.gap;
   const BallPath& path = *gap.path;
-  // > 0 while not yet accepted.
-  auto open = [&](Sample& s) {
-    gap.evaluate(s);
-    return gap.value(s) - threshold;
-  };
-  // While the cheap lower bound already keeps the gap open, it stands in for the gap: the steps
-  // it gives are no longer than the true gap would give.
-  auto openBound = [&](Sample& s) {
-    const double bound = gap.lowerBound(s) - threshold;
-    return bound > 0 || s.evaluated ? bound : open(s);
-  };
-  Sample lo = gap.ballAt(std::min(t_begin, path.t_end));
-  double g_lo = openBound(lo);
-  if (g_lo <= 0) return resultAt(gap, lo, SearchMethod::kFast);
+  const double h_min = f.h_min;
   double closing_rate = 0;  // how fast the gap closed over the last step [s/s]
   const double max_step = kFastMaxStep_s;  // a copy: std::min takes references, which device
                                            // code cannot bind to a namespace-scope constant
   for (;;) {
-    if (lo.t >= path.t_end) return resultUncaught(gap, lo, SearchMethod::kFast);
+    if (lo.t >= path.t_end) {
+      if (hint != nullptr) hint->push(kInf, kInf);  // no crossing: the path's end for a neighbour
+      return resultUncaught(gap, lo, SearchMethod::kFast);
+    }
     const double ball_speed = lo.speed;
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
     double step = std::isfinite(g_lo) ? std::min(g_lo / rate, max_step) : max_step;
@@ -243,7 +287,7 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
     const double next = std::floor(lo.t / h_min + 1e-9) + 1.0;
     double t_hi = std::max(next, std::floor((lo.t + step) / h_min + 1e-9)) * h_min;
     Sample hi = gap.ballAt(std::min(t_hi, path.t_end));
-    const double g_hi = openBound(hi);
+    const double g_hi = f.openBound(hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (hi.t - lo.t) : 0.0;
     if (g_hi <= 0) {
       // Bracket [lo, hi] with g_lo > 0 ≥ g_hi: refine; `hi` stays the accepted end.
@@ -256,7 +300,7 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
         const double guard = 0.05 * (b - a);
         c = std::clamp(c, a + guard, b - guard);
         Sample mid = gap.ballAt(c);
-        const double fc = open(mid);
+        const double fc = f.open(mid);
         if (fc <= 0) {
           hi = mid;
           fb = fc;
@@ -269,6 +313,7 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
           side = 1;
         }
       }
+      recordCrossing(hint, gap, hi);
       return resultAt(gap, hi, SearchMethod::kFast);
     }
     lo = hi;
@@ -276,12 +321,106 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
   }
 }
 
+// Case: fast, cold: from the search's first point.
+SSL_HD inline PursuitResult searchFastCold(const FastGap& f, PursuitHint* hint) {
+  const Gap& gap = *f.gap;
+  Sample lo = gap.ballAt(f.t_start);
+  const double g_lo = f.openBound(lo);
+  if (g_lo <= 0) {
+    if (hint != nullptr) hint->clear();  // accepted at the start: no crossing for a neighbour
+    return resultAt(gap, lo, SearchMethod::kFast);
+  }
+  return searchFastFrom(f, lo, g_lo, hint);
+}
+
+// Case: fast, warm-started (pursuit only): the crossing is first looked for in a bracket of width
+// kWarmBracket_s around the estimate the hint gives (a neighbouring problem's crossings), placed
+// within one interval (t_(k-1), t_k] of the scan's grid (its ends the search's start and the path's
+// end where they fall inside). Why that is safe: pursuit's gap does not reopen once closed (see
+// searchFastFrom), so an open point a means every grid point up to a is open, and a closed point b
+// means t_k is closed: with t_(k-1) ≤ a < b ≤ t_k, t_k is the scan's first accepted point, as the
+// cold search would find it, and b − a ≤ kFastTimeTolerance_s is the cold search's final bracket.
+// An open point at the path's end means the ball is never caught. A missed bracket gives a new
+// estimate (a Newton step with the hint's slope from the point just evaluated); after
+// kWarmAttempts the cold search takes over from the latest open point (or from the start when none
+// is known), so a wrong hint costs evaluations, never the answer. Interception has no such
+// monotonicity (its gap may close for a short while and reopen): it stays cold.
+inline constexpr double kWarmBracket_s = 0.9 * kFastTimeTolerance_s;  // within the tolerance, rounding included
+inline constexpr int kWarmAttempts = 3;
+
+SSL_HD inline PursuitResult searchFastWarm(const FastGap& f, PursuitHint& hint) {
+  const Gap& gap = *f.gap;
+  const BallPath& path = *gap.path;
+  const double w = kWarmBracket_s;
+  const double slope = std::isfinite(hint.slope) && hint.slope < 0 ? hint.slope : -1.0;
+  double t_e = hint.estimate();
+  Sample lo, hi;  // the latest open and the earliest closed sample known
+  double g_lo = 0, g_hi = 0;
+  bool have_lo = false, have_hi = false;
+  if (t_e >= path.t_end && path.t_end > f.t_start) {
+    // The neighbour's ball got away (or the estimate is past the end): open at the path's end means
+    // open all along, and the lower bound may tell.
+    Sample end = gap.ballAt(path.t_end);
+    const double g_end = f.openBound(end);
+    if (g_end > 0) {
+      hint.push(kInf, kInf);
+      return resultUncaught(gap, end, SearchMethod::kFast);
+    }
+    hi = end;
+    g_hi = g_end;
+    have_hi = true;
+    t_e = end.t - g_end / slope;
+  }
+  for (int attempt = 0; attempt < kWarmAttempts && std::isfinite(t_e); ++attempt) {
+    if (have_lo) t_e = std::max(t_e, lo.t + 0.5 * w);
+    if (have_hi) t_e = std::min(t_e, hi.t - 0.5 * w);
+    t_e = std::min(t_e, path.t_end);
+    if (!(t_e > f.t_start + w)) break;  // at the start: the cold search's first evaluation
+    // The grid interval (t_(k-1), t_k] holding t_e, cut to what is not known yet.
+    const double k = std::ceil(t_e / f.h_min - 1e-9);
+    double left = std::max((k - 1.0) * f.h_min, f.t_start);
+    double right = std::min(k * f.h_min, path.t_end);
+    if (have_lo && lo.t >= left) left = lo.t;
+    if (have_hi && hi.t <= right) right = hi.t;
+    const double b_t = std::min(std::max(t_e - 0.5 * w, left) + w, right);
+    const double a_t = std::max(b_t - w, left);
+    if (!(a_t < b_t)) break;
+    Sample a = have_lo && a_t == lo.t ? lo : gap.ballAt(a_t);
+    const double g_a = have_lo && a_t == lo.t ? g_lo : f.openBound(a);
+    if (g_a <= 0) {  // closed at a (evaluated): the crossing is before it
+      hi = a;
+      g_hi = g_a;
+      have_hi = true;
+      t_e = a.t - g_a / slope;
+      continue;
+    }
+    lo = a;
+    g_lo = g_a;
+    have_lo = true;
+    Sample b = have_hi && b_t == hi.t ? hi : gap.ballAt(b_t);
+    const double g_b = have_hi && b_t == hi.t ? g_hi : f.open(b);
+    if (g_b <= 0) {
+      recordCrossing(&hint, gap, b);
+      return resultAt(gap, b, SearchMethod::kFast);
+    }
+    if (b.t >= path.t_end) {  // open at the path's end: never caught
+      hint.push(kInf, kInf);
+      return resultUncaught(gap, b, SearchMethod::kFast);
+    }
+    lo = b;
+    g_lo = g_b;
+    t_e = b.t - g_b / slope;
+  }
+  if (have_lo) return searchFastFrom(f, lo, g_lo, &hint);
+  return searchFastCold(f, &hint);
+}
+
 SSL_HD inline PursuitResult search(const PredictParams& params, const PursuitScenario& sc, SearchMethod method,
-                                   bool pursuit) {
+                                   bool pursuit, PursuitHint* hint) {
   const BallPath path = makeBallPath(params, sc);
-  int evaluations = 0;
+  EvaluationLog log;
   const double detour = pursuit ? detourCost(params.pursuit, sc.robot_pos, sc.ball_pos, sc.ball_vel) : 0.0;
-  const Gap gap{&params, &sc, &path, pursuit, detour, &evaluations};
+  const Gap gap{&params, &sc, &path, pursuit, detour, &log};
   // Pursuit accepts |T − t| ≤ t_thres (Algorithm 1); interception, the robot at rest no later than
   // the ball (T ≤ t).
   const double threshold = pursuit ? params.pursuit.t_thres : 0.0;
@@ -290,13 +429,30 @@ SSL_HD inline PursuitResult search(const PredictParams& params, const PursuitSce
     r = searchScan(gap, threshold, params.pursuit.dt);
   } else {
     const double t_begin = pursuit ? timeBallSlowerThan(path, params.robot.v_max - 2 * kSpeedMargin_mps) : 0.0;
-    r = searchFast(gap, threshold, t_begin, params.pursuit.dt);
+    const FastGap f{&gap, threshold, params.pursuit.dt, std::min(t_begin, path.t_end)};
+    r = pursuit && hint != nullptr ? searchFastWarm(f, *hint) : searchFastCold(f, nullptr);
   }
-  r.iterations = evaluations;
+  r.iterations = log.count;
   return r;
 }
 
 }  // namespace detail::pursuit
+
+SSL_HD inline double PursuitHint::estimate() const {
+  // Quadratic, linear or constant extrapolation from the crossings at hand (∞: none, the ball got away).
+  if (!std::isfinite(t[0]) || !std::isfinite(t[1])) return t[0];
+  if (!std::isfinite(t[2])) return 2.0 * t[0] - t[1];
+  return 3.0 * t[0] - 3.0 * t[1] + t[2];
+}
+
+SSL_HD inline void PursuitHint::push(double crossing_s, double slope_sps) {
+  t[2] = t[1];
+  t[1] = t[0];
+  t[0] = crossing_s;
+  if (std::isfinite(slope_sps)) slope = slope_sps;
+}
+
+SSL_HD inline void PursuitHint::clear() { *this = PursuitHint{}; }
 
 SSL_HD inline double detourCost(const PursuitParams& params, const Vec2& robot_pos, const Vec2& ball_pos,
                                 const Vec2& ball_vel) {
@@ -309,22 +465,22 @@ SSL_HD inline double detourCost(const PursuitParams& params, const Vec2& robot_p
 }
 
 SSL_HD inline PursuitResult predictPursuit(const PredictParams& params, const PursuitScenario& scenario,
-                                           SearchMethod method) {
-  return detail::pursuit::search(params, scenario, method, /*pursuit=*/true);
+                                           SearchMethod method, PursuitHint* hint) {
+  return detail::pursuit::search(params, scenario, method, /*pursuit=*/true, hint);
 }
 
 SSL_HD inline PursuitResult predictInterception(const PredictParams& params, const PursuitScenario& scenario,
                                                 SearchMethod method) {
-  return detail::pursuit::search(params, scenario, method, /*pursuit=*/false);
+  return detail::pursuit::search(params, scenario, method, /*pursuit=*/false, nullptr);
 }
 
 SSL_HD inline PursuitResult predict(const PredictParams& params, const PursuitScenario& scenario, PredictMode mode,
-                                    SearchMethod method) {
+                                    SearchMethod method, PursuitHint* hint) {
   switch (mode) {
-    case PredictMode::kPursuit: return predictPursuit(params, scenario, method);
+    case PredictMode::kPursuit: return predictPursuit(params, scenario, method, hint);
     case PredictMode::kIntercept: return predictInterception(params, scenario, method);
     case PredictMode::kBest: {
-      PursuitResult pursuit = predictPursuit(params, scenario, method);
+      PursuitResult pursuit = predictPursuit(params, scenario, method, hint);
       PursuitResult intercept = predictInterception(params, scenario, method);
       const int total = pursuit.iterations + intercept.iterations;
       PursuitResult& best = intercept.time < pursuit.time ? intercept : pursuit;

@@ -1,12 +1,19 @@
 #include "ssltool/compute/heatmap.hpp"
 
 #include <cmath>
+#include <optional>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "support/property.hpp"
+
 #include "ssltool/compute/backends.hpp"
+#include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/parallel_for.hpp"
 #include "ssltool/params/params.hpp"
 
 namespace ssl {
@@ -32,6 +39,68 @@ double cellAt(const HeatmapRequest& r, const std::vector<double>& values, double
   const auto i = static_cast<std::size_t>(std::lround((x - r.grid.x_min) / r.grid.res));
   const auto j = static_cast<std::size_t>(std::lround((y - r.grid.y_min) / r.grid.res));
   return values[j * r.grid.nx + i];
+}
+
+using CellResults = std::vector<std::optional<PursuitResult>>;
+
+// Every cell's full result, nothing where the cell has no time: warm-started along each row as the
+// CPU backends do (a hint per row, cleared at a cell without a time), or each cell on its own.
+CellResults cellResults(const PredictParams& params, const HeatmapRequest& r, SearchMethod method, bool warm) {
+  CellResults out(r.grid.cells());
+  parallelFor<1>(r.grid.ny, 0, [&](std::size_t j) {
+    PursuitHint hint;
+    for (std::size_t i = 0; i < r.grid.nx; ++i) {
+      const Vec2 p = r.grid.cellCenter(i, j);
+      if (!heatmapCellHasTime(params, r, p)) {
+        hint.clear();
+        continue;
+      }
+      out[j * r.grid.nx + i] = predict(params, heatmapScenario(r, p), r.mode, method, warm ? &hint : nullptr);
+    }
+  });
+  return out;
+}
+
+// The warm-started map against the scan (the property test's agreement: the time within Δt + t_thres,
+// the point within the ball's speed times that) and against the cold fast search (the same crossing:
+// the point within the ball's speed times kFastTimeTolerance_s); the CPU backends' times are the
+// warm walk's, bit for bit, serial and OpenMP alike. Returns the cells whose time differs from the
+// cold one by more than kFastTimeTolerance_s: both bracket the crossing to that, but the robot's time
+// there can change faster than the ball's (in front of the ball, where the robot turns round, and
+// where its best split flips).
+std::size_t checkWarmMap(const Params& params, const HeatmapRequest& r) {
+  const double tol_scan = params.pursuit.dt + params.pursuit.t_thres;
+  const CellResults warm = cellResults(params, r, SearchMethod::kFast, true);
+  const CellResults cold = cellResults(params, r, SearchMethod::kFast, false);
+  const CellResults scan = cellResults(params, r, SearchMethod::kScan, false);
+  const std::vector<double> serial = computeHeatmap(params, r, Backend::kSerial, 1).time;
+  const std::vector<double> omp = computeHeatmap(params, r, Backend::kOmp, 2).time;
+  std::size_t compared = 0, off_cold = 0;
+  for (std::size_t k = 0; k < warm.size(); ++k) {
+    CAPTURE(k, r.grid.cellCenter(k % r.grid.nx, k / r.grid.nx).transpose());
+    if (!warm[k]) {
+      REQUIRE(std::isnan(serial[k]));
+      REQUIRE(std::isnan(omp[k]));
+      continue;
+    }
+    const PursuitResult& w = *warm[k];
+    const PursuitResult& c = *cold[k];
+    const PursuitResult& sc = *scan[k];
+    CAPTURE(w.time, c.time, sc.time, w.point.transpose(), c.point.transpose(), sc.point.transpose());
+    REQUIRE(serial[k] == w.time);  // bitwise
+    REQUIRE(omp[k] == w.time);
+    const double ball_speed = r.ball_vel.norm();  // the fastest the ball goes
+    REQUIRE(std::abs(w.time - sc.time) <= tol_scan + 1e-9);
+    REQUIRE((w.point - sc.point).norm() <= std::max(ball_speed, sc.ball_velocity.norm()) * tol_scan + 1e-9);
+    REQUIRE((w.point - c.point).norm() <= ball_speed * kFastTimeTolerance_s + 1e-9);
+    REQUIRE(w.mode == c.mode);
+    REQUIRE(w.ball_stopped == c.ball_stopped);
+    REQUIRE(w.out_of_field == c.out_of_field);
+    off_cold += std::abs(w.time - c.time) > kFastTimeTolerance_s;
+    ++compared;
+  }
+  CHECK(compared > warm.size() / 2);
+  return off_cold;
 }
 
 }  // namespace
@@ -78,7 +147,9 @@ TEST_CASE("the heatmap is the predict time per cell", "[compute][heatmap]") {
   PursuitScenario sc;
   sc.ball_vel = r.ball_vel;
   sc.robot_pos = {1.0, -1.5};
-  CHECK(cellAt(r, result.time, 1.0, -1.5) == predict(params, sc, PredictMode::kPursuit, SearchMethod::kFast).time);
+  // Warm-started along its row: the cold time within the fast method's bracket.
+  CHECK(std::abs(cellAt(r, result.time, 1.0, -1.5) - predict(params, sc, PredictMode::kPursuit, SearchMethod::kFast).time) <=
+        kFastTimeTolerance_s);
   // No time at the ball's start position.
   CHECK(std::isnan(cellAt(r, result.time, 0.0, 0.0)));
 }
@@ -125,23 +196,57 @@ TEST_CASE("cells outside the field get no time", "[compute][heatmap]") {
   CHECK(std::isnan(result.time[2]));
 }
 
-TEST_CASE("serial and OpenMP give the same times", "[compute][heatmap][backend]") {
+TEST_CASE("serial and OpenMP give the same times, bit for bit, on any thread count", "[compute][heatmap][backend]") {
+  // Each row starts its warm start cold, whichever thread takes it.
   const Params params = Params::defaults();
   for (double speed : {0.5, 1.5}) {
     const HeatmapRequest r = paperScenario(speed, 0.05);
     const HeatmapResult serial = computeHeatmap(params, r, Backend::kSerial, 1);
-    const HeatmapResult omp = computeHeatmap(params, r, Backend::kOmp, 2);
-    CHECK(omp.threads == 2);
-    REQUIRE(serial.time.size() == omp.time.size());
-    std::size_t compared = 0;
-    for (std::size_t k = 0; k < serial.time.size(); ++k) {
-      CAPTURE(k);
-      REQUIRE(std::isnan(serial.time[k]) == std::isnan(omp.time[k]));
-      if (std::isnan(serial.time[k])) continue;
-      REQUIRE(std::abs(serial.time[k] - omp.time[k]) <= 1e-6);
-      ++compared;
+    for (int threads : {2, 3}) {
+      const HeatmapResult omp = computeHeatmap(params, r, Backend::kOmp, threads);
+      CHECK(omp.threads == threads);
+      REQUIRE(serial.time.size() == omp.time.size());
+      std::size_t compared = 0;
+      for (std::size_t k = 0; k < serial.time.size(); ++k) {
+        CAPTURE(k, threads);
+        REQUIRE(std::isnan(serial.time[k]) == std::isnan(omp.time[k]));
+        if (std::isnan(serial.time[k])) continue;
+        REQUIRE(serial.time[k] == omp.time[k]);
+        ++compared;
+      }
+      CHECK(compared > serial.time.size() / 2);
     }
-    CHECK(compared > serial.time.size() / 2);
+  }
+}
+
+TEST_CASE("warm-started cells agree with the scan and the cold search on every cell of the Fig. 6 maps",
+          "[compute][heatmap][property]") {
+  const Params params = Params::defaults();
+  for (double speed : {0.5, 1.5}) {
+    CAPTURE(speed);
+    const std::size_t off_cold = checkWarmMap(params, defaultMap(speed));
+    CHECK(off_cold <= 10);  // of 45,329 cells with a time: 4 at 1.5 m/s, on the line in front of the ball
+  }
+}
+
+TEST_CASE("warm-started cells agree with the scan and the cold search on random maps", "[compute][heatmap][property]") {
+  // Random ball state, robot velocity and mode on a 3 m x 3 m window at 5 cm.
+  const Params params = Params::defaults();
+  std::mt19937_64 rng(test::propertySeed(16));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto count = test::propertyCount(4);
+  for (std::uint64_t m = 0; m < count; ++m) {
+    HeatmapRequest r;
+    const double x0 = -5.5 + 8.0 * unit(rng), y0 = -4.0 + 5.0 * unit(rng);
+    r.grid = makeGrid(x0, x0 + 3.0, y0, y0 + 3.0, 0.05, "test");
+    r.ball_pos = {x0 + 3.0 * unit(rng), y0 + 3.0 * unit(rng)};
+    const double ball_angle = 2 * kPi * unit(rng), robot_angle = 2 * kPi * unit(rng);
+    r.ball_vel = 4.0 * unit(rng) * Vec2(std::cos(ball_angle), std::sin(ball_angle));
+    r.robot_vel = 2.0 * unit(rng) * Vec2(std::cos(robot_angle), std::sin(robot_angle));
+    r.mode = m % 2 == 0 ? PredictMode::kPursuit : PredictMode::kBest;
+    CAPTURE(m, r.ball_pos.transpose(), r.ball_vel.transpose(), r.robot_vel.transpose(), toString(r.mode));
+    const std::size_t off_cold = checkWarmMap(params, r);
+    CHECK(off_cold <= r.grid.cells() / 50);  // seed 1 of 16 maps: at most 24 of 3,721 cells, by up to 0.9 ms
   }
 }
 
@@ -159,7 +264,10 @@ TEST_CASE("CUDA and serial give the same times on the default maps", "[compute][
   }
   for (double speed : {0.5, 1.5}) {
     const HeatmapRequest r = defaultMap(speed);
-    const HeatmapResult serial = computeHeatmap(params, r, Backend::kSerial, 1);
+    // The device computes every cell cold: compare with the host's cold cells (the CPU backends'
+    // warm start moves a time by up to a few kFastTimeTolerance_s).
+    HeatmapResult serial;
+    serial.time = evaluateGrid(r.grid, Backend::kOmp, 0, [&](const Vec2& p) { return heatmapCell(params, r, p); });
     const HeatmapResult cuda = computeHeatmap(params, r, Backend::kCuda, 0);
     CHECK(cuda.backend == Backend::kCuda);
     REQUIRE(cuda.time.size() == serial.time.size());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -201,6 +202,63 @@ TEST_CASE("the robot's motion time reported is the robot's time to the point, bi
       }
     }
   }
+}
+
+TEST_CASE("a warm-started pursuit finds the cold search's crossing whatever the hint", "[predict][pursuit][property]") {
+  // The hint only says where to look first: a good one (the crossing itself, or near it), a bad one
+  // or nonsense (past the ball's stop, before the start, a wrong slope) must all give the cold
+  // search's first accepted grid point and its crossing within kFastTimeTolerance_s.
+  const Params params = Params::defaults();
+  const double tol_t = params.pursuit.dt + params.pursuit.t_thres;
+  std::mt19937_64 rng(propertySeed());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int n = propertyCount(3000);
+  int warm_evaluations = 0, cold_evaluations = 0, off_cold = 0;
+  for (int i = 0; i < n; ++i) {
+    const PursuitScenario sc = randomScenario(rng);
+    const PursuitResult cold = predictPursuit(params, sc, SearchMethod::kFast);
+    const PursuitResult scan = predictPursuit(params, sc, SearchMethod::kScan);
+    // The cold search's crossing, as a neighbour would leave it in the hint.
+    PursuitHint exact;
+    predictPursuit(params, sc, SearchMethod::kFast, &exact);
+    PursuitHint hint;
+    switch (i % 4) {
+      case 0: hint = exact; break;
+      case 1: hint.push(exact.t[0] + 0.02 * (unit(rng) - 0.5), exact.slope); break;  // near it
+      case 2: hint.push(6.0 * unit(rng) - 0.5, -2.0 * unit(rng)); break;             // anywhere
+      default:                                                                        // a row's history
+        hint.push(exact.t[0] + 0.3 * unit(rng), std::numeric_limits<double>::infinity());
+        hint.push(exact.t[0] + 0.1 * unit(rng), 0.5);  // a slope of the wrong sign is not used
+        hint.push(exact.t[0] - 0.1 * unit(rng), std::nan(""));
+    }
+    const double hint_estimate = hint.estimate();
+    const PursuitResult warm = predictPursuit(params, sc, SearchMethod::kFast, &hint);
+    INFO("scenario " << i << ": ball " << sc.ball_pos.transpose() << " v " << sc.ball_vel.transpose() << ", robot "
+                     << sc.robot_pos.transpose() << " v " << sc.robot_vel.transpose() << ", hint " << hint_estimate);
+    CAPTURE(cold.time, warm.time, scan.time, cold.point.transpose(), warm.point.transpose());
+    REQUIRE(warm.ball_stopped == cold.ball_stopped);
+    REQUIRE(warm.out_of_field == cold.out_of_field);
+    REQUIRE((warm.point - cold.point).norm() <= sc.ball_vel.norm() * kFastTimeTolerance_s + 1e-9);
+    REQUIRE(std::abs(warm.time - scan.time) <= tol_t + 1e-9);
+    // Both bracket the crossing to kFastTimeTolerance_s; the robot's time there may change faster
+    // than the ball's (steep where the robot's best split flips), so a few times differ by more.
+    off_cold += std::abs(warm.time - cold.time) > kFastTimeTolerance_s;
+    REQUIRE(warm.robot_motion_time ==
+            predictRobotArrivalTime(sc.robot_pos, sc.robot_vel, warm.point, warm.robot_velocity, params.robot));
+    // The hint now holds this problem's crossing (∞ where the ball got away).
+    if (cold.ball_stopped || cold.out_of_field) {
+      CHECK(hint.t[0] == std::numeric_limits<double>::infinity());
+    } else if (std::isfinite(exact.t[0])) {
+      CHECK(std::abs(hint.t[0] - exact.t[0]) <= kFastTimeTolerance_s);
+    }
+    if (i % 4 == 0) {
+      warm_evaluations += warm.iterations;
+      cold_evaluations += cold.iterations;
+    }
+  }
+  CHECK(off_cold <= std::max(1, n / 100));
+  // Given its own crossing, the search needs fewer full evaluations than from the start.
+  CHECK(warm_evaluations < cold_evaluations);
 }
 
 TEST_CASE("batch results do not depend on the thread count", "[predict][pursuit]") {
