@@ -6,7 +6,7 @@
 // grid_cells (of all its maps) and cells/s. The two-thread speed-up is the ratio of the full
 // field's times on 1 thread and on 2.
 // The CUDA backend runs where a device answers, after an untimed warm-up of both Fig. 6 maps that
-// also gives its largest difference from the serial times (max_abs_diff_s [s]); elsewhere it is
+// also gives its largest difference from the host's cold cells (max_abs_diff_s [s]); elsewhere it is
 // skipped with the reason.
 // Usage: build/bench/heatmap_bench [Google Benchmark flags]   (3 repetitions unless told)
 #include <algorithm>
@@ -50,11 +50,14 @@ std::string cudaMissing() {
                             : "this build has no CUDA backend (no nvcc at build time)";
 }
 
-/// The largest |cuda - serial| of the maps' times [s]; infinite where one has a time and the other not.
+/// The largest |cuda - host| of the maps' times [s], the host's cells cold as the device's are (the
+/// CPU backends' warm start moves a time within the fast search's bracket); infinite where one has
+/// a time and the other not.
 double largestCudaDifference(const Params& params, const std::vector<HeatmapRequest>& maps) {
   double worst = 0;
   for (const HeatmapRequest& m : maps) {
-    const std::vector<double> s = computeHeatmap(params, m, Backend::kSerial, 1).time;
+    const std::vector<double> s =
+        evaluateGrid(m.grid, Backend::kOmp, 0, [&](const Vec2& p) { return heatmapCell(params, m, p); });
     const std::vector<double> c = computeHeatmap(params, m, Backend::kCuda, 0).time;
     for (std::size_t k = 0; k < s.size(); ++k) {
       if (std::isnan(s[k]) != std::isnan(c[k])) worst = std::numeric_limits<double>::infinity();
