@@ -255,7 +255,10 @@ SSL_HD inline void recordCrossing(PursuitHint* hint, const Gap& gap, const Sampl
 //   shows in 600,000 random predictions). A step cannot jump over the
 //   acceptance then; it is only kept short for a narrow bracket: the gap over its closing rate,
 //   1 + 2·s/v_max (s the ball's speed at the step's start; it slows) or what the last step
-//   measured, at most kFastMaxStep_s.
+//   measured, at most kFastMaxStep_s. Once two full evaluations in a row are open, the closing
+//   rate they measured gives a Newton estimate of the crossing, and the crossing is bracketed there
+//   (NearSearch, as searchFastWarm does from a hint): safe for the same reason, and when the
+//   brackets miss, the steps go on from the latest open point.
 // - Interception: a robot waiting at rest cannot shadow the ball, and T(t) − t ≤ 0 can last a
 //   short while (the ball passing close by). Moving a target at rest by δ changes the time-optimal
 //   arrival by at most 2·sqrt(δ/a_max) (a rest-to-rest move of δ), and the ball moves at most s·h
@@ -263,7 +266,11 @@ SSL_HD inline void recordCrossing(PursuitHint* hint, const Gap& gap, const Sampl
 //   sqrt(h) = sqrt(b² + gap) − b, b = sqrt(s/a_max). Close to a crossing that is shorter than Δt
 //   and the method walks the grid point by point: a window shorter than Δt is found by both
 //   methods or by neither.
-SSL_HD inline PursuitResult searchFastFrom(const FastGap& f, Sample lo, double g_lo, PursuitHint* hint) {
+SSL_HD inline bool searchNear(const FastGap& f, const Sample& lo, double g_lo, double closing_rate, PursuitHint* hint,
+                              PursuitResult& out, Sample& latest_open, double& g_latest);
+
+SSL_HD inline PursuitResult searchFastFrom(const FastGap& f, Sample lo, double g_lo, PursuitHint* hint,
+                                           bool estimated = false) {
   const Gap& gap = *f.gap;
   const BallPath& path = *gap.path;
   const double h_min = f.h_min;
@@ -289,6 +296,21 @@ SSL_HD inline PursuitResult searchFastFrom(const FastGap& f, Sample lo, double g
     Sample hi = gap.ballAt(std::min(t_hi, path.t_end));
     const double g_hi = f.openBound(hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (hi.t - lo.t) : 0.0;
+    if (g_hi > 0 && gap.pursuit && !estimated && lo.evaluated && hi.evaluated && closing_rate > 0 &&
+        std::isfinite(closing_rate)) {
+      // Pursuit, two full evaluations still open: a Newton step with the closing rate they measured
+      // estimates the crossing; bracket it there (at most kWarmAttempts tries), else step on from
+      // the latest open point.
+      estimated = true;
+      PursuitResult out;
+      Sample latest = hi;
+      double g_latest = g_hi;
+      if (searchNear(f, hi, g_hi, closing_rate, hint, out, latest, g_latest)) return out;
+      lo = latest;
+      g_lo = g_latest;
+      closing_rate = 0;
+      continue;
+    }
     if (g_hi <= 0) {
       // Bracket [lo, hi] with g_lo > 0 ≥ g_hi: refine; `hi` stays the accepted end.
       double a = lo.t, fa = g_lo, fb = g_hi;
@@ -348,15 +370,106 @@ SSL_HD inline PursuitResult searchFastCold(const FastGap& f, PursuitHint* hint) 
 inline constexpr double kWarmBracket_s = 0.9 * kFastTimeTolerance_s;  // within the tolerance, rounding included
 inline constexpr int kWarmAttempts = 3;
 
+// The bracket attempts around an estimate of the crossing (pursuit only; see searchFastWarm): what
+// is known so far, and one attempt at a time.
+struct NearSearch {
+  const FastGap* f = nullptr;
+  double slope = -1.0;  ///< the gap's slope estimate near the crossing [s/s], < 0
+  Sample lo, hi;  ///< the latest open and the earliest closed sample known
+  double g_lo = 0, g_hi = 0;
+  bool have_lo = false, have_hi = false;
+
+  // A full evaluation seen: the secant to the other side's known exact value updates the slope.
+  SSL_HD void secant(const Sample& s, double g, const Sample& other, double g_other, bool have_other) {
+    if (!have_other || !other.evaluated || !(std::abs(s.t - other.t) >= kSlopeBase_s)) return;
+    const double m = (g - g_other) / (s.t - other.t);
+    if (m < 0 && std::isfinite(m)) slope = m;
+  }
+
+  // One bracket of width kWarmBracket_s around t_e; true with `out` set when it decides the search.
+  // Updates t_e (a Newton step from the point it evaluated) when it does not.
+  SSL_HD bool attempt(double& t_e, PursuitHint* hint, PursuitResult& out) {
+    const Gap& gap = *f->gap;
+    const BallPath& path = *gap.path;
+    const double w = kWarmBracket_s;
+    if (have_lo) t_e = std::max(t_e, lo.t + 0.5 * w);
+    if (have_hi) t_e = std::min(t_e, hi.t - 0.5 * w);
+    t_e = std::min(t_e, path.t_end);
+    if (!(t_e > f->t_start + w)) {  // at the start: the cold search's first evaluation
+      t_e = std::numeric_limits<double>::quiet_NaN();
+      return false;
+    }
+    // The grid interval (t_(k-1), t_k] holding t_e, cut to what is not known yet.
+    const double k = std::ceil(t_e / f->h_min - 1e-9);
+    double left = std::max((k - 1.0) * f->h_min, f->t_start);
+    double right = std::min(k * f->h_min, path.t_end);
+    if (have_lo && lo.t >= left) left = lo.t;
+    if (have_hi && hi.t <= right) right = hi.t;
+    const double b_t = std::min(std::max(t_e - 0.5 * w, left) + w, right);
+    const double a_t = std::max(b_t - w, left);
+    if (!(a_t < b_t)) {
+      t_e = std::numeric_limits<double>::quiet_NaN();
+      return false;
+    }
+    const bool a_known = have_lo && a_t == lo.t;
+    Sample a = a_known ? lo : gap.ballAt(a_t);
+    const double g_a = a_known ? g_lo : f->openBound(a);
+    if (g_a <= 0) {  // closed at a (evaluated): the crossing is before it
+      secant(a, g_a, lo, g_lo, have_lo);
+      hi = a;
+      g_hi = g_a;
+      have_hi = true;
+      t_e = a.t - g_a / slope;
+      return false;
+    }
+    lo = a;
+    g_lo = g_a;
+    have_lo = true;
+    const bool b_known = have_hi && b_t == hi.t;
+    Sample b = b_known ? hi : gap.ballAt(b_t);
+    const double g_b = b_known ? g_hi : f->open(b);
+    if (g_b <= 0) {
+      recordCrossing(hint, gap, b);
+      out = resultAt(gap, b, SearchMethod::kFast);
+      return true;
+    }
+    if (b.t >= path.t_end) {  // open at the path's end: never caught
+      if (hint != nullptr) hint->push(kInf, kInf);
+      out = resultUncaught(gap, b, SearchMethod::kFast);
+      return true;
+    }
+    secant(b, g_b, hi, g_hi, have_hi);
+    lo = b;
+    g_lo = g_b;
+    t_e = b.t - g_b / slope;
+    return false;
+  }
+};
+
+SSL_HD inline bool searchNear(const FastGap& f, const Sample& lo, double g_lo, double closing_rate, PursuitHint* hint,
+                              PursuitResult& out, Sample& latest_open, double& g_latest) {
+  NearSearch near;
+  near.f = &f;
+  near.slope = -closing_rate;
+  near.lo = lo;
+  near.g_lo = g_lo;
+  near.have_lo = true;
+  double t_e = lo.t + g_lo / closing_rate;
+  for (int attempt = 0; attempt < kWarmAttempts && std::isfinite(t_e); ++attempt) {
+    if (near.attempt(t_e, hint, out)) return true;
+  }
+  latest_open = near.lo;
+  g_latest = near.g_lo;
+  return false;
+}
+
 SSL_HD inline PursuitResult searchFastWarm(const FastGap& f, PursuitHint& hint) {
   const Gap& gap = *f.gap;
   const BallPath& path = *gap.path;
-  const double w = kWarmBracket_s;
-  const double slope = std::isfinite(hint.slope) && hint.slope < 0 ? hint.slope : -1.0;
+  NearSearch near;
+  near.f = &f;
+  if (std::isfinite(hint.slope) && hint.slope < 0) near.slope = hint.slope;
   double t_e = hint.estimate();
-  Sample lo, hi;  // the latest open and the earliest closed sample known
-  double g_lo = 0, g_hi = 0;
-  bool have_lo = false, have_hi = false;
   if (t_e >= path.t_end && path.t_end > f.t_start) {
     // The neighbour's ball got away (or the estimate is past the end): open at the path's end means
     // open all along, and the lower bound may tell.
@@ -366,52 +479,16 @@ SSL_HD inline PursuitResult searchFastWarm(const FastGap& f, PursuitHint& hint) 
       hint.push(kInf, kInf);
       return resultUncaught(gap, end, SearchMethod::kFast);
     }
-    hi = end;
-    g_hi = g_end;
-    have_hi = true;
-    t_e = end.t - g_end / slope;
+    near.hi = end;
+    near.g_hi = g_end;
+    near.have_hi = true;
+    t_e = end.t - g_end / near.slope;
   }
+  PursuitResult out;
   for (int attempt = 0; attempt < kWarmAttempts && std::isfinite(t_e); ++attempt) {
-    if (have_lo) t_e = std::max(t_e, lo.t + 0.5 * w);
-    if (have_hi) t_e = std::min(t_e, hi.t - 0.5 * w);
-    t_e = std::min(t_e, path.t_end);
-    if (!(t_e > f.t_start + w)) break;  // at the start: the cold search's first evaluation
-    // The grid interval (t_(k-1), t_k] holding t_e, cut to what is not known yet.
-    const double k = std::ceil(t_e / f.h_min - 1e-9);
-    double left = std::max((k - 1.0) * f.h_min, f.t_start);
-    double right = std::min(k * f.h_min, path.t_end);
-    if (have_lo && lo.t >= left) left = lo.t;
-    if (have_hi && hi.t <= right) right = hi.t;
-    const double b_t = std::min(std::max(t_e - 0.5 * w, left) + w, right);
-    const double a_t = std::max(b_t - w, left);
-    if (!(a_t < b_t)) break;
-    Sample a = have_lo && a_t == lo.t ? lo : gap.ballAt(a_t);
-    const double g_a = have_lo && a_t == lo.t ? g_lo : f.openBound(a);
-    if (g_a <= 0) {  // closed at a (evaluated): the crossing is before it
-      hi = a;
-      g_hi = g_a;
-      have_hi = true;
-      t_e = a.t - g_a / slope;
-      continue;
-    }
-    lo = a;
-    g_lo = g_a;
-    have_lo = true;
-    Sample b = have_hi && b_t == hi.t ? hi : gap.ballAt(b_t);
-    const double g_b = have_hi && b_t == hi.t ? g_hi : f.open(b);
-    if (g_b <= 0) {
-      recordCrossing(&hint, gap, b);
-      return resultAt(gap, b, SearchMethod::kFast);
-    }
-    if (b.t >= path.t_end) {  // open at the path's end: never caught
-      hint.push(kInf, kInf);
-      return resultUncaught(gap, b, SearchMethod::kFast);
-    }
-    lo = b;
-    g_lo = g_b;
-    t_e = b.t - g_b / slope;
+    if (near.attempt(t_e, &hint, out)) return out;
   }
-  if (have_lo) return searchFastFrom(f, lo, g_lo, &hint);
+  if (near.have_lo) return searchFastFrom(f, near.lo, near.g_lo, &hint, /*estimated=*/true);
   return searchFastCold(f, &hint);
 }
 
