@@ -74,6 +74,33 @@ SSL_HD inline double timeBallSlowerThan(const BallPath& path, double speed) {
   return ph.switch_time + (ph.switch_speed - speed) / -path.params.acc_roll;
 }
 
+// The ball's state at one time t of the search, and the robot's time to it once evaluated: what
+// resultAt reports when t is accepted, so that nothing is computed twice.
+struct Sample {
+  double t = 0;                   ///< [s]
+  double speed = 0;               ///< the ball's speed [m/s]
+  Vec2 point = Vec2::Zero();      ///< P(t) [m]
+  Vec2 ball_vel = Vec2::Zero();   ///< v(t) [m/s]
+  bool matchable = false;         ///< |v(t)| within v_max (by kSpeedMargin_mps): the robot can match it
+  bool evaluated = false;         ///< motion_time holds the full evaluation
+  double motion_time = kInf;      ///< the robot's time to P(t), arriving with the target velocity of
+                                  ///< the method (pursuit: v(t), ∞ when not matchable; else at rest) [s]
+};
+
+// The full evaluations of one search: how many, and the latest few (t, T(t) − t).
+struct EvaluationLog {
+  static constexpr int kSize = 8;
+  int count = 0;
+  double t[kSize] = {};      ///< [s]
+  double value[kSize] = {};  ///< T(t) − t [s]
+
+  SSL_HD void add(double t_s, double value_s) {
+    t[count % kSize] = t_s;
+    value[count % kSize] = value_s;
+    ++count;
+  }
+};
+
 // T(t) − t for one of the two methods, counting evaluations.
 struct Gap {
   const PredictParams* params;
@@ -81,56 +108,74 @@ struct Gap {
   const BallPath* path;
   bool pursuit;
   double detour;
-  int* evaluations;
+  EvaluationLog* log;
 
-  SSL_HD double robotTime(double t) const {
-    ++*evaluations;
-    const Vec2 target_vel = pursuit ? path->velocityAt(t) : Vec2::Zero();
-    if (pursuit && target_vel.norm() > params->robot.v_max - kSpeedMargin_mps) return kInf;
-    return predictRobotArrivalTime(sc->robot_pos, sc->robot_vel, path->positionAt(t), target_vel, params->robot) +
-           detour;
+  SSL_HD Sample ballAt(double t) const {
+    Sample s;
+    s.t = t;
+    s.point = path->positionAt(t);
+    s.speed = ballSpeedAt(path->phases, path->params, t);
+    s.ball_vel = path->dir * s.speed;  // path->velocityAt(t)
+    s.matchable = s.ball_vel.norm() <= params->robot.v_max - kSpeedMargin_mps;
+    return s;
   }
-  SSL_HD double operator()(double t) const { return robotTime(t) - t; }
+  // The velocity the method arrives with at s (pursuit: the ball's; interception: at rest).
+  SSL_HD Vec2 targetVelocity(const Sample& s) const { return pursuit ? s.ball_vel : Vec2::Zero(); }
 
-  // A lower bound on T(t) − t, cheap (no search over the split), where the robot starts within
-  // v_max; else the exact value.
-  SSL_HD double lowerBound(double t) const {
-    if (sc->robot_vel.norm() > params->robot.v_max) return (*this)(t);
-    const Vec2 target_vel = pursuit ? path->velocityAt(t) : Vec2::Zero();
-    if (pursuit && target_vel.norm() > params->robot.v_max - kSpeedMargin_mps) return kInf;
-    return robotArrivalTimeLowerBound(sc->robot_pos, sc->robot_vel, path->positionAt(t), target_vel,
-                                      params->robot) +
-           detour - t;
+  // The full evaluation of T at s (counted): its motion time.
+  SSL_HD void evaluate(Sample& s) const {
+    s.evaluated = true;
+    s.motion_time = pursuit && !s.matchable ? kInf
+                                            : predictRobotArrivalTime(sc->robot_pos, sc->robot_vel, s.point,
+                                                                      targetVelocity(s), params->robot);
+    log->add(s.t, value(s));
+  }
+  // T(t) − t of an evaluated sample.
+  SSL_HD double value(const Sample& s) const { return (s.motion_time + detour) - s.t; }
+
+  // A lower bound on T(t) − t at s, cheap (no search over the split), where the robot starts within
+  // v_max; else the exact value (s evaluated then).
+  SSL_HD double lowerBound(Sample& s) const {
+    if (sc->robot_vel.norm() > params->robot.v_max) {
+      evaluate(s);
+      return value(s);
+    }
+    if (pursuit && !s.matchable) return kInf;
+    return robotArrivalTimeLowerBound(sc->robot_pos, sc->robot_vel, s.point, targetVelocity(s), params->robot) +
+           detour - s.t;
   }
 };
 
-SSL_HD inline PursuitResult resultAt(const Gap& gap, double t, SearchMethod method) {
+// The result at an accepted sample: its own evaluation where it has one with the arrival velocity
+// reported (bit for bit what evaluating again would give), else the robot's time computed here.
+SSL_HD inline PursuitResult resultAt(const Gap& gap, const Sample& s, SearchMethod method) {
   PursuitResult r;
   r.method = method;
   r.mode = gap.pursuit ? PredictMode::kPursuit : PredictMode::kIntercept;
-  r.point = gap.path->positionAt(t);
-  r.ball_velocity = gap.path->velocityAt(t);
-  const bool matchable = r.ball_velocity.norm() <= gap.params->robot.v_max - kSpeedMargin_mps;
-  r.robot_velocity = gap.pursuit && matchable ? r.ball_velocity : Vec2::Zero();
+  r.point = s.point;
+  r.ball_velocity = s.ball_vel;
+  r.robot_velocity = gap.pursuit && s.matchable ? s.ball_vel : Vec2::Zero();
   r.detour_cost = gap.detour;
-  r.robot_motion_time = predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point, r.robot_velocity,
-                                                gap.params->robot);
+  r.robot_motion_time = s.evaluated && (s.matchable || !gap.pursuit)
+                            ? s.motion_time
+                            : predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point,
+                                                      r.robot_velocity, gap.params->robot);
   // The robot has the ball when both are there: T_k (the paper's T_best) when the robot is the
   // later one, the ball's time t when the robot waits for it.
-  r.time = std::max(r.robot_motion_time + gap.detour, t);
+  r.time = std::max(r.robot_motion_time + gap.detour, s.t);
   return r;
 }
 
 // Special cases: the ball stops, or leaves the field, first. The point is the stop point (reached
 // at rest) or the last point inside (reached as the method would: with the ball's velocity for
-// pursuit when the robot can match it, else at rest).
-SSL_HD inline PursuitResult resultUncaught(const Gap& gap, double t_last, SearchMethod method) {
-  PursuitResult r = resultAt(gap, t_last, method);
+// pursuit when the robot can match it, else at rest). `last` is the sample at the path's end.
+SSL_HD inline PursuitResult resultUncaught(const Gap& gap, const Sample& last, SearchMethod method) {
+  PursuitResult r = resultAt(gap, last, method);
   if (!std::isfinite(r.time)) {
     r.robot_velocity = Vec2::Zero();
     r.robot_motion_time = predictRobotArrivalTime(gap.sc->robot_pos, gap.sc->robot_vel, r.point, Vec2::Zero(),
                                                   gap.params->robot);
-    r.time = std::max(r.robot_motion_time + gap.detour, t_last);
+    r.time = std::max(r.robot_motion_time + gap.detour, last.t);
   }
   r.out_of_field = gap.path->leaves_field;
   r.ball_stopped = !gap.path->leaves_field;
@@ -148,18 +193,59 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
     if (t > path.t_end) {
       // P_k has left the field (or the ball has stopped): the last point inside is where the path
       // crosses the field line, between P_(k-1) and P_k; or the stop point.
-      return resultUncaught(gap, path.t_end, SearchMethod::kScan);
+      return resultUncaught(gap, gap.ballAt(path.t_end), SearchMethod::kScan);
     }
-    if (gap(t) <= threshold) {
-      return resultAt(gap, t, SearchMethod::kScan);
+    Sample s = gap.ballAt(t);
+    gap.evaluate(s);
+    if (gap.value(s) <= threshold) {
+      return resultAt(gap, s, SearchMethod::kScan);
     }
   }
 }
 
-// Case: fast. The same acceptance rule as the scan, found without evaluating every grid point:
-// step forward while the gap is open, with steps that cannot jump over the acceptance, then
-// refine the bracket by regula falsi (Illinois) to kFastTimeTolerance_s and report its accepted
-// end.
+// The fast search's view of the gap: open(s) > 0 while s is not yet accepted.
+struct FastGap {
+  const Gap* gap;
+  double threshold;
+  double h_min;  ///< the scan's grid step Δt [s]
+  double t_start;  ///< the search's first point [s]
+
+  SSL_HD double open(Sample& s) const {
+    gap->evaluate(s);
+    return gap->value(s) - threshold;
+  }
+  // While the cheap lower bound already keeps the gap open, it stands in for the gap: the steps
+  // it gives are no longer than the true gap would give.
+  SSL_HD double openBound(Sample& s) const {
+    const double bound = gap->lowerBound(s) - threshold;
+    return bound > 0 || s.evaluated ? bound : open(s);
+  }
+};
+
+// The slope of the gap at an accepted crossing, for the next problem's warm start: the secant to
+// the nearest full evaluation at least kSlopeBase_s away (closer ones are dominated by the 2D
+// model's own tolerance); NaN when there is none.
+inline constexpr double kSlopeBase_s = 1e-3;
+
+SSL_HD inline void recordCrossing(PursuitHint* hint, const Gap& gap, const Sample& accepted) {
+  if (hint == nullptr) return;
+  double slope = std::numeric_limits<double>::quiet_NaN();
+  double nearest = kInf;
+  const EvaluationLog& log = *gap.log;
+  const int kept = log.count < EvaluationLog::kSize ? log.count : EvaluationLog::kSize;
+  for (int k = 0; k < kept; ++k) {
+    const double dt = accepted.t - log.t[k];
+    if (std::abs(dt) >= kSlopeBase_s && std::abs(dt) < nearest && std::isfinite(log.value[k])) {
+      nearest = std::abs(dt);
+      slope = (gap.value(accepted) - log.value[k]) / dt;
+    }
+  }
+  hint->push(accepted.t, slope);
+}
+
+// Case: fast, from an open sample `lo` on (every grid point before it is open then: see below).
+// Step forward while the gap is open, with steps that cannot jump over the acceptance, then refine
+// the bracket by regula falsi (Illinois) to kFastTimeTolerance_s and report its accepted end.
 // How far may a step go? The steps land on points of the scan's own grid (t = kΔt: the last one
 // within the step, at least the next one), so the method evaluates only points the scan evaluates.
 // - Pursuit: the gap does not reopen once closed. A robot that reaches the ball's state at some
@@ -169,7 +255,10 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
 //   shows in 600,000 random predictions). A step cannot jump over the
 //   acceptance then; it is only kept short for a narrow bracket: the gap over its closing rate,
 //   1 + 2·s/v_max (s the ball's speed at the step's start; it slows) or what the last step
-//   measured, at most kFastMaxStep_s.
+//   measured, at most kFastMaxStep_s. Once two full evaluations in a row are open, the closing
+//   rate they measured gives a Newton estimate of the crossing, and the crossing is bracketed there
+//   (NearSearch, as searchFastWarm does from a hint): safe for the same reason, and when the
+//   brackets miss, the steps go on from the latest open point.
 // - Interception: a robot waiting at rest cannot shadow the ball, and T(t) − t ≤ 0 can last a
 //   short while (the ball passing close by). Moving a target at rest by δ changes the time-optimal
 //   arrival by at most 2·sqrt(δ/a_max) (a rest-to-rest move of δ), and the ball moves at most s·h
@@ -177,24 +266,23 @@ SSL_HD inline PursuitResult searchScan(const Gap& gap, double threshold, double 
 //   sqrt(h) = sqrt(b² + gap) − b, b = sqrt(s/a_max). Close to a crossing that is shorter than Δt
 //   and the method walks the grid point by point: a window shorter than Δt is found by both
 //   methods or by neither.
-SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double t_begin, double h_min) {
+SSL_HD inline bool searchNear(const FastGap& f, const Sample& lo, double g_lo, double closing_rate, PursuitHint* hint,
+                              PursuitResult& out, Sample& latest_open, double& g_latest);
+
+SSL_HD inline PursuitResult searchFastFrom(const FastGap& f, Sample lo, double g_lo, PursuitHint* hint,
+                                           bool estimated = false) {
+  const Gap& gap = *f.gap;
   const BallPath& path = *gap.path;
-  auto open = [&](double t) { return gap(t) - threshold; };  // > 0 while not yet accepted
-  // While the cheap lower bound already keeps the gap open, it stands in for the gap: the steps
-  // it gives are no longer than the true gap would give.
-  auto openBound = [&](double t) {
-    const double bound = gap.lowerBound(t) - threshold;
-    return bound > 0 ? bound : open(t);
-  };
-  double t_lo = std::min(t_begin, path.t_end);
-  double g_lo = openBound(t_lo);
-  if (g_lo <= 0) return resultAt(gap, t_lo, SearchMethod::kFast);
+  const double h_min = f.h_min;
   double closing_rate = 0;  // how fast the gap closed over the last step [s/s]
   const double max_step = kFastMaxStep_s;  // a copy: std::min takes references, which device
                                            // code cannot bind to a namespace-scope constant
   for (;;) {
-    if (t_lo >= path.t_end) return resultUncaught(gap, path.t_end, SearchMethod::kFast);
-    const double ball_speed = ballSpeedAt(path.phases, path.params, t_lo);
+    if (lo.t >= path.t_end) {
+      if (hint != nullptr) hint->push(kInf, kInf);  // no crossing: the path's end for a neighbour
+      return resultUncaught(gap, lo, SearchMethod::kFast);
+    }
+    const double ball_speed = lo.speed;
     const double rate = std::max(1.0 + 2.0 * ball_speed / gap.params->robot.v_max, closing_rate);
     double step = std::isfinite(g_lo) ? std::min(g_lo / rate, max_step) : max_step;
     if (!gap.pursuit && std::isfinite(g_lo)) {
@@ -203,23 +291,40 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
       step = std::min(step, root * root);
     }
     // On the scan's grid: the last grid point within the step, or the next one.
-    const double next = std::floor(t_lo / h_min + 1e-9) + 1.0;
-    double t_hi = std::max(next, std::floor((t_lo + step) / h_min + 1e-9)) * h_min;
-    t_hi = std::min(t_hi, path.t_end);
-    const double g_hi = openBound(t_hi);
-    closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (t_hi - t_lo) : 0.0;
+    const double next = std::floor(lo.t / h_min + 1e-9) + 1.0;
+    double t_hi = std::max(next, std::floor((lo.t + step) / h_min + 1e-9)) * h_min;
+    Sample hi = gap.ballAt(std::min(t_hi, path.t_end));
+    const double g_hi = f.openBound(hi);
+    closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (hi.t - lo.t) : 0.0;
+    if (g_hi > 0 && gap.pursuit && !estimated && lo.evaluated && hi.evaluated && closing_rate > 0 &&
+        std::isfinite(closing_rate)) {
+      // Pursuit, two full evaluations still open: a Newton step with the closing rate they measured
+      // estimates the crossing; bracket it there (at most kWarmAttempts tries), else step on from
+      // the latest open point.
+      estimated = true;
+      PursuitResult out;
+      Sample latest = hi;
+      double g_latest = g_hi;
+      if (searchNear(f, hi, g_hi, closing_rate, hint, out, latest, g_latest)) return out;
+      lo = latest;
+      g_lo = g_latest;
+      closing_rate = 0;
+      continue;
+    }
     if (g_hi <= 0) {
-      // Bracket [t_lo, t_hi] with g_lo > 0 ≥ g_hi: refine.
-      double a = t_lo, fa = g_lo, b = t_hi, fb = g_hi;
+      // Bracket [lo, hi] with g_lo > 0 ≥ g_hi: refine; `hi` stays the accepted end.
+      double a = lo.t, fa = g_lo, fb = g_hi;
       int side = 0;
-      while (b - a > kFastTimeTolerance_s) {
+      while (hi.t - a > kFastTimeTolerance_s) {
+        const double b = hi.t;
         double c = std::isfinite(fa) ? (a * fb - b * fa) / (fb - fa) : 0.5 * (a + b);
         // Keep c inside and away from the ends by a fraction of the bracket.
         const double guard = 0.05 * (b - a);
         c = std::clamp(c, a + guard, b - guard);
-        const double fc = open(c);
+        Sample mid = gap.ballAt(c);
+        const double fc = f.open(mid);
         if (fc <= 0) {
-          b = c;
+          hi = mid;
           fb = fc;
           if (side == -1 && std::isfinite(fa)) fa *= 0.5;
           side = -1;
@@ -230,19 +335,169 @@ SSL_HD inline PursuitResult searchFast(const Gap& gap, double threshold, double 
           side = 1;
         }
       }
-      return resultAt(gap, b, SearchMethod::kFast);
+      recordCrossing(hint, gap, hi);
+      return resultAt(gap, hi, SearchMethod::kFast);
     }
-    t_lo = t_hi;
+    lo = hi;
     g_lo = g_hi;
   }
 }
 
+// Case: fast, cold: from the search's first point.
+SSL_HD inline PursuitResult searchFastCold(const FastGap& f, PursuitHint* hint) {
+  const Gap& gap = *f.gap;
+  Sample lo = gap.ballAt(f.t_start);
+  const double g_lo = f.openBound(lo);
+  if (g_lo <= 0) {
+    if (hint != nullptr) hint->clear();  // accepted at the start: no crossing for a neighbour
+    return resultAt(gap, lo, SearchMethod::kFast);
+  }
+  return searchFastFrom(f, lo, g_lo, hint);
+}
+
+// Case: fast, warm-started (pursuit only): the crossing is first looked for in a bracket of width
+// kWarmBracket_s around the estimate the hint gives (a neighbouring problem's crossings), placed
+// within one interval (t_(k-1), t_k] of the scan's grid (its ends the search's start and the path's
+// end where they fall inside). Why that is safe: pursuit's gap does not reopen once closed (see
+// searchFastFrom), so an open point a means every grid point up to a is open, and a closed point b
+// means t_k is closed: with t_(k-1) ≤ a < b ≤ t_k, t_k is the scan's first accepted point, as the
+// cold search would find it, and b − a ≤ kFastTimeTolerance_s is the cold search's final bracket.
+// An open point at the path's end means the ball is never caught. A missed bracket gives a new
+// estimate (a Newton step with the hint's slope from the point just evaluated); after
+// kWarmAttempts the cold search takes over from the latest open point (or from the start when none
+// is known), so a wrong hint costs evaluations, never the answer. Interception has no such
+// monotonicity (its gap may close for a short while and reopen): it stays cold.
+inline constexpr double kWarmBracket_s = 0.9 * kFastTimeTolerance_s;  // within the tolerance, rounding included
+inline constexpr int kWarmAttempts = 3;
+
+// The bracket attempts around an estimate of the crossing (pursuit only; see searchFastWarm): what
+// is known so far, and one attempt at a time.
+struct NearSearch {
+  const FastGap* f = nullptr;
+  double slope = -1.0;  ///< the gap's slope estimate near the crossing [s/s], < 0
+  Sample lo, hi;  ///< the latest open and the earliest closed sample known
+  double g_lo = 0, g_hi = 0;
+  bool have_lo = false, have_hi = false;
+
+  // A full evaluation seen: the secant to the other side's known exact value updates the slope.
+  SSL_HD void secant(const Sample& s, double g, const Sample& other, double g_other, bool have_other) {
+    if (!have_other || !other.evaluated || !(std::abs(s.t - other.t) >= kSlopeBase_s)) return;
+    const double m = (g - g_other) / (s.t - other.t);
+    if (m < 0 && std::isfinite(m)) slope = m;
+  }
+
+  // One bracket of width kWarmBracket_s around t_e; true with `out` set when it decides the search.
+  // Updates t_e (a Newton step from the point it evaluated) when it does not.
+  SSL_HD bool attempt(double& t_e, PursuitHint* hint, PursuitResult& out) {
+    const Gap& gap = *f->gap;
+    const BallPath& path = *gap.path;
+    const double w = kWarmBracket_s;
+    if (have_lo) t_e = std::max(t_e, lo.t + 0.5 * w);
+    if (have_hi) t_e = std::min(t_e, hi.t - 0.5 * w);
+    t_e = std::min(t_e, path.t_end);
+    if (!(t_e > f->t_start + w)) {  // at the start: the cold search's first evaluation
+      t_e = std::numeric_limits<double>::quiet_NaN();
+      return false;
+    }
+    // The grid interval (t_(k-1), t_k] holding t_e, cut to what is not known yet.
+    const double k = std::ceil(t_e / f->h_min - 1e-9);
+    double left = std::max((k - 1.0) * f->h_min, f->t_start);
+    double right = std::min(k * f->h_min, path.t_end);
+    if (have_lo && lo.t >= left) left = lo.t;
+    if (have_hi && hi.t <= right) right = hi.t;
+    const double b_t = std::min(std::max(t_e - 0.5 * w, left) + w, right);
+    const double a_t = std::max(b_t - w, left);
+    if (!(a_t < b_t)) {
+      t_e = std::numeric_limits<double>::quiet_NaN();
+      return false;
+    }
+    const bool a_known = have_lo && a_t == lo.t;
+    Sample a = a_known ? lo : gap.ballAt(a_t);
+    const double g_a = a_known ? g_lo : f->openBound(a);
+    if (g_a <= 0) {  // closed at a (evaluated): the crossing is before it
+      secant(a, g_a, lo, g_lo, have_lo);
+      hi = a;
+      g_hi = g_a;
+      have_hi = true;
+      t_e = a.t - g_a / slope;
+      return false;
+    }
+    lo = a;
+    g_lo = g_a;
+    have_lo = true;
+    const bool b_known = have_hi && b_t == hi.t;
+    Sample b = b_known ? hi : gap.ballAt(b_t);
+    const double g_b = b_known ? g_hi : f->open(b);
+    if (g_b <= 0) {
+      recordCrossing(hint, gap, b);
+      out = resultAt(gap, b, SearchMethod::kFast);
+      return true;
+    }
+    if (b.t >= path.t_end) {  // open at the path's end: never caught
+      if (hint != nullptr) hint->push(kInf, kInf);
+      out = resultUncaught(gap, b, SearchMethod::kFast);
+      return true;
+    }
+    secant(b, g_b, hi, g_hi, have_hi);
+    lo = b;
+    g_lo = g_b;
+    t_e = b.t - g_b / slope;
+    return false;
+  }
+};
+
+SSL_HD inline bool searchNear(const FastGap& f, const Sample& lo, double g_lo, double closing_rate, PursuitHint* hint,
+                              PursuitResult& out, Sample& latest_open, double& g_latest) {
+  NearSearch near;
+  near.f = &f;
+  near.slope = -closing_rate;
+  near.lo = lo;
+  near.g_lo = g_lo;
+  near.have_lo = true;
+  double t_e = lo.t + g_lo / closing_rate;
+  for (int attempt = 0; attempt < kWarmAttempts && std::isfinite(t_e); ++attempt) {
+    if (near.attempt(t_e, hint, out)) return true;
+  }
+  latest_open = near.lo;
+  g_latest = near.g_lo;
+  return false;
+}
+
+SSL_HD inline PursuitResult searchFastWarm(const FastGap& f, PursuitHint& hint) {
+  const Gap& gap = *f.gap;
+  const BallPath& path = *gap.path;
+  NearSearch near;
+  near.f = &f;
+  if (std::isfinite(hint.slope) && hint.slope < 0) near.slope = hint.slope;
+  double t_e = hint.estimate();
+  if (t_e >= path.t_end && path.t_end > f.t_start) {
+    // The neighbour's ball got away (or the estimate is past the end): open at the path's end means
+    // open all along, and the lower bound may tell.
+    Sample end = gap.ballAt(path.t_end);
+    const double g_end = f.openBound(end);
+    if (g_end > 0) {
+      hint.push(kInf, kInf);
+      return resultUncaught(gap, end, SearchMethod::kFast);
+    }
+    near.hi = end;
+    near.g_hi = g_end;
+    near.have_hi = true;
+    t_e = end.t - g_end / near.slope;
+  }
+  PursuitResult out;
+  for (int attempt = 0; attempt < kWarmAttempts && std::isfinite(t_e); ++attempt) {
+    if (near.attempt(t_e, &hint, out)) return out;
+  }
+  if (near.have_lo) return searchFastFrom(f, near.lo, near.g_lo, &hint, /*estimated=*/true);
+  return searchFastCold(f, &hint);
+}
+
 SSL_HD inline PursuitResult search(const PredictParams& params, const PursuitScenario& sc, SearchMethod method,
-                                   bool pursuit) {
+                                   bool pursuit, PursuitHint* hint) {
   const BallPath path = makeBallPath(params, sc);
-  int evaluations = 0;
+  EvaluationLog log;
   const double detour = pursuit ? detourCost(params.pursuit, sc.robot_pos, sc.ball_pos, sc.ball_vel) : 0.0;
-  const Gap gap{&params, &sc, &path, pursuit, detour, &evaluations};
+  const Gap gap{&params, &sc, &path, pursuit, detour, &log};
   // Pursuit accepts |T − t| ≤ t_thres (Algorithm 1); interception, the robot at rest no later than
   // the ball (T ≤ t).
   const double threshold = pursuit ? params.pursuit.t_thres : 0.0;
@@ -251,13 +506,30 @@ SSL_HD inline PursuitResult search(const PredictParams& params, const PursuitSce
     r = searchScan(gap, threshold, params.pursuit.dt);
   } else {
     const double t_begin = pursuit ? timeBallSlowerThan(path, params.robot.v_max - 2 * kSpeedMargin_mps) : 0.0;
-    r = searchFast(gap, threshold, t_begin, params.pursuit.dt);
+    const FastGap f{&gap, threshold, params.pursuit.dt, std::min(t_begin, path.t_end)};
+    r = pursuit && hint != nullptr ? searchFastWarm(f, *hint) : searchFastCold(f, nullptr);
   }
-  r.iterations = evaluations;
+  r.iterations = log.count;
   return r;
 }
 
 }  // namespace detail::pursuit
+
+SSL_HD inline double PursuitHint::estimate() const {
+  // Quadratic, linear or constant extrapolation from the crossings at hand (∞: none, the ball got away).
+  if (!std::isfinite(t[0]) || !std::isfinite(t[1])) return t[0];
+  if (!std::isfinite(t[2])) return 2.0 * t[0] - t[1];
+  return 3.0 * t[0] - 3.0 * t[1] + t[2];
+}
+
+SSL_HD inline void PursuitHint::push(double crossing_s, double slope_sps) {
+  t[2] = t[1];
+  t[1] = t[0];
+  t[0] = crossing_s;
+  if (std::isfinite(slope_sps)) slope = slope_sps;
+}
+
+SSL_HD inline void PursuitHint::clear() { *this = PursuitHint{}; }
 
 SSL_HD inline double detourCost(const PursuitParams& params, const Vec2& robot_pos, const Vec2& ball_pos,
                                 const Vec2& ball_vel) {
@@ -270,22 +542,22 @@ SSL_HD inline double detourCost(const PursuitParams& params, const Vec2& robot_p
 }
 
 SSL_HD inline PursuitResult predictPursuit(const PredictParams& params, const PursuitScenario& scenario,
-                                           SearchMethod method) {
-  return detail::pursuit::search(params, scenario, method, /*pursuit=*/true);
+                                           SearchMethod method, PursuitHint* hint) {
+  return detail::pursuit::search(params, scenario, method, /*pursuit=*/true, hint);
 }
 
 SSL_HD inline PursuitResult predictInterception(const PredictParams& params, const PursuitScenario& scenario,
                                                 SearchMethod method) {
-  return detail::pursuit::search(params, scenario, method, /*pursuit=*/false);
+  return detail::pursuit::search(params, scenario, method, /*pursuit=*/false, nullptr);
 }
 
 SSL_HD inline PursuitResult predict(const PredictParams& params, const PursuitScenario& scenario, PredictMode mode,
-                                    SearchMethod method) {
+                                    SearchMethod method, PursuitHint* hint) {
   switch (mode) {
-    case PredictMode::kPursuit: return predictPursuit(params, scenario, method);
+    case PredictMode::kPursuit: return predictPursuit(params, scenario, method, hint);
     case PredictMode::kIntercept: return predictInterception(params, scenario, method);
     case PredictMode::kBest: {
-      PursuitResult pursuit = predictPursuit(params, scenario, method);
+      PursuitResult pursuit = predictPursuit(params, scenario, method, hint);
       PursuitResult intercept = predictInterception(params, scenario, method);
       const int total = pursuit.iterations + intercept.iterations;
       PursuitResult& best = intercept.time < pursuit.time ? intercept : pursuit;
