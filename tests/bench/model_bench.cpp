@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_main.hpp"
+#include "support/random_motion_queries.hpp"
 #include "ssltool/params/params.hpp"
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/model/ball_model.hpp"
@@ -37,10 +38,7 @@ struct Robot1DQuery {
   MotionLimits1D limits;
 };
 
-struct Robot2DQuery {
-  Vec2 p0, v0, pt, vt;  ///< [m], [m/s]
-  RobotParams robot;
-};
+using Robot2DQuery = test::RobotMotionQuery;
 
 std::vector<BallQuery> ballQueries() {
   std::mt19937_64 rng(kSeed);
@@ -74,17 +72,8 @@ std::vector<Robot1DQuery> robot1DQueries() {
 
 std::vector<Robot2DQuery> robot2DQueries() {
   std::mt19937_64 rng(kSeed + 2);
-  std::uniform_real_distribution<double> pos(-6.0, 6.0), vel(-3.0, 3.0), vmax(1.0, 4.0), amax(1.0, 6.0),
-      unit(0.0, 1.0);
   std::vector<Robot2DQuery> q(kQueries);
-  for (Robot2DQuery& r : q) {
-    r.robot = {vmax(rng), amax(rng)};
-    r.p0 = {pos(rng), pos(rng)};
-    r.pt = {pos(rng), pos(rng)};
-    r.v0 = {vel(rng), vel(rng)};
-    r.vt = {vel(rng), vel(rng)};
-    if (r.vt.norm() > r.robot.v_max) r.vt *= unit(rng) * r.robot.v_max / r.vt.norm();
-  }
+  for (Robot2DQuery& r : q) r = test::randomRobotMotionQuery(rng);
   return q;
 }
 

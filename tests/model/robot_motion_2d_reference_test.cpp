@@ -17,6 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/property.hpp"
+#include "support/random_motion_queries.hpp"
 #include "support/robot_motion_2d_reference.hpp"
 
 #include "ssltool/core/vec2.hpp"
@@ -25,24 +26,7 @@
 namespace ssl {
 namespace {
 
-struct Query {
-  Vec2 p0, v0, pt, vt;  ///< [m], [m/s]
-  RobotParams robot;
-};
-
-// model_bench's distribution: v_max 1..4 m/s, a_max 1..6 m/s², velocities ±3 m/s per axis.
-Query randomQuery(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> pos(-6.0, 6.0), vel(-3.0, 3.0), vmax(1.0, 4.0), amax(1.0, 6.0),
-      unit(0.0, 1.0);
-  Query q;
-  q.robot = {vmax(rng), amax(rng)};
-  q.p0 = {pos(rng), pos(rng)};
-  q.pt = {pos(rng), pos(rng)};
-  q.v0 = {vel(rng), vel(rng)};
-  q.vt = {vel(rng), vel(rng)};
-  if (q.vt.norm() > q.robot.v_max) q.vt *= unit(rng) * q.robot.v_max / q.vt.norm();
-  return q;
-}
+using Query = test::RobotMotionQuery;
 
 // Whether the profile of time `t` from q's start reaches q's target within the limits: sampled at
 // its end, integrated forward (midpoint acceleration, 4,000 steps), every segment's acceleration
@@ -103,7 +87,7 @@ TEST_CASE("the 2D time agrees with the implementation before issue #16 on 1,000,
   std::uint64_t agree = 0, smaller = 0, larger_ambiguous = 0, over_speed = 0;
   double largest_gain_s = 0;
   for (std::uint64_t i = 0; i < n; ++i) {
-    const Query q = randomQuery(rng);
+    const Query q = test::randomRobotMotionQuery(rng);
     over_speed += q.v0.norm() > q.robot.v_max;
     const double t_new = predictRobotArrivalTime(q.p0, q.v0, q.pt, q.vt, q.robot);
     const double t_old = reference_2d::predictRobotArrivalTime(q.p0, q.v0, q.pt, q.vt, q.robot);
