@@ -23,14 +23,18 @@ void validateWorldState(const WorldState& state, const FieldGeometry& field, std
   for (auto& team : seen) team.fill(-1);
   for (std::size_t i = 0; i < state.robots.size(); ++i) {
     const RobotState& r = state.robots[i];
+    // The key's name is made only for a message: a state's 22 robots are checked for every line of
+    // a batch (possession --input), and formatting four names each cost a tenth of the reading.
     const auto key = [&](const char* name) { return fmt::format("robots[{}].{}", i, name); };
     if (r.id < 0 || r.id > kMaxRobotId) {
       throw InputError(fmt::format("{}{}: expected an integer in 0..{}, got {}", label, key("id"), kMaxRobotId, r.id));
     }
-    checkPosition(field, r.pos, label, key("pos"));
-    checkSpeed(r.vel, label, key("vel"));
-    checkRange(r.orientation, kAngleRange_rad, "rad", label, key("orientation"));
-    checkRange(r.angular_velocity, kAngularSpeedRange_radps, "rad/s", label, key("angular_velocity"));
+    if (!isPlausiblePosition(field, r.pos)) checkPosition(field, r.pos, label, key("pos"));
+    if (!isPlausibleSpeed(r.vel)) checkSpeed(r.vel, label, key("vel"));
+    if (!kAngleRange_rad.contains(r.orientation)) checkRange(r.orientation, kAngleRange_rad, "rad", label, key("orientation"));
+    if (!kAngularSpeedRange_radps.contains(r.angular_velocity)) {
+      checkRange(r.angular_velocity, kAngularSpeedRange_radps, "rad/s", label, key("angular_velocity"));
+    }
     int& first = seen[r.team == TeamColor::kBlue ? 1 : 0][static_cast<std::size_t>(r.id)];
     if (first >= 0) {
       throw InputError(fmt::format("{}robots[{}]: {} robot {} appears twice (also robots[{}])", label, i,
