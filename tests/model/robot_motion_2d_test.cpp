@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/property.hpp"
+#include "support/random_motion_queries.hpp"
 
 #include "ssltool/core/angles.hpp"
 #include "ssltool/params/params.hpp"
@@ -321,15 +322,8 @@ TEST_CASE("2D start moving sideways: stays in the circle with the best such spli
 namespace {
 
 Case2D randomCase(std::mt19937_64& rng, std::uint64_t i) {
-  std::uniform_real_distribution<double> pos(-6.0, 6.0), vel(-3.0, 3.0), vmax(1.0, 4.0), amax(1.0, 6.0),
-      unit(0.0, 1.0);
-  Case2D c;
-  c.robot = {vmax(rng), amax(rng)};
-  c.p0 = {pos(rng), pos(rng)};
-  c.pt = {pos(rng), pos(rng)};
-  c.v0 = {vel(rng), vel(rng)};
-  c.vt = {vel(rng), vel(rng)};
-  if (c.vt.norm() > c.robot.v_max) c.vt *= unit(rng) * c.robot.v_max / c.vt.norm();
+  const test::RobotMotionQuery q = test::randomRobotMotionQuery(rng);
+  Case2D c{q.p0, q.v0, q.pt, q.vt, q.robot};
   switch (i % 8) {
     case 0: c.pt = c.p0; break;
     case 1: c.v0.setZero(); c.vt.setZero(); break;
