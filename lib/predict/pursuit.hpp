@@ -73,7 +73,9 @@ struct PursuitResult {
 /// an empty hint gives the cold search, and so does one cleared by a problem accepted at the
 /// search's start or by the caller (heatmapCell, at a cell without a time). The answer
 /// is the cold search's within kFastTimeTolerance_s, with the same first accepted grid point
-/// (predict/pursuit_impl.hpp, searchFastWarm, says why); interception ignores it.
+/// (predict/pursuit_impl.hpp, searchFastWarm, says why; where the robot's time falls faster than the
+/// ball's at the crossing, kSteepGapSlope, the search brackets as the cold one without estimates
+/// does, so that the reported time stays the cold one's); interception ignores it.
 struct PursuitHint {
   static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
   double t[3] = {kNone, kNone, kNone};  ///< the latest crossings, t[0] the latest; NaN: none, ∞: no

@@ -87,12 +87,20 @@ struct Sample {
                                   ///< the method (pursuit: v(t), ∞ when not matchable; else at rest) [s]
 };
 
-// The full evaluations of one search: how many, and the latest few (t, T(t) − t).
+// The full evaluations of one search: how many, and the latest few (t, T(t) − t); and how the
+// fast search went: whether it bracketed around an estimate (a hint's or a Newton step's), and the
+// gap's slope at its accepted crossing (see noteCrossing).
 struct EvaluationLog {
   static constexpr int kSize = 8;
   int count = 0;
   double t[kSize] = {};      ///< [s]
   double value[kSize] = {};  ///< T(t) − t [s]
+  bool estimated = false;    ///< a bracket was placed around an estimate of the crossing
+  double crossing_slope = std::numeric_limits<double>::quiet_NaN();  ///< d(T − t)/dt there [s/s]:
+                                                                      ///< NaN where no evaluation is
+                                                                      ///< kSlopeBase_s away
+  double near_slope = std::numeric_limits<double>::quiet_NaN();  ///< the bracket's slope estimate
+                                                                  ///< where it accepted (NaN: none)
 
   SSL_HD void add(double t_s, double value_s) {
     t[count % kSize] = t_s;
@@ -209,6 +217,7 @@ struct FastGap {
   double threshold;
   double h_min;  ///< the scan's grid step Δt [s]
   double t_start;  ///< the search's first point [s]
+  bool newton = true;  ///< pursuit may bracket around a Newton estimate (searchFastFrom)
 
   SSL_HD double open(Sample& s) const {
     gap->evaluate(s);
@@ -228,7 +237,6 @@ struct FastGap {
 inline constexpr double kSlopeBase_s = 1e-3;
 
 SSL_HD inline void recordCrossing(PursuitHint* hint, const Gap& gap, const Sample& accepted) {
-  if (hint == nullptr) return;
   double slope = std::numeric_limits<double>::quiet_NaN();
   double nearest = kInf;
   const EvaluationLog& log = *gap.log;
@@ -240,7 +248,8 @@ SSL_HD inline void recordCrossing(PursuitHint* hint, const Gap& gap, const Sampl
       slope = (gap.value(accepted) - log.value[k]) / dt;
     }
   }
-  hint->push(accepted.t, slope);
+  gap.log->crossing_slope = slope;
+  if (hint != nullptr) hint->push(accepted.t, slope);
 }
 
 // Case: fast, from an open sample `lo` on (every grid point before it is open then: see below).
@@ -296,12 +305,13 @@ SSL_HD inline PursuitResult searchFastFrom(const FastGap& f, Sample lo, double g
     Sample hi = gap.ballAt(std::min(t_hi, path.t_end));
     const double g_hi = f.openBound(hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (hi.t - lo.t) : 0.0;
-    if (g_hi > 0 && gap.pursuit && !estimated && lo.evaluated && hi.evaluated && closing_rate > 0 &&
+    if (g_hi > 0 && gap.pursuit && f.newton && !estimated && lo.evaluated && hi.evaluated && closing_rate > 0 &&
         std::isfinite(closing_rate)) {
       // Pursuit, two full evaluations still open: a Newton step with the closing rate they measured
       // estimates the crossing; bracket it there (at most kWarmAttempts tries), else step on from
       // the latest open point.
       estimated = true;
+      gap.log->estimated = true;
       PursuitResult out;
       Sample latest = hi;
       double g_latest = g_hi;
@@ -367,6 +377,12 @@ SSL_HD inline PursuitResult searchFastCold(const FastGap& f, PursuitHint* hint) 
 // kWarmAttempts the cold search takes over from the latest open point (or from the start when none
 // is known), so a wrong hint costs evaluations, never the answer. Interception has no such
 // monotonicity (its gap may close for a short while and reopen): it stays cold.
+// Where the gap falls faster than this at the crossing, the reported time T (= t + t_thres there)
+// falls faster than t (dT/dt = slope + 1 < −1 with a margin for the secant's error): any two
+// brackets of width kFastTimeTolerance_s may report times further apart than that tolerance. There
+// the search makes the same brackets as the search without estimates (search, below), so that
+// where the answer depends on the bracket, it is one answer [s/s].
+inline constexpr double kSteepGapSlope = -1.5;
 inline constexpr double kWarmBracket_s = 0.9 * kFastTimeTolerance_s;  // within the tolerance, rounding included
 inline constexpr int kWarmAttempts = 3;
 
@@ -375,6 +391,7 @@ inline constexpr int kWarmAttempts = 3;
 struct NearSearch {
   const FastGap* f = nullptr;
   double slope = -1.0;  ///< the gap's slope estimate near the crossing [s/s], < 0
+  bool slope_known = false;  ///< slope was measured (a hint's, a closing rate, a secant), not guessed
   Sample lo, hi;  ///< the latest open and the earliest closed sample known
   double g_lo = 0, g_hi = 0;
   bool have_lo = false, have_hi = false;
@@ -383,7 +400,10 @@ struct NearSearch {
   SSL_HD void secant(const Sample& s, double g, const Sample& other, double g_other, bool have_other) {
     if (!have_other || !other.evaluated || !(std::abs(s.t - other.t) >= kSlopeBase_s)) return;
     const double m = (g - g_other) / (s.t - other.t);
-    if (m < 0 && std::isfinite(m)) slope = m;
+    if (m < 0 && std::isfinite(m)) {
+      slope = m;
+      slope_known = true;
+    }
   }
 
   // One bracket of width kWarmBracket_s around t_e; true with `out` set when it decides the search.
@@ -430,6 +450,7 @@ struct NearSearch {
     const double g_b = b_known ? g_hi : f->open(b);
     if (g_b <= 0) {
       recordCrossing(hint, gap, b);
+      if (slope_known) gap.log->near_slope = slope;
       out = resultAt(gap, b, SearchMethod::kFast);
       return true;
     }
@@ -451,6 +472,7 @@ SSL_HD inline bool searchNear(const FastGap& f, const Sample& lo, double g_lo, d
   NearSearch near;
   near.f = &f;
   near.slope = -closing_rate;
+  near.slope_known = true;
   near.lo = lo;
   near.g_lo = g_lo;
   near.have_lo = true;
@@ -468,7 +490,10 @@ SSL_HD inline PursuitResult searchFastWarm(const FastGap& f, PursuitHint& hint) 
   const BallPath& path = *gap.path;
   NearSearch near;
   near.f = &f;
-  if (std::isfinite(hint.slope) && hint.slope < 0) near.slope = hint.slope;
+  if (std::isfinite(hint.slope) && hint.slope < 0) {
+    near.slope = hint.slope;
+    near.slope_known = true;
+  }
   double t_e = hint.estimate();
   if (t_e >= path.t_end && path.t_end > f.t_start) {
     // The neighbour's ball got away (or the estimate is past the end): open at the path's end means
@@ -485,6 +510,7 @@ SSL_HD inline PursuitResult searchFastWarm(const FastGap& f, PursuitHint& hint) 
     t_e = end.t - g_end / near.slope;
   }
   PursuitResult out;
+  if (std::isfinite(t_e)) gap.log->estimated = true;
   for (int attempt = 0; attempt < kWarmAttempts && std::isfinite(t_e); ++attempt) {
     if (near.attempt(t_e, &hint, out)) return out;
   }
@@ -507,7 +533,18 @@ SSL_HD inline PursuitResult search(const PredictParams& params, const PursuitSce
   } else {
     const double t_begin = pursuit ? timeBallSlowerThan(path, params.robot.v_max - 2 * kSpeedMargin_mps) : 0.0;
     const FastGap f{&gap, threshold, params.pursuit.dt, std::min(t_begin, path.t_end)};
+    const PursuitHint before = hint != nullptr ? *hint : PursuitHint{};
     r = pursuit && hint != nullptr ? searchFastWarm(f, *hint) : searchFastCold(f, nullptr);
+    const double slope = std::isfinite(log.crossing_slope) ? log.crossing_slope : log.near_slope;
+    if (log.estimated && !(slope >= kSteepGapSlope)) {
+      // Steep, or not known not to be: the reported time may move faster than the crossing, and a
+      // bracket placed elsewhere could move it by more than the tolerance. Search again the way
+      // without estimates does.
+      if (hint != nullptr) *hint = before;
+      FastGap plain = f;
+      plain.newton = false;
+      r = searchFastCold(plain, hint);
+    }
   }
   r.iterations = log.count;
   return r;

@@ -65,9 +65,10 @@ CellResults cellResults(const PredictParams& params, const HeatmapRequest& r, Se
 // the point within the ball's speed times that) and against the cold fast search (the same crossing:
 // the point within the ball's speed times kFastTimeTolerance_s); the CPU backends' times are the
 // warm walk's, bit for bit, serial and OpenMP alike. Returns the cells whose time differs from the
-// cold one by more than kFastTimeTolerance_s: both bracket the crossing to that, but the robot's time
-// there can change faster than the ball's (in front of the ball, where the robot turns round, and
-// where its best split flips).
+// cold one by more than kFastTimeTolerance_s: both bracket the crossing to that, and where the robot's
+// time there changes faster than the ball's (in front of the ball, where the robot turns round, and
+// where its best split flips) the warm search brackets as the cold one does (kSteepGapSlope); left
+// are cells whose slope the search misjudges.
 std::size_t checkWarmMap(const Params& params, const HeatmapRequest& r) {
   const double tol_scan = params.pursuit.dt + params.pursuit.t_thres;
   const CellResults warm = cellResults(params, r, SearchMethod::kFast, true);
@@ -225,7 +226,7 @@ TEST_CASE("warm-started cells agree with the scan and the cold search on every c
   for (double speed : {0.5, 1.5}) {
     CAPTURE(speed);
     const std::size_t off_cold = checkWarmMap(params, defaultMap(speed));
-    CHECK(off_cold <= 10);  // of 45,329 cells with a time: 4 at 1.5 m/s, on the line in front of the ball
+    CHECK(off_cold == 0);  // of 45,329 cells with a time (4 at 1.5 m/s before kSteepGapSlope, in front of the ball)
   }
 }
 
@@ -246,7 +247,8 @@ TEST_CASE("warm-started cells agree with the scan and the cold search on random 
     r.mode = m % 2 == 0 ? PredictMode::kPursuit : PredictMode::kBest;
     CAPTURE(m, r.ball_pos.transpose(), r.ball_vel.transpose(), r.robot_vel.transpose(), toString(r.mode));
     const std::size_t off_cold = checkWarmMap(params, r);
-    CHECK(off_cold <= r.grid.cells() / 50);  // seed 1 of 16 maps: at most 24 of 3,721 cells, by up to 0.9 ms
+    CHECK(off_cold <= r.grid.cells() / 500);  // seed 1 of 16 maps: none of 3,721 cells (24, by up to 0.9 ms,
+                                              // before kSteepGapSlope); 3 of 544,000 cells of 12 random 4 m x 4.5 m maps
   }
 }
 

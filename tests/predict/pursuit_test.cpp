@@ -240,8 +240,9 @@ TEST_CASE("a warm-started pursuit finds the cold search's crossing whatever the 
     REQUIRE(warm.out_of_field == cold.out_of_field);
     REQUIRE((warm.point - cold.point).norm() <= sc.ball_vel.norm() * kFastTimeTolerance_s + 1e-9);
     REQUIRE(std::abs(warm.time - scan.time) <= tol_t + 1e-9);
-    // Both bracket the crossing to kFastTimeTolerance_s; the robot's time there may change faster
-    // than the ball's (steep where the robot's best split flips), so a few times differ by more.
+    // Both bracket the crossing to kFastTimeTolerance_s; where the robot's time there changes
+    // faster than the ball's (steep where the robot's best split flips) the warm search brackets as
+    // the cold one does (kSteepGapSlope), so only a misjudged slope leaves a time further off.
     off_cold += std::abs(warm.time - cold.time) > kFastTimeTolerance_s;
     REQUIRE(warm.robot_motion_time ==
             predictRobotArrivalTime(sc.robot_pos, sc.robot_vel, warm.point, warm.robot_velocity, params.robot));
@@ -256,7 +257,7 @@ TEST_CASE("a warm-started pursuit finds the cold search's crossing whatever the 
       cold_evaluations += cold.iterations;
     }
   }
-  CHECK(off_cold <= std::max(1, n / 100));
+  CHECK(off_cold <= std::max(1, n / 1000));  // none of 20,000 (SSL_PROPERTY_COUNT=20000)
   // Given its own crossing, the search needs fewer full evaluations than from the start.
   CHECK(warm_evaluations < cold_evaluations);
 }
