@@ -19,15 +19,9 @@
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/core/detection.hpp"
 #include "ssltool/model/ball_params.hpp"
+#include "ssltool/model/chip_model.hpp"  // ChipBallDamping: the chip model of a geometry packet
 
 namespace ssl {
-
-/// The chip ball model of a geometry packet (ssl-facts.md §2): damping factors per hop [−].
-struct ChipBallDamping {
-  double xy_first_hop = 0;
-  double xy_other_hops = 0;
-  double z = 0;
-};
 
 /// What a geometry packet says, in SI units: the one decoding of SSL_GeometryData.
 struct VisionGeometry {
