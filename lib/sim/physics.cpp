@@ -22,11 +22,13 @@ constexpr double kGoalWallThickness_m = 0.02;
 // Restitution applies above this normal speed of approach [m/s]; slower contacts stop dead (Box2D's
 // default of 1 length unit/s, at the default scale).
 constexpr double kRestitutionThreshold_mps = 0.1;
-// Arc segments of a robot's outline: 24 over its ~293° arc sag by 0.5 mm at a 90 mm radius.
-constexpr int kArcSegments = 24;
-// Arc segments per Box2D polygon: 6 (7 arc vertices and the centre: b2_maxPolygonVertices is 8).
-constexpr int kSegmentsPerPolygon = 6;
-static_assert(kArcSegments % kSegmentsPerPolygon == 0 && kSegmentsPerPolygon + 2 <= b2_maxPolygonVertices);
+// A robot's outline is the polygon of kArcSegments + 1 points on its circle, the flat front the edge
+// that closes it: two fans of half the arc each (8 vertices, b2_maxPolygonVertices) and the triangle
+// between them. 14 segments over the ~293° arc sag by 1.5 mm; the points sit outside the circle by
+// half that, so the outline is within ±0.75 mm of the circle. Fewer fixtures make Box2D's broad phase
+// cheaper (it was most of a step's time with five).
+constexpr int kArcSegments = 14;
+static_assert(kArcSegments % 2 == 0 && kArcSegments / 2 + 1 <= b2_maxPolygonVertices);
 
 Vec2 rotated(const Vec2& v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -234,15 +236,25 @@ struct PhysicsWorld::Impl : b2ContactListener {
     ball_body->SetMassData(&mass);
   }
 
-  // A robot's outline in Box2D units: the arc and the flat front, inset by Box2D's polygon skin so that
-  // contacts happen at the true outline. The arc runs from +alpha to 2π − alpha, alpha the front's half
-  // angle; polygons fan out from the centre, the last one is the triangle of the flat front.
+  // A robot's outline in Box2D units (kArcSegments), with Box2D's polygon skin counted in, so that
+  // the flat front is at sim.center_to_dribbler and the arc at field.robot_radius on average.
   void addRobotFixtures(b2Body* body) const {
     const double skin = b2_polygonRadius;  // [Box2D units]
-    const double radius = field.robot_radius * scale - skin;
+    const double r = field.robot_radius * scale - skin;
     const double front = sim.center_to_dribbler * scale - skin;
-    const double alpha = std::acos(front / radius);
-    const double step = (2 * kPi - 2 * alpha) / kArcSegments;
+    // The vertices' radius and the front's half angle depend on each other: a fixed point, reached
+    // to rounding in a few rounds (the segment angle hardly changes with the radius).
+    double radius = r, alpha = std::acos(front / radius), step = 0;
+    for (int i = 0; i < 8; ++i) {
+      step = (2 * kPi - 2 * alpha) / kArcSegments;
+      radius = 2 * r / (1 + std::cos(0.5 * step));
+      alpha = std::acos(front / radius);
+    }
+    std::array<b2Vec2, kArcSegments + 1> arc;
+    for (int k = 0; k <= kArcSegments; ++k) {
+      const double angle = alpha + step * k;
+      arc[k] = b2Vec2(static_cast<float>(radius * std::cos(angle)), static_cast<float>(radius * std::sin(angle)));
+    }
     b2FixtureDef fixture;
     fixture.density = 1;
     fixture.friction = 0;
@@ -250,20 +262,13 @@ struct PhysicsWorld::Impl : b2ContactListener {
     fixture.restitutionThreshold = static_cast<float>(kRestitutionThreshold_mps * scale);
     b2PolygonShape polygon;
     fixture.shape = &polygon;
-    for (int p = 0; p < kArcSegments / kSegmentsPerPolygon; ++p) {
-      std::array<b2Vec2, kSegmentsPerPolygon + 2> v;
-      v[0] = b2Vec2(0, 0);
-      for (int k = 0; k <= kSegmentsPerPolygon; ++k) {
-        const double angle = alpha + step * (p * kSegmentsPerPolygon + k);
-        v[k + 1] = b2Vec2(static_cast<float>(radius * std::cos(angle)), static_cast<float>(radius * std::sin(angle)));
-      }
-      polygon.Set(v.data(), static_cast<int>(v.size()));
-      body->CreateFixture(&fixture);
-    }
-    const std::array<b2Vec2, 3> tri = {
-        b2Vec2(0, 0), b2Vec2(static_cast<float>(front), static_cast<float>(-radius * std::sin(alpha))),
-        b2Vec2(static_cast<float>(front), static_cast<float>(radius * std::sin(alpha)))};
-    polygon.Set(tri.data(), 3);
+    constexpr int kHalf = kArcSegments / 2;
+    polygon.Set(arc.data(), kHalf + 1);
+    body->CreateFixture(&fixture);
+    polygon.Set(arc.data() + kHalf, kHalf + 1);
+    body->CreateFixture(&fixture);
+    const std::array<b2Vec2, 3> middle = {arc[0], arc[kHalf], arc[kArcSegments]};
+    polygon.Set(middle.data(), 3);
     body->CreateFixture(&fixture);
   }
 
@@ -325,6 +330,15 @@ struct PhysicsWorld::Impl : b2ContactListener {
     r.body->SetAngularVelocity(r.set_omega);
   }
 
+  // True when the point p_R of robot r's frame accelerates (turning included) over this step faster
+  // than a dribbler holds a ball.
+  bool tooFastToHold(const Robot& r, const Vec2& p_R, double h) const {
+    const double theta = r.body->GetAngle();
+    const Vec2 v_start = pointVelocity(r.v_F, r.omega, theta, p_R);
+    const Vec2 v_end = pointVelocity(r.v_next, r.omega_next, theta + r.omega_mid * h, p_R);
+    return (v_end - v_start).norm() > sim.dribbler_release_acceleration * h;
+  }
+
   void kickAndDribble(double h) {
     for (auto& rp : robots) {
       Robot& r = *rp;
@@ -351,10 +365,8 @@ struct PhysicsWorld::Impl : b2ContactListener {
         }
       }
       if (holder == &r) {
-        const Vec2 v_start = pointVelocity(r.v_F, r.omega, theta, hold_R);
-        const Vec2 v_end = pointVelocity(r.v_next, r.omega_next, theta + r.omega_mid * h, hold_R);
-        if (!r.command.dribbler || (v_end - v_start).norm() > sim.dribbler_release_acceleration * h) {
-          ball_v = v_start;
+        if (!r.command.dribbler || tooFastToHold(r, hold_R, h)) {
+          ball_v = pointVelocity(r.v_F, r.omega, theta, hold_R);
           release();
         }
       } else if (holder == nullptr && r.command.dribbler && !airborne) {
@@ -362,7 +374,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
         if (b_R && std::abs(std::atan2(b_R->y(), b_R->x())) <= sim.dribbler_hold_angle) {
           const Vec2 p_R(frontContact(), b_R->y());
           const Vec2 front_v = pointVelocity(r.v_F, r.omega, theta, p_R);
-          if ((ball_v - front_v).norm() <= sim.dribbler_hold_speed) {
+          if ((ball_v - front_v).norm() <= sim.dribbler_hold_speed && !tooFastToHold(r, p_R, h)) {
             holder = &r;
             hold_R = p_R;
           }
@@ -518,13 +530,16 @@ void PhysicsWorld::addRobot(TeamColor team, int id, const Vec2& p_F, double thet
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.allowSleep = false;
+  def.bullet = true;  // continuous collision with other robots: at 6 m/s closing they would overlap by 3 cm
   def.position = w.toB2(p_F);
   def.angle = static_cast<float>(theta);
   def.userData.pointer = reinterpret_cast<std::uintptr_t>(robot.get());
   robot->body = w.world.CreateBody(&def);
   w.addRobotFixtures(robot->body);
+  // The mass centre at the robot's centre (Box2D's velocities are the mass centre's), the mass the sim's.
   b2MassData mass;
   robot->body->GetMassData(&mass);
+  mass.center = b2Vec2(0, 0);
   const float ratio = static_cast<float>(w.sim.robot_mass) / mass.mass;
   mass.mass *= ratio;
   mass.I *= ratio;

@@ -76,11 +76,11 @@ constexpr ParamKey<SimParams> kKeys[] = {
      "a hop lower than this ends the flight and the ball rolls; default 0.01 (Sumatra's minHopHeight) [2]",
      &SimParams::min_hop_height},
     {"sim.step", ParamRule::kPositive, kPhysicsStep_s, "s",
-     "longest step of the drive, ball and chip models; default 0.005 (the ER-Force simulator's 200 Hz) [7a]",
+     "longest physics step; default 0.005 (the ER-Force simulator's 200 Hz) [7a]",
      &SimParams::step},
     {"sim.substeps", ParamRule::kPositive, kIterations, "",
-     "Box2D steps per step (integer part); default 1: the ball is a bullet (continuous collision), so "
-     "finer steps buy no contacts [7c]",
+     "Box2D steps per step (integer part), the drive, ball and chip models applied at each; default 1: "
+     "the ball and the robots are bullets (continuous collision), so finer steps buy no contacts [7c]",
      &SimParams::substeps},
     {"sim.velocity_iterations", ParamRule::kPositive, kIterations, "",
      "Box2D's velocity iterations per Box2D step (integer part); default 8, Box2D's advice [7c]",

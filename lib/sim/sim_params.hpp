@@ -35,8 +35,8 @@ struct SimParams {
   double damping_xy_other_hops = 0;  ///< [−], in [0, 1]
   double damping_z = 0;              ///< [−], in [0, 1]
   double min_hop_height = 0;         ///< a hop lower than this ends the flight [m], > 0
-  double step = 0;                   ///< longest step of the ball and drive models [s], in (0, 0.005]
-  double substeps = 0;               ///< Box2D steps per step [−], integer part, ≥ 1
+  double step = 0;                   ///< longest physics step [s], in (0, 0.005]
+  double substeps = 0;               ///< Box2D steps per step, each with the drive and ball models [−], integer part, ≥ 1
   double velocity_iterations = 0;    ///< Box2D's velocity iterations [−], integer part, ≥ 1
   double position_iterations = 0;    ///< Box2D's position iterations [−], integer part, ≥ 1
   double world_scale = 0;            ///< Box2D length units per metre [−], > 0

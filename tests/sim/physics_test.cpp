@@ -42,14 +42,6 @@ RobotCommand globalVelocity(const Vec2& v, double omega = 0) {
   return c;
 }
 
-const SimRobot& robotOf(const std::vector<SimRobot>& robots, TeamColor team, int id) {
-  for (const SimRobot& r : robots) {
-    if (r.team == team && r.id == id) return r;
-  }
-  FAIL("no such robot");
-  return robots.front();
-}
-
 // Where a ball touching robot r's front centre sits, plus a gap [m].
 Vec2 frontSpot(const Params& p, const Vec2& robot, double theta, double gap) {
   const double d = p.sim.center_to_dribbler + p.field.ball_radius + gap;
@@ -103,7 +95,8 @@ TEST_CASE("a robot from rest reaches the command in v/a_max along the trapezoid,
 
 TEST_CASE("a robot turns up to its commanded angular speed in omega/alpha", "[sim][physics]") {
   Scene s;
-  const double w = 4.0, alpha = s.p.sim.angular_acceleration;  // 50 rad/s²: 0.08 s to 4 rad/s
+  const double w = 4.0;  // at sim.angular_acceleration 50 rad/s²: 0.08 s to 4 rad/s
+  REQUIRE(s.p.sim.angular_acceleration == 50.0);
   s.world.addRobot(TeamColor::kYellow, 3, Vec2(1, 1), 0);
   s.world.setCommand(TeamColor::kYellow, 3, globalVelocity(Vec2::Zero(), w));
   s.world.step(0.04);  // half-way: ω = alpha t = 2 rad/s, θ = alpha t²/2 = 0.04 rad
@@ -221,13 +214,14 @@ TEST_CASE("a chip lands at the ballistic distance, its hops follow the hop model
 TEST_CASE("two robots driven into each other never overlap by more than 5 mm", "[sim][physics]") {
   Scene s;
   // Both face +y, so that they meet on their round sides: their centres stay 2 r apart.
-  s.world.addRobot(TeamColor::kYellow, 0, Vec2(-0.5, 0), 0.5 * kPi);
-  s.world.addRobot(TeamColor::kBlue, 0, Vec2(0.5, 0), 0.5 * kPi);
-  s.world.setCommand(TeamColor::kYellow, 0, globalVelocity(Vec2(2, 0)));
-  s.world.setCommand(TeamColor::kBlue, 0, globalVelocity(Vec2(-2, 0)));
+  // At v_max (3 m/s) each: 6 m/s closing, 3 cm a step, which continuous collision must catch.
+  s.world.addRobot(TeamColor::kYellow, 0, Vec2(-1.5, 0), 0.5 * kPi);
+  s.world.addRobot(TeamColor::kBlue, 0, Vec2(1.5, 0), 0.5 * kPi);
+  s.world.setCommand(TeamColor::kYellow, 0, globalVelocity(Vec2(3, 0)));
+  s.world.setCommand(TeamColor::kBlue, 0, globalVelocity(Vec2(-3, 0)));
   const double r = s.p.field.robot_radius;
   double closest = 1e9;
-  for (int k = 0; k < 400; ++k) {  // 2 s: they meet after about 0.3 s and push for the rest
+  for (int k = 0; k < 400; ++k) {  // 2 s: they meet after about 0.9 s and push for the rest
     s.world.step(s.p.sim.step);
     const auto robots = s.world.robots();
     closest = std::min(closest, (robots[0].p_F - robots[1].p_F).norm());
@@ -263,7 +257,7 @@ TEST_CASE("a ball at 3 m/s into a wall comes back with the wall's restitution", 
 
 TEST_CASE("a ball at 3 m/s into a standing robot comes back with the restitution and momentum", "[sim][physics]") {
   Scene s;
-  s.world.addRobot(TeamColor::kBlue, 4, Vec2(0, 0), 0.5 * kPi);  // facing +y: the ball hits its round side
+  s.world.addRobot(TeamColor::kBlue, 4, Vec2(0, 0), kPi);  // facing the ball: a central hit on the flat front
   s.world.teleportBall(Vec2(-0.3, 0), Vec2(3, 0));
   const double h = 0.0005;
   double before = 3, after = 0;
