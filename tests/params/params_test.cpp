@@ -223,7 +223,7 @@ TEST_CASE("a Params is the prediction's parameters with the other sections", "[p
   const PredictParams& prediction = p;
   CHECK(&prediction.ball == &p.ball);
   CHECK(prediction.field.length == 12.0);
-  CHECK(toJson(p).size() == 8);
+  CHECK(toJson(p).size() == 9);  // ball, robot, pursuit, field, dribbler, trackline, possession, tracker, sim
 }
 
 }  // namespace ssl
