@@ -78,11 +78,12 @@ ssl_module(net SOURCES udp.cpp USES core)
 ssl_module(logfile SOURCES ssl_log.cpp log_summary.cpp log_record.cpp USES protocol net PRIVATE_LINK ZLIB::ZLIB)
 ssl_module(world SOURCES tracker_params.cpp robot_filter.cpp ball_filter.cpp tracker.cpp USES model)
 ssl_embed_params(world kTrackerParamsJson=data/params/tracker.json)
-ssl_module(sim SOURCES camera_model.cpp USES model protocol net)
+ssl_module(sim SOURCES camera_model.cpp referee_params.cpp referee.cpp USES model protocol net)
+ssl_embed_params(sim kRefereeParamsJson=data/params/referee.json)
 ssl_module(pipeline SOURCES log_world.cpp capture_steps.cpp capture_time_check.cpp USES logfile net protocol world sim)
 ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim protocol logfile)
 # The composition root of the parameters: Params, made of the sections the modules declare.
-ssl_module(params SOURCES params.cpp USES model predict dribbler imu world)
+ssl_module(params SOURCES params.cpp USES model predict dribbler imu world sim)
 
 if(SSL_HAVE_CUDA)
   # The heatmap kernel runs the SSL_HD headers of core/, model/, predict/ and compute/ on the

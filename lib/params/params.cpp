@@ -29,6 +29,7 @@ void forEachSection(P& params, F&& f) {
   f(params.trackline, tracklineParamsSection());
   f(params.possession, possessionParamsSection());
   f(params.tracker, trackerParamsSection());
+  f(params.referee, refereeParamsSection());
 }
 
 std::vector<std::string_view> sectionNames() {

@@ -22,6 +22,7 @@
 #include "ssltool/imu/trackline_params.hpp"
 #include "ssltool/predict/possession_params.hpp"
 #include "ssltool/predict/predict_params.hpp"
+#include "ssltool/sim/referee_params.hpp"
 #include "ssltool/world/tracker_params.hpp"
 
 namespace ssl {
@@ -33,6 +34,7 @@ struct Params : PredictParams {
   TracklineParams trackline;
   PossessionParams possession;
   TrackerParams tracker;
+  RefereeParams referee;
 
   /// The compiled-in defaults with Division A's field.
   static Params defaults();

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "ssltool/core/bounds.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/protocol/parse_message.hpp"
 #include "proto/ssl_gc_referee_message.pb.h"
@@ -156,53 +157,157 @@ std::string encodeVisionPacket(const CameraFrame& frame, const VisionGeometry* g
   return wrapper.SerializeAsString();
 }
 
+namespace {
+
+constexpr double kSecondsPerMicrosecond = 1e-6;
+constexpr double kMicrosecondsPerSecond = 1e6;
+/// The longest duration an uint32 µs field holds [s]: (2^32 − 1) µs.
+constexpr double kMaxUint32Duration_s = static_cast<double>(std::numeric_limits<std::uint32_t>::max()) * 1e-6;
+/// The longest duration a (s)int64 µs field is given here [s]: a year, far beyond any match.
+constexpr double kMaxInt64Duration_s = 365.0 * 86400.0;
+
+double seconds(std::int64_t microseconds) { return static_cast<double>(microseconds) * kSecondsPerMicrosecond; }
+
+/// `value_s` in µs for an uint32 field. @throws InputError naming `key` when out of [0, 4294.967295] s.
+std::uint32_t microsecondsUint32(double value_s, std::string_view key) {
+  if (!std::isfinite(value_s) || value_s < 0 || value_s > kMaxUint32Duration_s) {
+    throw InputError(fmt::format("referee: {}: expected a duration in [0, {}] s, got {}", key,
+                                 kMaxUint32Duration_s, value_s));
+  }
+  return static_cast<std::uint32_t>(std::llround(value_s * kMicrosecondsPerSecond));
+}
+
+/// `value_s` in µs for a signed 64-bit field. @throws InputError naming `key` when not finite or beyond a year.
+std::int64_t microsecondsInt64(double value_s, std::string_view key) {
+  if (!std::isfinite(value_s) || std::abs(value_s) > kMaxInt64Duration_s) {
+    throw InputError(fmt::format("referee: {}: expected a finite duration within ±{} s, got {}", key,
+                                 kMaxInt64Duration_s, value_s));
+  }
+  return static_cast<std::int64_t>(std::llround(value_s * kMicrosecondsPerSecond));
+}
+
+Referee_Command commandOf(const std::string& name) {
+  Referee_Command command{};
+  if (!Referee_Command_Parse(name, &command)) {
+    throw InputError(fmt::format("referee: unknown command {}", quotedValue(name)));
+  }
+  return command;
+}
+
+std::string commandName(Referee_Command command) {
+  std::string name = Referee_Command_Name(command);
+  if (name.empty()) name = fmt::format("COMMAND_{}", static_cast<int>(command));
+  return name;
+}
+
+RefereeTeamInfo teamInfoOf(const Referee_TeamInfo& wire) {
+  RefereeTeamInfo team;
+  team.score = wire.score();
+  team.red_cards = wire.red_cards();
+  for (std::uint32_t t_us : wire.yellow_card_times()) team.yellow_card_times.push_back(seconds(t_us));
+  team.yellow_cards = wire.yellow_cards();
+  team.timeouts = wire.timeouts();
+  team.timeout_time = seconds(wire.timeout_time());
+  if (wire.has_foul_counter()) team.foul_counter = wire.foul_counter();
+  if (wire.has_ball_placement_failures()) team.ball_placement_failures = wire.ball_placement_failures();
+  if (wire.has_can_place_ball()) team.can_place_ball = wire.can_place_ball();
+  if (wire.has_max_allowed_bots()) team.max_allowed_bots = wire.max_allowed_bots();
+  if (wire.has_bot_substitution_intent()) team.bot_substitution_intent = wire.bot_substitution_intent();
+  if (wire.has_ball_placement_failures_reached()) {
+    team.ball_placement_failures_reached = wire.ball_placement_failures_reached();
+  }
+  if (wire.has_bot_substitution_allowed()) team.bot_substitution_allowed = wire.bot_substitution_allowed();
+  if (wire.has_bot_substitutions_left()) team.bot_substitutions_left = wire.bot_substitutions_left();
+  if (wire.has_bot_substitution_time_left()) team.bot_substitution_time_left = seconds(wire.bot_substitution_time_left());
+  return team;
+}
+
+void fillTeamInfo(Referee_TeamInfo& wire, const RefereeTeamInfo& team, const std::string& name, int goalkeeper) {
+  wire.set_name(name);
+  wire.set_score(team.score);
+  wire.set_red_cards(team.red_cards);
+  for (double t : team.yellow_card_times) wire.add_yellow_card_times(microsecondsUint32(t, "yellow_card_times"));
+  wire.set_yellow_cards(team.yellow_cards);
+  wire.set_timeouts(team.timeouts);
+  wire.set_timeout_time(microsecondsUint32(team.timeout_time, "timeout_time"));
+  wire.set_goalkeeper(static_cast<std::uint32_t>(std::max(goalkeeper, 0)));
+  if (team.foul_counter) wire.set_foul_counter(*team.foul_counter);
+  if (team.ball_placement_failures) wire.set_ball_placement_failures(*team.ball_placement_failures);
+  if (team.can_place_ball) wire.set_can_place_ball(*team.can_place_ball);
+  if (team.max_allowed_bots) wire.set_max_allowed_bots(*team.max_allowed_bots);
+  if (team.bot_substitution_intent) wire.set_bot_substitution_intent(*team.bot_substitution_intent);
+  if (team.ball_placement_failures_reached) wire.set_ball_placement_failures_reached(*team.ball_placement_failures_reached);
+  if (team.bot_substitution_allowed) wire.set_bot_substitution_allowed(*team.bot_substitution_allowed);
+  if (team.bot_substitutions_left) wire.set_bot_substitutions_left(*team.bot_substitutions_left);
+  if (team.bot_substitution_time_left) {
+    wire.set_bot_substitution_time_left(microsecondsUint32(*team.bot_substitution_time_left, "bot_substitution_time_left"));
+  }
+}
+
+}  // namespace
+
 std::optional<RefereeMessage> decodeReferee(std::string_view payload) {
   Referee referee;
   if (!parseWhole(referee, payload)) return std::nullopt;
   RefereeMessage m;
   m.info.stage = Referee_Stage_Name(referee.stage());
-  m.info.command = Referee_Command_Name(referee.command());
+  m.info.command = commandName(referee.command());
   if (m.info.stage.empty()) m.info.stage = fmt::format("STAGE_{}", static_cast<int>(referee.stage()));
-  if (m.info.command.empty()) m.info.command = fmt::format("COMMAND_{}", static_cast<int>(referee.command()));
   m.info.yellow_goalkeeper = referee.yellow().goalkeeper() <= static_cast<std::uint32_t>(kMaxRobotId)
                                  ? static_cast<int>(referee.yellow().goalkeeper()) : -1;
   m.info.blue_goalkeeper = referee.blue().goalkeeper() <= static_cast<std::uint32_t>(kMaxRobotId)
                                ? static_cast<int>(referee.blue().goalkeeper()) : -1;
   m.command_counter = referee.command_counter();
   m.packet_timestamp_us = referee.packet_timestamp();
+  m.command_timestamp_us = referee.command_timestamp();
   m.yellow_name = referee.yellow().name();
   m.blue_name = referee.blue().name();
+  m.yellow = teamInfoOf(referee.yellow());
+  m.blue = teamInfoOf(referee.blue());
   if (referee.has_blue_team_on_positive_half()) m.blue_team_on_positive_half = referee.blue_team_on_positive_half();
+  if (referee.has_stage_time_left()) m.stage_time_left = seconds(referee.stage_time_left());
+  if (referee.has_designated_position() && std::isfinite(referee.designated_position().x()) &&
+      std::isfinite(referee.designated_position().y())) {
+    m.designated_position = Vec2(metres(referee.designated_position().x()), metres(referee.designated_position().y()));
+  }
+  if (referee.has_next_command()) m.next_command = commandName(referee.next_command());
+  if (referee.has_current_action_time_remaining()) {
+    m.current_action_time_remaining = seconds(referee.current_action_time_remaining());
+  }
+  if (referee.has_status_message()) m.status_message = referee.status_message();
   return m;
 }
 
 std::string encodeReferee(const RefereeMessage& message) {
   Referee referee;
   Referee_Stage stage{};
-  Referee_Command command{};
   if (!Referee_Stage_Parse(message.info.stage, &stage)) {
     throw InputError(fmt::format("referee: unknown stage {}", quotedValue(message.info.stage)));
   }
-  if (!Referee_Command_Parse(message.info.command, &command)) {
-    throw InputError(fmt::format("referee: unknown command {}", quotedValue(message.info.command)));
-  }
   referee.set_packet_timestamp(message.packet_timestamp_us);
   referee.set_stage(stage);
-  referee.set_command(command);
+  referee.set_command(commandOf(message.info.command));
   referee.set_command_counter(message.command_counter);
-  referee.set_command_timestamp(message.packet_timestamp_us);
-  auto fillTeam = [](Referee_TeamInfo& team, const std::string& name, int goalkeeper) {
-    team.set_name(name);
-    team.set_score(0);
-    team.set_red_cards(0);
-    team.set_yellow_cards(0);
-    team.set_timeouts(4);
-    team.set_timeout_time(300'000'000);
-    team.set_goalkeeper(static_cast<std::uint32_t>(std::max(goalkeeper, 0)));
-  };
-  fillTeam(*referee.mutable_yellow(), message.yellow_name, message.info.yellow_goalkeeper);
-  fillTeam(*referee.mutable_blue(), message.blue_name, message.info.blue_goalkeeper);
+  referee.set_command_timestamp(message.command_timestamp_us.value_or(message.packet_timestamp_us));
+  fillTeamInfo(*referee.mutable_yellow(), message.yellow, message.yellow_name, message.info.yellow_goalkeeper);
+  fillTeamInfo(*referee.mutable_blue(), message.blue, message.blue_name, message.info.blue_goalkeeper);
   if (message.blue_team_on_positive_half) referee.set_blue_team_on_positive_half(*message.blue_team_on_positive_half);
+  if (message.stage_time_left) referee.set_stage_time_left(microsecondsInt64(*message.stage_time_left, "stage_time_left"));
+  if (message.designated_position) {
+    const Vec2& p = *message.designated_position;
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || std::abs(p.x()) > kMaxLength_m || std::abs(p.y()) > kMaxLength_m) {
+      throw InputError(fmt::format("referee: designated_position: expected finite coordinates within ±{} m, got {},{}",
+                                   kMaxLength_m, p.x(), p.y()));
+    }
+    referee.mutable_designated_position()->set_x(millimetres(p.x()));
+    referee.mutable_designated_position()->set_y(millimetres(p.y()));
+  }
+  if (message.next_command) referee.set_next_command(commandOf(*message.next_command));
+  if (message.current_action_time_remaining) {
+    referee.set_current_action_time_remaining(
+        microsecondsInt64(*message.current_action_time_remaining, "current_action_time_remaining"));
+  }
+  if (message.status_message) referee.set_status_message(*message.status_message);
   return referee.SerializeAsString();
 }
 

@@ -3,7 +3,8 @@
 // Decoding takes a payload (a log message's or a datagram's bytes) and returns our plain types, so
 // that no other part of the library sees a protobuf: ssl-vision's SSL_WrapperPacket → CameraFrame
 // (core/detection.hpp) and VisionGeometry; the game controller's Referee → RefereeInfo
-// (core/world_state.hpp) plus its command counter and timestamp. Encoding goes the other way, for
+// (core/world_state.hpp) plus its command counter, timestamps, team infos, placement target
+// (mm → m), stage time and next command (µs → s). Encoding goes the other way, for
 // logs we generate and packets we send. A payload that does not parse is nullopt; detections with a
 // non-finite coordinate are dropped (a packet is never trusted to be sane).
 #pragma once
@@ -56,20 +57,56 @@ std::optional<VisionPacket> decodeVisionPacket(std::string_view payload);
 /// in the league's units.
 std::string encodeVisionPacket(const CameraFrame& frame, const VisionGeometry* geometry = nullptr);
 
-/// One decoded Referee message.
+/// One team's Referee.TeamInfo, less its name (RefereeMessage::yellow_name, blue_name) and its
+/// goalkeeper (RefereeInfo::yellow_goalkeeper, blue_goalkeeper): the scores, cards, timeouts and
+/// counters. Durations in seconds (the wire's µs converted here); the proto's optional fields are
+/// optionals, absent ones not sent. The defaults are what the game controller starts a match with
+/// (ssl-facts.md §1b: 4 timeouts, 5 min of timeout time).
+struct RefereeTeamInfo {
+  std::uint32_t score = 0;
+  std::uint32_t red_cards = 0;
+  std::vector<double> yellow_card_times;  ///< time left of each active yellow card [s], ascending, in [0, 4294.967295]
+  std::uint32_t yellow_cards = 0;         ///< every yellow card so far
+  std::uint32_t timeouts = 4;             ///< timeouts left
+  double timeout_time = 300;              ///< timeout time left [s], in [0, 4294.967295]
+  std::optional<std::uint32_t> foul_counter;
+  std::optional<std::uint32_t> ball_placement_failures;  ///< consecutive failures
+  std::optional<bool> can_place_ball;
+  std::optional<std::uint32_t> max_allowed_bots;
+  std::optional<bool> bot_substitution_intent;
+  std::optional<bool> ball_placement_failures_reached;
+  std::optional<bool> bot_substitution_allowed;
+  std::optional<std::uint32_t> bot_substitutions_left;
+  std::optional<double> bot_substitution_time_left;  ///< [s], in [0, 4294.967295]
+
+  bool operator==(const RefereeTeamInfo&) const = default;
+};
+
+/// One decoded Referee message. Not carried: game events and their proposals, match_type,
+/// source_identifier, hull_color (decoding drops them, encoding leaves them out).
 struct RefereeMessage {
   RefereeInfo info;
   std::uint32_t command_counter = 0;
   std::uint64_t packet_timestamp_us = 0;  ///< [µs since the Unix epoch]
   std::string yellow_name, blue_name;
   std::optional<bool> blue_team_on_positive_half;
+  RefereeTeamInfo yellow, blue;
+  /// When the current command was issued [µs since the Unix epoch]; encoding sends
+  /// packet_timestamp_us when absent; always present decoded.
+  std::optional<std::uint64_t> command_timestamp_us;
+  std::optional<double> stage_time_left;      ///< [s], negative once the stage overruns (wire: sint64 µs)
+  std::optional<Vec2> designated_position;    ///< ball placement target p_F [m] (wire: mm, float)
+  std::optional<std::string> next_command;    ///< a Command name: what follows the current stoppage
+  std::optional<double> current_action_time_remaining;  ///< [s], may be negative (wire: int64 µs)
+  std::optional<std::string> status_message;  ///< for spectators: e.g. the reason of a stoppage
 };
 
 /// @return nullopt when `payload` is not a Referee message.
 std::optional<RefereeMessage> decodeReferee(std::string_view payload);
 
-/// A Referee message. @throws InputError when `message.info.stage` or `.command` is not a name of
-/// the game controller's Stage / Command enums.
+/// A Referee message. @throws InputError when `message.info.stage`, `.command` or `.next_command`
+/// is not a name of the game controller's Stage / Command enums, or a duration is not finite or
+/// outside what its wire field holds (the team infos' [0, 4294.967295] s).
 std::string encodeReferee(const RefereeMessage& message);
 
 /// What `ssltool log info` counts of a packet, without the checks decodeVisionPacket makes on the

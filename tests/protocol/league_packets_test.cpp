@@ -133,5 +133,119 @@ TEST_CASE("a referee message round trips with its names and goalkeepers") {
   CHECK_THROWS_AS(encodeReferee(m), InputError);
 }
 
+TEST_CASE("a referee message round trips with its team infos, placement target, stage time and next command") {
+  RefereeMessage m;
+  m.info = {"NORMAL_FIRST_HALF", "STOP", 2, 7};
+  m.command_counter = 42;
+  m.packet_timestamp_us = 1'700'000'123'000'000;
+  m.command_timestamp_us = 1'700'000'120'500'000;
+  m.yellow_name = "Yellow FC";
+  m.blue_name = "Blue United";
+  m.blue_team_on_positive_half = false;
+  m.yellow.score = 2;
+  m.yellow.red_cards = 1;
+  m.yellow.yellow_card_times = {12.5, 97.25};
+  m.yellow.yellow_cards = 3;
+  m.yellow.timeouts = 3;
+  m.yellow.timeout_time = 212.75;
+  m.yellow.foul_counter = 7;
+  m.yellow.ball_placement_failures = 1;
+  m.yellow.can_place_ball = false;
+  m.yellow.max_allowed_bots = 10;
+  m.yellow.bot_substitution_intent = true;
+  m.yellow.ball_placement_failures_reached = false;
+  m.yellow.bot_substitution_allowed = true;
+  m.yellow.bot_substitutions_left = 4;
+  m.yellow.bot_substitution_time_left = 9.5;
+  m.blue.score = 1;
+  m.blue.foul_counter = 0;
+  m.blue.can_place_ball = true;
+  m.blue.max_allowed_bots = 11;
+  m.stage_time_left = -1.25;               // overrun: negative on the wire too
+  m.designated_position = Vec2(-4.3, 2.8);  // a goal kick's corner, Division A
+  m.next_command = "DIRECT_FREE_BLUE";
+  m.current_action_time_remaining = 4.5;
+  m.status_message = "ball left the field over the goal line";
+  const std::string bytes = encodeReferee(m);
+
+  // The wire in the league's units: µs and mm (4.3 m -> -4300 mm as a float).
+  Referee wire;
+  REQUIRE(wire.ParseFromString(bytes));
+  CHECK(wire.command_timestamp() == 1'700'000'120'500'000u);
+  CHECK(wire.stage_time_left() == -1'250'000);
+  CHECK(wire.designated_position().x() == -4300.0f);
+  CHECK(wire.designated_position().y() == 2800.0f);
+  CHECK(wire.next_command() == Referee::DIRECT_FREE_BLUE);
+  CHECK(wire.current_action_time_remaining() == 4'500'000);
+  REQUIRE(wire.yellow().yellow_card_times_size() == 2);
+  CHECK(wire.yellow().yellow_card_times(0) == 12'500'000u);
+  CHECK(wire.yellow().yellow_card_times(1) == 97'250'000u);
+  CHECK(wire.yellow().timeout_time() == 212'750'000u);
+  CHECK(wire.yellow().bot_substitution_time_left() == 9'500'000u);
+  CHECK(wire.yellow().goalkeeper() == 2);
+  CHECK(wire.blue().goalkeeper() == 7);
+  CHECK(wire.blue().timeouts() == 4);                // the defaults: the game controller's 4 timeouts
+  CHECK(wire.blue().timeout_time() == 300'000'000u);  // and 5 min of timeout time
+  CHECK_FALSE(wire.blue().has_ball_placement_failures());  // absent optionals stay absent
+  CHECK_FALSE(wire.blue().has_bot_substitution_intent());
+
+  const auto back = decodeReferee(bytes);
+  REQUIRE(back);
+  CHECK(back->info.stage == "NORMAL_FIRST_HALF");
+  CHECK(back->info.command == "STOP");
+  CHECK(back->command_counter == 42);
+  CHECK(back->packet_timestamp_us == m.packet_timestamp_us);
+  CHECK(back->command_timestamp_us == m.command_timestamp_us);
+  CHECK(back->blue_team_on_positive_half == std::optional<bool>(false));
+  // Durations chosen as whole µs and counters: exact both ways.
+  CHECK(back->yellow == m.yellow);
+  CHECK(back->blue == m.blue);
+  REQUIRE(back->stage_time_left);
+  CHECK(*back->stage_time_left == -1.25);
+  // mm as float: -4300 and 2800 are exact floats, and back in m within a double's rounding of 1e-3 x.
+  REQUIRE(back->designated_position);
+  CHECK(back->designated_position->x() == Approx(-4.3).margin(1e-12));
+  CHECK(back->designated_position->y() == Approx(2.8).margin(1e-12));
+  CHECK(back->next_command == m.next_command);
+  CHECK(back->current_action_time_remaining == m.current_action_time_remaining);
+  CHECK(back->status_message == m.status_message);
+  // Encoding the decoded message gives the same bytes.
+  CHECK(encodeReferee(*back) == bytes);
+}
+
+TEST_CASE("a referee message without the new fields is sent without them, and bad values are refused") {
+  RefereeMessage m;
+  m.info = {"NORMAL_FIRST_HALF_PRE", "HALT", 0, 0};
+  m.packet_timestamp_us = 5'000'000;
+  Referee wire;
+  REQUIRE(wire.ParseFromString(encodeReferee(m)));
+  CHECK(wire.command_timestamp() == 5'000'000u);  // the packet's time when none is given
+  CHECK_FALSE(wire.has_stage_time_left());
+  CHECK_FALSE(wire.has_designated_position());
+  CHECK_FALSE(wire.has_next_command());
+  CHECK_FALSE(wire.yellow().has_foul_counter());
+  const auto back = decodeReferee(wire.SerializeAsString());
+  REQUIRE(back);
+  CHECK_FALSE(back->designated_position);
+  CHECK_FALSE(back->next_command);
+  CHECK_FALSE(back->yellow.foul_counter);
+
+  RefereeMessage bad = m;
+  bad.next_command = "PENALTY_FOR_EVERYONE";
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
+  bad = m;
+  bad.yellow.yellow_card_times = {-1.0};
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
+  bad = m;
+  bad.blue.timeout_time = 5000.0;  // beyond (2^32 - 1) us
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
+  bad = m;
+  bad.stage_time_left = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
+  bad = m;
+  bad.designated_position = Vec2(std::numeric_limits<double>::infinity(), 0.0);
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
+}
+
 }  // namespace
 }  // namespace ssl
