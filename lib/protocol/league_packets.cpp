@@ -244,6 +244,211 @@ void fillTeamInfo(Referee_TeamInfo& wire, const RefereeTeamInfo& team, const std
   }
 }
 
+Team wireTeam(TeamColor team) { return team == TeamColor::kYellow ? Team::YELLOW : Team::BLUE; }
+std::optional<TeamColor> teamOf(Team team) {
+  if (team == Team::YELLOW) return TeamColor::kYellow;
+  if (team == Team::BLUE) return TeamColor::kBlue;
+  return std::nullopt;
+}
+std::optional<int> botOf(bool has, std::uint32_t id) {
+  if (!has || id > static_cast<std::uint32_t>(kMaxRobotId)) return std::nullopt;
+  return static_cast<int>(id);
+}
+std::optional<double> floatOf(bool has, float value) {
+  if (!has || !std::isfinite(value)) return std::nullopt;
+  return static_cast<double>(value);
+}
+std::optional<Vec2> locationOf(bool has, const Vector2& v) {
+  if (!has || !std::isfinite(v.x()) || !std::isfinite(v.y())) return std::nullopt;
+  return Vec2(v.x(), v.y());
+}
+
+bool isFinite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+// The fields most sub-messages share (by_team = 1, by_bot = 2, location = 3).
+template <class M>
+void readCommon(const M& m, RefereeGameEvent& e) {
+  e.by_team = teamOf(m.by_team());
+  e.by_bot = botOf(m.has_by_bot(), m.by_bot());
+  e.location = locationOf(m.has_location(), m.location());
+}
+
+RefereeGameEvent gameEventOf(const GameEvent& wire) {
+  RefereeGameEvent e;
+  e.type = GameEvent_Type_Name(wire.type());
+  if (e.type.empty()) e.type = fmt::format("GAME_EVENT_{}", static_cast<int>(wire.type()));
+  if (wire.has_created_timestamp()) e.created_timestamp_us = wire.created_timestamp();
+  switch (wire.event_case()) {
+    case GameEvent::kBallLeftFieldTouchLine: readCommon(wire.ball_left_field_touch_line(), e); break;
+    case GameEvent::kBallLeftFieldGoalLine: readCommon(wire.ball_left_field_goal_line(), e); break;
+    case GameEvent::kPossibleGoal:
+    case GameEvent::kGoal:
+    case GameEvent::kInvalidGoal: {
+      const GameEvent::Goal& g = wire.event_case() == GameEvent::kGoal         ? wire.goal()
+                                 : wire.event_case() == GameEvent::kInvalidGoal ? wire.invalid_goal()
+                                                                                : wire.possible_goal();
+      e.by_team = teamOf(g.by_team());
+      if (g.has_kicking_team()) e.kicking_team = teamOf(g.kicking_team());
+      e.by_bot = botOf(g.has_kicking_bot(), g.kicking_bot());
+      e.location = locationOf(g.has_location(), g.location());
+      e.max_ball_height = floatOf(g.has_max_ball_height(), g.max_ball_height());
+      break;
+    }
+    case GameEvent::kBotTooFastInStop:
+      readCommon(wire.bot_too_fast_in_stop(), e);
+      e.speed = floatOf(wire.bot_too_fast_in_stop().has_speed(), wire.bot_too_fast_in_stop().speed());
+      break;
+    case GameEvent::kDefenderTooCloseToKickPoint:
+      readCommon(wire.defender_too_close_to_kick_point(), e);
+      e.distance = floatOf(wire.defender_too_close_to_kick_point().has_distance(),
+                           wire.defender_too_close_to_kick_point().distance());
+      break;
+    case GameEvent::kDefenderInDefenseArea:
+      readCommon(wire.defender_in_defense_area(), e);
+      e.distance = floatOf(wire.defender_in_defense_area().has_distance(), wire.defender_in_defense_area().distance());
+      break;
+    case GameEvent::kBotKickedBallTooFast:
+      readCommon(wire.bot_kicked_ball_too_fast(), e);
+      e.speed = floatOf(wire.bot_kicked_ball_too_fast().has_initial_ball_speed(),
+                        wire.bot_kicked_ball_too_fast().initial_ball_speed());
+      break;
+    case GameEvent::kBotCrashUnique: {
+      const GameEvent::BotCrashUnique& c = wire.bot_crash_unique();
+      e.by_team = teamOf(c.by_team());
+      e.by_bot = botOf(c.has_violator(), c.violator());
+      e.other_bot = botOf(c.has_victim(), c.victim());
+      e.location = locationOf(c.has_location(), c.location());
+      e.speed = floatOf(c.has_crash_speed(), c.crash_speed());
+      e.speed_difference = floatOf(c.has_speed_diff(), c.speed_diff());
+      break;
+    }
+    case GameEvent::kBotCrashDrawn: {
+      const GameEvent::BotCrashDrawn& c = wire.bot_crash_drawn();
+      e.by_bot = botOf(c.has_bot_yellow(), c.bot_yellow());
+      e.other_bot = botOf(c.has_bot_blue(), c.bot_blue());
+      e.location = locationOf(c.has_location(), c.location());
+      e.speed = floatOf(c.has_crash_speed(), c.crash_speed());
+      e.speed_difference = floatOf(c.has_speed_diff(), c.speed_diff());
+      break;
+    }
+    case GameEvent::kNoProgressInGame:
+      e.location = locationOf(wire.no_progress_in_game().has_location(), wire.no_progress_in_game().location());
+      e.time = floatOf(wire.no_progress_in_game().has_time(), wire.no_progress_in_game().time());
+      break;
+    default: break;
+  }
+  return e;
+}
+
+/// A game event's float field. @throws InputError naming `key` when not finite or beyond ±1e6.
+float wireFloat(double value, std::string_view key) {
+  constexpr double kMaxEventValue = 1e6;  // any speed [m/s], distance [m] or time [s] of an event
+  if (!std::isfinite(value) || std::abs(value) > kMaxEventValue) {
+    throw InputError(fmt::format("referee: game event {}: expected a finite value within ±{:g}, got {}", key,
+                                 kMaxEventValue, value));
+  }
+  return static_cast<float>(value);
+}
+
+void fillGameEvent(GameEvent& wire, const RefereeGameEvent& e) {
+  GameEvent_Type type{};
+  if (!GameEvent_Type_Parse(e.type, &type)) {
+    throw InputError(fmt::format("referee: unknown game event type {}", quotedValue(e.type)));
+  }
+  wire.set_type(type);
+  if (e.created_timestamp_us) wire.set_created_timestamp(*e.created_timestamp_us);
+  const auto team = [&]() {
+    if (!e.by_team) throw InputError(fmt::format("referee: game event {}: by_team is required", e.type));
+    return wireTeam(*e.by_team);
+  };
+  const auto bot = [&](const std::optional<int>& id, std::string_view key) {
+    if (*id < 0 || *id > kMaxRobotId) {
+      throw InputError(fmt::format("referee: game event {}: {}: expected 0..{}, got {}", e.type, key, kMaxRobotId, *id));
+    }
+    return static_cast<std::uint32_t>(*id);
+  };
+  const auto location = [&](Vector2& v) {
+    if (!isFinite(*e.location) || std::abs(e.location->x()) > kMaxLength_m || std::abs(e.location->y()) > kMaxLength_m) {
+      throw InputError(fmt::format("referee: game event {}: location: expected finite coordinates within ±{} m",
+                                   e.type, kMaxLength_m));
+    }
+    v.set_x(static_cast<float>(e.location->x()));
+    v.set_y(static_cast<float>(e.location->y()));
+  };
+  const auto common = [&](auto& m) {
+    m.set_by_team(team());
+    if (e.by_bot) m.set_by_bot(bot(e.by_bot, "by_bot"));
+    if (e.location) location(*m.mutable_location());
+  };
+  switch (type) {
+    case GameEvent::BALL_LEFT_FIELD_TOUCH_LINE: common(*wire.mutable_ball_left_field_touch_line()); break;
+    case GameEvent::BALL_LEFT_FIELD_GOAL_LINE: common(*wire.mutable_ball_left_field_goal_line()); break;
+    case GameEvent::POSSIBLE_GOAL:
+    case GameEvent::GOAL:
+    case GameEvent::INVALID_GOAL: {
+      GameEvent::Goal& g = type == GameEvent::GOAL           ? *wire.mutable_goal()
+                           : type == GameEvent::INVALID_GOAL ? *wire.mutable_invalid_goal()
+                                                             : *wire.mutable_possible_goal();
+      g.set_by_team(team());
+      if (e.kicking_team) g.set_kicking_team(wireTeam(*e.kicking_team));
+      if (e.by_bot) g.set_kicking_bot(bot(e.by_bot, "by_bot"));
+      if (e.location) location(*g.mutable_location());
+      if (e.max_ball_height) g.set_max_ball_height(wireFloat(*e.max_ball_height, "max_ball_height"));
+      break;
+    }
+    case GameEvent::BOT_TOO_FAST_IN_STOP: {
+      GameEvent::BotTooFastInStop& m = *wire.mutable_bot_too_fast_in_stop();
+      common(m);
+      if (e.speed) m.set_speed(wireFloat(*e.speed, "speed"));
+      break;
+    }
+    case GameEvent::DEFENDER_TOO_CLOSE_TO_KICK_POINT: {
+      GameEvent::DefenderTooCloseToKickPoint& m = *wire.mutable_defender_too_close_to_kick_point();
+      common(m);
+      if (e.distance) m.set_distance(wireFloat(*e.distance, "distance"));
+      break;
+    }
+    case GameEvent::DEFENDER_IN_DEFENSE_AREA: {
+      GameEvent::DefenderInDefenseArea& m = *wire.mutable_defender_in_defense_area();
+      common(m);
+      if (e.distance) m.set_distance(wireFloat(*e.distance, "distance"));
+      break;
+    }
+    case GameEvent::BOT_KICKED_BALL_TOO_FAST: {
+      GameEvent::BotKickedBallTooFast& m = *wire.mutable_bot_kicked_ball_too_fast();
+      common(m);
+      if (e.speed) m.set_initial_ball_speed(wireFloat(*e.speed, "speed"));
+      break;
+    }
+    case GameEvent::BOT_CRASH_UNIQUE: {
+      GameEvent::BotCrashUnique& m = *wire.mutable_bot_crash_unique();
+      m.set_by_team(team());
+      if (e.by_bot) m.set_violator(bot(e.by_bot, "by_bot"));
+      if (e.other_bot) m.set_victim(bot(e.other_bot, "other_bot"));
+      if (e.location) location(*m.mutable_location());
+      if (e.speed) m.set_crash_speed(wireFloat(*e.speed, "speed"));
+      if (e.speed_difference) m.set_speed_diff(wireFloat(*e.speed_difference, "speed_difference"));
+      break;
+    }
+    case GameEvent::BOT_CRASH_DRAWN: {
+      GameEvent::BotCrashDrawn& m = *wire.mutable_bot_crash_drawn();
+      if (e.by_bot) m.set_bot_yellow(bot(e.by_bot, "by_bot"));
+      if (e.other_bot) m.set_bot_blue(bot(e.other_bot, "other_bot"));
+      if (e.location) location(*m.mutable_location());
+      if (e.speed) m.set_crash_speed(wireFloat(*e.speed, "speed"));
+      if (e.speed_difference) m.set_speed_diff(wireFloat(*e.speed_difference, "speed_difference"));
+      break;
+    }
+    case GameEvent::NO_PROGRESS_IN_GAME: {
+      GameEvent::NoProgressInGame& m = *wire.mutable_no_progress_in_game();
+      if (e.location) location(*m.mutable_location());
+      if (e.time) m.set_time(wireFloat(*e.time, "time"));
+      break;
+    }
+    default: break;
+  }
+}
+
 }  // namespace
 
 std::optional<RefereeMessage> decodeReferee(std::string_view payload) {
@@ -275,6 +480,7 @@ std::optional<RefereeMessage> decodeReferee(std::string_view payload) {
     m.current_action_time_remaining = seconds(referee.current_action_time_remaining());
   }
   if (referee.has_status_message()) m.status_message = referee.status_message();
+  for (const GameEvent& event : referee.game_events()) m.game_events.push_back(gameEventOf(event));
   return m;
 }
 
@@ -308,6 +514,7 @@ std::string encodeReferee(const RefereeMessage& message) {
         microsecondsInt64(*message.current_action_time_remaining, "current_action_time_remaining"));
   }
   if (message.status_message) referee.set_status_message(*message.status_message);
+  for (const RefereeGameEvent& event : message.game_events) fillGameEvent(*referee.add_game_events(), event);
   return referee.SerializeAsString();
 }
 

@@ -82,7 +82,35 @@ struct RefereeTeamInfo {
   bool operator==(const RefereeTeamInfo&) const = default;
 };
 
-/// One decoded Referee message. Not carried: game events and their proposals, match_type,
+/// One Referee.game_events entry, in SI units and the field frame (the wire's game events are in m
+/// already). `type` is the GameEvent.Type name; the other fields are those of its sub-message where
+/// protocol/proto/ssl_gc_game_event.proto carries it (ball left the field: by_team the last toucher,
+/// by_bot, location; GOAL, INVALID_GOAL, POSSIBLE_GOAL: by_team the scorer, kicking_team, by_bot the
+/// kicker, location, max_ball_height; BOT_TOO_FAST_IN_STOP: by_team, by_bot, location, speed;
+/// DEFENDER_TOO_CLOSE_TO_KICK_POINT and DEFENDER_IN_DEFENSE_AREA: by_team, by_bot, location,
+/// distance; BOT_KICKED_BALL_TOO_FAST: by_team, by_bot, location, speed (the ball's initial);
+/// BOT_CRASH_UNIQUE: by_team the violator's, by_bot the violator, other_bot the victim, location,
+/// speed, speed_difference; BOT_CRASH_DRAWN: by_bot yellow's robot, other_bot blue's, location,
+/// speed, speed_difference; NO_PROGRESS_IN_GAME: location, time). Other types carry only their
+/// type and time stamp here. Speeds, distances and times are floats on the wire.
+struct RefereeGameEvent {
+  std::string type;                           ///< e.g. "GOAL", "BOT_TOO_FAST_IN_STOP"
+  std::optional<std::uint64_t> created_timestamp_us;  ///< [µs since the Unix epoch]
+  std::optional<TeamColor> by_team;           ///< required on the wire by every type above that has it
+  std::optional<TeamColor> kicking_team;
+  std::optional<int> by_bot;                  ///< 0..kMaxRobotId
+  std::optional<int> other_bot;               ///< 0..kMaxRobotId
+  std::optional<Vec2> location;               ///< p_F [m]
+  std::optional<double> speed;                ///< [m/s]
+  std::optional<double> speed_difference;     ///< [m/s]
+  std::optional<double> distance;             ///< [m]
+  std::optional<double> time;                 ///< [s]
+  std::optional<double> max_ball_height;      ///< [m]
+
+  bool operator==(const RefereeGameEvent&) const = default;
+};
+
+/// One decoded Referee message. Not carried: game event proposals, match_type,
 /// source_identifier, hull_color (decoding drops them, encoding leaves them out).
 struct RefereeMessage {
   RefereeInfo info;
@@ -99,14 +127,17 @@ struct RefereeMessage {
   std::optional<std::string> next_command;    ///< a Command name: what follows the current stoppage
   std::optional<double> current_action_time_remaining;  ///< [s], may be negative (wire: int64 µs)
   std::optional<std::string> status_message;  ///< for spectators: e.g. the reason of a stoppage
+  std::vector<RefereeGameEvent> game_events;  ///< since the game last ran
 };
 
 /// @return nullopt when `payload` is not a Referee message.
 std::optional<RefereeMessage> decodeReferee(std::string_view payload);
 
 /// A Referee message. @throws InputError when `message.info.stage`, `.command` or `.next_command`
-/// is not a name of the game controller's Stage / Command enums, or a duration is not finite or
-/// outside what its wire field holds (the team infos' [0, 4294.967295] s).
+/// is not a name of the game controller's Stage / Command enums, a game event's type not a
+/// GameEvent.Type name or its required by_team missing, a robot id outside 0..kMaxRobotId, or a
+/// duration or position is not finite or outside what its wire field holds (the team infos'
+/// [0, 4294.967295] s).
 std::string encodeReferee(const RefereeMessage& message);
 
 /// What `ssltool log info` counts of a packet, without the checks decodeVisionPacket makes on the

@@ -65,6 +65,17 @@ const RefereeObservation::Robot& robotOf(const RefereeObservation& o, const Robo
                                toString(ref.team), ref.id));
 }
 
+/// A game event of `type` against (or, for a goal, for) `team`, by robot `bot`, at `location`.
+RefereeGameEvent gameEvent(std::string type, std::optional<TeamColor> team, std::optional<int> bot,
+                           std::optional<Vec2> location) {
+  RefereeGameEvent e;
+  e.type = std::move(type);
+  e.by_team = team;
+  e.by_bot = bot;
+  e.location = location;
+  return e;
+}
+
 }  // namespace
 
 std::string_view toString(FoulKind kind) {
@@ -146,7 +157,13 @@ int BuiltInReferee::goalkeeperOf(TeamColor team) const {
   return team == TeamColor::kYellow ? setup_.yellow_goalkeeper : setup_.blue_goalkeeper;
 }
 
+void BuiltInReferee::addEvent(RefereeGameEvent event) {
+  event.created_timestamp_us = setup_.start_epoch_us + microseconds(t_);
+  events_.push_back(std::move(event));
+}
+
 void BuiltInReferee::issue(GameCommand command) {
+  if (isLive(command)) events_.clear();  // the game continues
   command_ = command;
   ++command_counter_;  // unsigned: modulo 2^32, as the game controller's
   command_t_ = t_;
@@ -248,6 +265,9 @@ void BuiltInReferee::checkFouls(const RefereeObservation& o) {
       if (speed_counts && r.v_F.norm() > params_.stop_max_speed && !contains(counted_stop_speed_, ref)) {
         counted_stop_speed_.push_back(ref);
         addFoul(r.team, FoulKind::kStopSpeed);
+        RefereeGameEvent e = gameEvent("BOT_TOO_FAST_IN_STOP", r.team, r.id, r.p_F);
+        e.speed = r.v_F.norm();
+        addEvent(std::move(e));
       }
       if (distance_counts && hull_to_ball < params_.stop_ball_distance && !contains(counted_stop_distance_, ref)) {
         counted_stop_distance_.push_back(ref);
@@ -257,6 +277,9 @@ void BuiltInReferee::checkFouls(const RefereeObservation& o) {
           !contains(counted_free_kick_, ref)) {
         counted_free_kick_.push_back(ref);
         addFoul(r.team, FoulKind::kFreeKickDistance);
+        RefereeGameEvent e = gameEvent("DEFENDER_TOO_CLOSE_TO_KICK_POINT", r.team, r.id, r.p_F);
+        e.distance = hull_to_ball;
+        addEvent(std::move(e));
       }
     }
     // A non-goalkeeper entirely inside its own defense area begins touching the ball.
@@ -270,10 +293,20 @@ void BuiltInReferee::checkFouls(const RefereeObservation& o) {
       if (x - radius >= half_length - field_.defense_depth && x + radius <= half_length &&
           std::abs(r.p_F.y()) + radius <= 0.5 * field_.defense_width) {
         addFoul(ref.team, FoulKind::kDefenderInDefenseArea);
+        RefereeGameEvent e = gameEvent("DEFENDER_IN_DEFENSE_AREA", ref.team, ref.id, r.p_F);
+        // To the nearest point outside the area: the nearest of its inner edges, plus the robot's radius.
+        e.distance = std::min({x - (half_length - field_.defense_depth), half_length - x,
+                               0.5 * field_.defense_width - std::abs(r.p_F.y())}) + radius;
+        addEvent(std::move(e));
       }
     }
     // The ball got too fast: the last toucher's kick (once until it slows down again).
-    if (ball_fast && !ball_was_fast_ && o.last_touch) addFoul(o.last_touch->team, FoulKind::kBallSpeed);
+    if (ball_fast && !ball_was_fast_ && o.last_touch) {
+      addFoul(o.last_touch->team, FoulKind::kBallSpeed);
+      RefereeGameEvent e = gameEvent("BOT_KICKED_BALL_TOO_FAST", o.last_touch->team, o.last_touch->id, o.ball_p_F);
+      e.speed = ball_speed;
+      addEvent(std::move(e));
+    }
     // Crashes: the velocity difference along the centre line, a → b.
     for (const RefereeObservation::Contact& c : o.contacts) {
       const RefereeObservation::Robot& a = robotOf(o, c.a);
@@ -285,12 +318,26 @@ void BuiltInReferee::checkFouls(const RefereeObservation& o) {
       if (approach <= params_.crash_speed) continue;
       const double speed_a = c.v_a_F.norm();
       const double speed_b = c.v_b_F.norm();
+      RefereeGameEvent e;
+      e.location = 0.5 * (a.p_F + b.p_F);
+      e.speed = approach;
+      e.speed_difference = std::abs(speed_a - speed_b);
       if (std::abs(speed_a - speed_b) < params_.crash_drawn_speed_difference) {
         addFoul(c.a.team, FoulKind::kCrash);
         addFoul(c.b.team, FoulKind::kCrash);
+        e.type = "BOT_CRASH_DRAWN";
+        e.by_bot = c.a.team == TeamColor::kYellow ? c.a.id : c.b.id;
+        e.other_bot = c.a.team == TeamColor::kBlue ? c.a.id : c.b.id;
       } else {
-        addFoul(speed_a > speed_b ? c.a.team : c.b.team, FoulKind::kCrash);
+        const bool a_faster = speed_a > speed_b;
+        const RobotRef& violator = a_faster ? c.a : c.b;
+        addFoul(violator.team, FoulKind::kCrash);
+        e.type = "BOT_CRASH_UNIQUE";
+        e.by_team = violator.team;
+        e.by_bot = violator.id;
+        e.other_bot = a_faster ? c.b.id : c.a.id;
       }
+      addEvent(std::move(e));
     }
   }
   previous_contacts_ = o.ball_contacts;
@@ -309,11 +356,22 @@ void BuiltInReferee::checkBall(const RefereeObservation& o) {
     const TeamColor attacker = opponentOf(defender);
     if (std::abs(p.y()) < 0.5 * field_.goal_width && o.ball_z <= params_.goal_max_ball_height) {
       ++teamInfo(attacker).score;
+      RefereeGameEvent e = gameEvent("GOAL", attacker, std::nullopt, p);
+      if (o.last_touch) {
+        e.kicking_team = o.last_touch->team;
+        e.by_bot = o.last_touch->id;
+      }
+      e.max_ball_height = o.ball_z;
+      addEvent(std::move(e));
       stoppage(Vec2::Zero(), Restart::kKickoff, defender, fmt::format("goal for {}", toString(attacker)));
       return;
     }
     const double corner_y = sideOf(p.y()) * (half_width - d);
-    if (o.last_touch && o.last_touch->team == defender) {
+    const bool corner = o.last_touch && o.last_touch->team == defender;
+    RefereeGameEvent e = gameEvent("BALL_LEFT_FIELD_GOAL_LINE", corner ? defender : attacker, std::nullopt, p);
+    if (o.last_touch) e.by_bot = o.last_touch->id;
+    addEvent(std::move(e));
+    if (corner) {
       stoppage(freeKickPosition({side * (half_length - d), corner_y}), Restart::kFreeKick, attacker,
                fmt::format("corner kick for {}", toString(attacker)));
     } else {
@@ -324,6 +382,9 @@ void BuiltInReferee::checkBall(const RefereeObservation& o) {
   }
   if (std::abs(p.y()) - r > half_width) {  // wholly over a touch line
     const TeamColor team = o.last_touch ? opponentOf(o.last_touch->team) : defenderOfSide(p.x());
+    RefereeGameEvent e = gameEvent("BALL_LEFT_FIELD_TOUCH_LINE", opponentOf(team), std::nullopt, p);
+    if (o.last_touch) e.by_bot = o.last_touch->id;
+    addEvent(std::move(e));
     stoppage(freeKickPosition({p.x(), sideOf(p.y()) * (half_width - d)}), Restart::kFreeKick, team,
              fmt::format("ball over a touch line: free kick for {}", toString(team)));
   }
@@ -409,6 +470,9 @@ RefereeAction BuiltInReferee::update(const RefereeObservation& o) {
         progress_ball_F_ = o.ball_p_F;
         progress_t_ = t_;
       } else if (t_ - progress_t_ >= params_.no_progress_timeout) {
+        RefereeGameEvent e = gameEvent("NO_PROGRESS_IN_GAME", std::nullopt, std::nullopt, o.ball_p_F);
+        e.time = t_ - progress_t_;
+        addEvent(std::move(e));
         stoppage(clampToField(field_, o.ball_p_F), Restart::kForceStart, restart_team_, "no progress");
       }
       break;
@@ -472,6 +536,7 @@ RefereeMessage BuiltInReferee::message() const {
     m.current_action_time_remaining = params_.free_kick_timeout - elapsed;
   }
   if (!status_.empty()) m.status_message = status_;
+  m.game_events = events_;
   return m;
 }
 

@@ -29,15 +29,17 @@
 // from both defense areas. A kick-off or free kick is taken once the ball moved in_play_distance (or
 // after free_kick_timeout); the command stays, as the game controller keeps it, until the next stoppage.
 // Fouls (counted a team and a kind, added to the team's foul_counter, a yellow card every
-// fouls_per_yellow_card): see FoulKind.
+// fouls_per_yellow_card): see FoulKind. Each stoppage and foul is also a game event of the message
+// (GOAL, BALL_LEFT_FIELD_*, NO_PROGRESS_IN_GAME, BOT_TOO_FAST_IN_STOP, DEFENDER_TOO_CLOSE_TO_KICK_POINT,
+// DEFENDER_IN_DEFENSE_AREA, BOT_KICKED_BALL_TOO_FAST, BOT_CRASH_UNIQUE / _DRAWN; being near the ball in
+// STOP has no event type), kept until the game next continues (NORMAL_START, FORCE_START, DIRECT_FREE).
 // With no last toucher a ball over a touch line goes to the team defending that half, over a goal
 // line to a goal kick.
 //
 // Left out: penalty kicks (a defender's touch in its own defense area is counted, play goes on),
 // timeouts, extra time and shoot-outs, red cards, robot substitution, ball placement by the teams
 // (can_place_ball is false: the referee places), double touch, excessive dribbling, the keeper's
-// holding time, game events on the wire (the reason is in status_message), switching sides at half
-// time.
+// holding time, switching sides at half time.
 #pragma once
 
 #include <array>
@@ -185,6 +187,7 @@ class BuiltInReferee {
   void checkBall(const RefereeObservation& o);
   void checkFouls(const RefereeObservation& o);
   void addFoul(TeamColor team, FoulKind kind);
+  void addEvent(RefereeGameEvent event);
   Vec2 freeKickPosition(Vec2 p_F) const;
 
   RefereeParams params_;
@@ -209,6 +212,7 @@ class BuiltInReferee {
   TeamColor restart_team_ = TeamColor::kYellow;
   std::optional<GameCommand> halted_from_;  ///< the command halt() interrupted
   std::string status_;
+  std::vector<RefereeGameEvent> events_;  ///< since the game last continued
 
   // Play.
   bool ball_in_play_ = false;

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "proto/ssl_gc_game_event.pb.h"
 #include "proto/ssl_gc_referee_message.pb.h"
 #include "proto/ssl_vision_wrapper.pb.h"
 
@@ -211,6 +214,90 @@ TEST_CASE("a referee message round trips with its team infos, placement target, 
   CHECK(back->status_message == m.status_message);
   // Encoding the decoded message gives the same bytes.
   CHECK(encodeReferee(*back) == bytes);
+}
+
+TEST_CASE("a referee message's game events round trip, each in its sub-message") {
+  RefereeMessage m;
+  m.info = {"NORMAL_FIRST_HALF", "STOP", 0, 0};
+  m.packet_timestamp_us = 1'000'000;
+  const auto event = [](std::string type) {
+    RefereeGameEvent e;
+    e.type = std::move(type);
+    e.created_timestamp_us = 900'000;
+    return e;
+  };
+  // Values that floats hold exactly (multiples of 1/8), so that the round trip is exact.
+  RefereeGameEvent goal = event("GOAL");
+  goal.by_team = TeamColor::kYellow;
+  goal.kicking_team = TeamColor::kBlue;  // an own goal
+  goal.by_bot = 5;
+  goal.location = Vec2(6.125, -0.25);
+  goal.max_ball_height = 0.125;
+  RefereeGameEvent out = event("BALL_LEFT_FIELD_TOUCH_LINE");
+  out.by_team = TeamColor::kBlue;
+  out.by_bot = 4;
+  out.location = Vec2(1.5, 4.625);
+  RefereeGameEvent fast = event("BOT_TOO_FAST_IN_STOP");
+  fast.by_team = TeamColor::kYellow;
+  fast.by_bot = 2;
+  fast.location = Vec2(2.0, 2.0);
+  fast.speed = 2.5;
+  RefereeGameEvent close = event("DEFENDER_TOO_CLOSE_TO_KICK_POINT");
+  close.by_team = TeamColor::kBlue;
+  close.by_bot = 1;
+  close.distance = 0.375;
+  RefereeGameEvent defender = event("DEFENDER_IN_DEFENSE_AREA");
+  defender.by_team = TeamColor::kBlue;
+  defender.by_bot = 3;
+  defender.distance = 0.5;
+  RefereeGameEvent kick = event("BOT_KICKED_BALL_TOO_FAST");
+  kick.by_team = TeamColor::kYellow;
+  kick.by_bot = 1;
+  kick.speed = 7.25;
+  RefereeGameEvent unique = event("BOT_CRASH_UNIQUE");
+  unique.by_team = TeamColor::kYellow;
+  unique.by_bot = 2;
+  unique.other_bot = 6;
+  unique.speed = 2.0;
+  unique.speed_difference = 1.5;
+  RefereeGameEvent drawn = event("BOT_CRASH_DRAWN");
+  drawn.by_bot = 7;
+  drawn.other_bot = 8;
+  drawn.location = Vec2(-3.0, 0.5);
+  drawn.speed = 2.0;
+  drawn.speed_difference = 0.0;
+  RefereeGameEvent progress = event("NO_PROGRESS_IN_GAME");
+  progress.location = Vec2(1.0, 1.0);
+  progress.time = 5.0;
+  RefereeGameEvent cards = event("MULTIPLE_FOULS");  // no sub-message here: its type alone
+  m.game_events = {goal, out, fast, close, defender, kick, unique, drawn, progress, cards};
+  const std::string bytes = encodeReferee(m);
+
+  Referee wire;
+  REQUIRE(wire.ParseFromString(bytes));
+  REQUIRE(wire.game_events_size() == 10);
+  CHECK(wire.game_events(0).goal().by_team() == Team::YELLOW);
+  CHECK(wire.game_events(0).goal().kicking_team() == Team::BLUE);
+  CHECK(wire.game_events(1).ball_left_field_touch_line().location().y() == 4.625f);  // m on the wire
+  CHECK(wire.game_events(4).defender_in_defense_area().by_bot() == 3);
+  CHECK(wire.game_events(7).bot_crash_drawn().bot_blue() == 8);
+  CHECK(wire.game_events(9).type() == GameEvent::MULTIPLE_FOULS);
+  const auto back = decodeReferee(bytes);
+  REQUIRE(back);
+  REQUIRE(back->game_events.size() == 10);
+  for (std::size_t i = 0; i < m.game_events.size(); ++i) {
+    CAPTURE(m.game_events[i].type);
+    CHECK(back->game_events[i] == m.game_events[i]);
+  }
+
+  RefereeMessage bad = m;
+  bad.game_events = {event("GOAL")};  // its by_team is required on the wire
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
+  bad.game_events = {event("FOUL_OF_THE_CENTURY")};
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
+  bad.game_events = {fast};
+  bad.game_events[0].by_bot = 16;
+  CHECK_THROWS_AS(encodeReferee(bad), InputError);
 }
 
 TEST_CASE("a referee message without the new fields is sent without them, and bad values are refused") {

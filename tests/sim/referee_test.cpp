@@ -121,11 +121,17 @@ TEST_CASE("a goal scores and restarts with the kick-off of the team that concede
   CHECK(msg.yellow.score == 1);
   CHECK(msg.next_command == std::optional<std::string>("PREPARE_KICKOFF_BLUE"));
   CHECK(msg.command_timestamp_us == std::optional<std::uint64_t>(setup.start_epoch_us + 7'625'000));
+  REQUIRE(msg.game_events.size() == 1);
+  CHECK(msg.game_events[0].type == "GOAL");
+  CHECK(msg.game_events[0].by_team == std::optional<TeamColor>(TeamColor::kYellow));
+  CHECK(msg.game_events[0].kicking_team == std::optional<TeamColor>(TeamColor::kYellow));
+  CHECK(msg.game_events[0].by_bot == std::optional<int>(1));
   m.runUntil(7.625 + 7.0);  // placement at +1 s, PREPARE_KICKOFF_BLUE at +4 s, NORMAL_START at +7 s
   CHECK(m.commands == std::vector<GameCommand>{GameCommand::kStop, GameCommand::kPrepareKickoffYellow,
                                                GameCommand::kNormalStart, GameCommand::kStop,
                                                GameCommand::kPrepareKickoffBlue, GameCommand::kNormalStart});
   CHECK(m.counters == std::vector<std::uint32_t>{1, 2, 3, 4, 5, 6});
+  CHECK(m.referee.message().game_events.empty());  // cleared when the game continued (NORMAL_START)
   REQUIRE(m.placements.size() == 2);
   CHECK(m.placements[1].norm() == 0.0);
   CHECK(m.referee.message().packet_timestamp_us == setup.start_epoch_us + 14'625'000);
@@ -352,6 +358,25 @@ TEST_CASE("ball speed, crashes and a defender in its own defense area are counte
   crash(Vec2(1.0, 0.0), Vec2(-1.0, 0.0));  // 2 m/s, equal speeds: drawn, both
   CHECK(m.referee.fouls().count(TeamColor::kYellow, FoulKind::kCrash) == 2);
   CHECK(m.referee.fouls().count(TeamColor::kBlue, FoulKind::kCrash) == 1);
+  {
+    // The game events since NORMAL_START: the fast ball (yellow 1's kick), then the two crashes:
+    // yellow 2 the violator against blue 2, then drawn.
+    const std::vector<RefereeGameEvent> events = m.referee.message().game_events;
+    REQUIRE(events.size() == 3);
+    CHECK(events[0].type == "BOT_KICKED_BALL_TOO_FAST");
+    CHECK(events[0].by_bot == std::optional<int>(1));
+    REQUIRE(events[0].speed);
+    CHECK(*events[0].speed == Approx(std::sqrt(45.0)).epsilon(1e-12));
+    CHECK(events[1].type == "BOT_CRASH_UNIQUE");
+    CHECK(events[1].by_team == std::optional<TeamColor>(TeamColor::kYellow));
+    CHECK(events[1].by_bot == std::optional<int>(2));
+    CHECK(events[1].other_bot == std::optional<int>(2));
+    CHECK(events[1].speed == std::optional<double>(2.0));
+    CHECK(events[1].speed_difference == std::optional<double>(2.0));
+    CHECK(events[2].type == "BOT_CRASH_DRAWN");
+    REQUIRE(events[2].location);
+    CHECK(events[2].location->x() == Approx(-2.91).margin(kPlaceTolerance_m));  // the midpoint
+  }
   crash(Vec2(0.0, 2.0), Vec2::Zero());  // across the centre line: 0 m/s along it, no crash
   crash(Vec2(1.4, 0.0), Vec2::Zero());  // 1.4 m/s: below 1.5
   CHECK(m.referee.fouls().count(TeamColor::kYellow, FoulKind::kCrash) == 2);
@@ -416,6 +441,17 @@ TEST_CASE("the referee's message encodes and decodes with every new field") {
   CHECK(back->next_command == std::optional<std::string>("DIRECT_FREE_YELLOW"));
   CHECK(back->current_action_time_remaining == std::optional<double>(4.0));
   CHECK(back->status_message == msg.status_message);
+  // The stoppage's game event (the speeding's went when the kick-off started the game): blue touched
+  // the ball last, where it was seen out (a float on the wire: 4.53 to within 1e-6 m).
+  REQUIRE(back->game_events.size() == 1);
+  const RefereeGameEvent& out = back->game_events[0];
+  CHECK(out.type == "BALL_LEFT_FIELD_TOUCH_LINE");
+  CHECK(out.by_team == std::optional<TeamColor>(TeamColor::kBlue));
+  CHECK(out.by_bot == std::optional<int>(4));
+  REQUIRE(out.location);
+  CHECK(out.location->x() == -2.0);
+  CHECK(out.location->y() == Approx(4.53).margin(1e-6));
+  CHECK(out.created_timestamp_us == std::optional<std::uint64_t>(setup.start_epoch_us + 7'625'000));
 }
 
 TEST_CASE("the referee refuses observations that go back in time or are not finite, and bad goalkeepers") {
