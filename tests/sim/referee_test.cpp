@@ -8,12 +8,15 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
 #include "ssltool/protocol/league_packets.hpp"
+#include "support/property.hpp"
 
 namespace ssl {
 namespace {
@@ -466,6 +469,72 @@ TEST_CASE("the referee refuses observations that go back in time or are not fini
   RefereeSetup bad;
   bad.blue_goalkeeper = 16;
   CHECK_THROWS_AS(BuiltInReferee(defaults(), fieldA(), bad), InputError);
+}
+
+/// A random game of `steps` steps of 0.05 s: the ball drifts and is kicked about (out of the field
+/// now and then), four robots move at random speeds, random touches and contacts. Returns every
+/// step's encoded message, checking the invariants on the way.
+std::vector<std::string> randomGame(std::uint64_t seed, std::uint64_t steps) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> chance(0.0, 1.0);
+  BuiltInReferee referee(defaults(), fieldA(), RefereeSetup{});
+  RefereeObservation o;
+  o.robots = {{TeamColor::kYellow, 0, Vec2(-3.0, 0.0), Vec2::Zero()}, {TeamColor::kYellow, 1, Vec2(-1.0, 1.0), Vec2::Zero()},
+              {TeamColor::kBlue, 0, Vec2(3.0, 0.0), Vec2::Zero()}, {TeamColor::kBlue, 1, Vec2(1.0, -1.0), Vec2::Zero()}};
+  std::vector<std::string> messages;
+  std::uint32_t counter = 0;
+  GameStage stage = GameStage::kFirstHalfPre;
+  double stage_left = 0;
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    CAPTURE(seed, k);
+    o.t = 0.05 * static_cast<double>(k);
+    if (chance(rng) < 0.02) o.ball_v_F = 4.0 * Vec2(unit(rng), unit(rng));  // a kick, up to 5.7 m/s
+    o.ball_p_F += 0.05 * o.ball_v_F;
+    o.last_touch = RobotRef{chance(rng) < 0.5 ? TeamColor::kYellow : TeamColor::kBlue, chance(rng) < 0.5 ? 0 : 1};
+    for (RefereeObservation::Robot& r : o.robots) {
+      r.v_F = 2.0 * Vec2(unit(rng), unit(rng));
+      r.p_F = clampToField(fieldA(), r.p_F + 0.05 * r.v_F);
+    }
+    o.ball_contacts.clear();
+    if (chance(rng) < 0.05) o.ball_contacts.push_back(*o.last_touch);
+    o.contacts.clear();
+    if (chance(rng) < 0.05) o.contacts.push_back({{TeamColor::kYellow, 0}, {TeamColor::kBlue, 0}, o.robots[0].v_F, o.robots[2].v_F});
+    const RefereeAction action = referee.update(o);
+    if (action.place_ball) {
+      // Placements lie in the field.
+      CHECK(isInsideField(fieldA(), *action.place_ball));
+      o.ball_p_F = *action.place_ball;
+      o.ball_v_F = Vec2::Zero();
+    }
+    // One new command an update at most, counted one by one.
+    const std::uint32_t now = referee.commandCounter();
+    CHECK((now == counter || now == counter + 1));
+    counter = now;
+    const RefereeMessage msg = referee.message();
+    // The stage clock only runs down within a stage.
+    if (referee.stage() == stage) CHECK(*msg.stage_time_left <= stage_left);
+    stage = referee.stage();
+    stage_left = *msg.stage_time_left;
+    // The team infos' foul counters are the fouls counted.
+    CHECK(msg.yellow.foul_counter == std::optional<std::uint32_t>(referee.fouls().total(TeamColor::kYellow)));
+    CHECK(msg.blue.foul_counter == std::optional<std::uint32_t>(referee.fouls().total(TeamColor::kBlue)));
+    // Every message encodes and decodes.
+    std::string bytes = encodeReferee(msg);
+    const auto back = decodeReferee(bytes);
+    REQUIRE(back);
+    CHECK(back->command_counter == now);
+    messages.push_back(std::move(bytes));
+  }
+  return messages;
+}
+
+TEST_CASE("random games: invariants hold, every message encodes, and the same game gives the same bytes", "[property]") {
+  const std::uint64_t steps = test::propertyCount(8000);  // 400 s: through half time
+  const std::uint64_t seed = test::propertySeed();
+  const std::vector<std::string> first = randomGame(seed, steps);
+  const std::vector<std::string> second = randomGame(seed, steps);
+  CHECK(first == second);
 }
 
 }  // namespace
