@@ -30,6 +30,7 @@ void forEachSection(P& params, F&& f) {
   f(params.possession, possessionParamsSection());
   f(params.tracker, trackerParamsSection());
   f(params.sim, simParamsSection());
+  f(params.referee, refereeParamsSection());
 }
 
 std::vector<std::string_view> sectionNames() {

@@ -23,6 +23,7 @@
 #include "ssltool/predict/possession_params.hpp"
 #include "ssltool/predict/predict_params.hpp"
 #include "ssltool/sim/sim_params.hpp"
+#include "ssltool/sim/referee_params.hpp"
 #include "ssltool/world/tracker_params.hpp"
 
 namespace ssl {
@@ -35,6 +36,7 @@ struct Params : PredictParams {
   PossessionParams possession;
   TrackerParams tracker;
   SimParams sim;
+  RefereeParams referee;
 
   /// The compiled-in defaults with Division A's field.
   static Params defaults();
