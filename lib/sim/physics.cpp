@@ -22,6 +22,12 @@ constexpr double kGoalWallThickness_m = 0.02;
 // Restitution applies above this normal speed of approach [m/s]; slower contacts stop dead (Box2D's
 // default of 1 length unit/s, at the default scale).
 constexpr double kRestitutionThreshold_mps = 0.1;
+// A step runs on Box2D only where a contact may act in it: bodies closer than their travel in the
+// step plus this [m] (Box2D's contacts begin when the outlines, skins included, touch).
+constexpr double kContactMargin_m = 0.01;
+// How far a robot's Box2D outline may reach beyond field.robot_radius [m] (the arc's vertices and
+// the polygon skin: within ±0.75 mm, see kArcSegments), with room to spare.
+constexpr double kOutlineExcess_m = 0.002;
 // A robot's outline is the polygon of kArcSegments + 1 points on its circle, the flat front the edge
 // that closes it: two fans of half the arc each (8 vertices, b2_maxPolygonVertices) and the triangle
 // between them. 14 segments over the ~293° arc sag by 1.5 mm; the points sit outside the circle by
@@ -90,6 +96,8 @@ struct PhysicsWorld::Impl : b2ContactListener {
     TeamColor team = TeamColor::kYellow;
     int id = 0;
     b2Body* body = nullptr;
+    Vec2 p_F = Vec2::Zero();  // centre [m]: this world's state, Box2D's body a copy (see substep)
+    double theta = 0;         // heading [rad], not wrapped
     RobotCommand command;
     Vec2 v_F = Vec2::Zero();  // the drive's velocity [m/s]
     double omega = 0;         // [rad/s]
@@ -112,8 +120,12 @@ struct PhysicsWorld::Impl : b2ContactListener {
   b2Body* ball_body = nullptr;
   std::vector<std::unique_ptr<Robot>> robots;
   double t = 0;
+  std::vector<std::array<double, 4>> goal_boxes;  // goalBoxes(), once
+  // Box2D's bodies lag behind the state while steps pass in which nothing can touch (substep).
+  bool bodies_behind = false;
 
-  // The ball's own state beside Box2D's position.
+  // The ball's own state (Box2D's body a copy of its position).
+  Vec2 ball_p = Vec2::Zero();  // centre [m]
   Vec2 ball_v = Vec2::Zero();
   double ball_z = 0, ball_vz = 0;
   bool airborne = false;
@@ -211,7 +223,8 @@ struct PhysicsWorld::Impl : b2ContactListener {
     addStaticBox(-wall_x - th, -wall_y - th, wall_x + th, -wall_y);
     addStaticBox(wall_x, -wall_y, wall_x + th, wall_y);
     addStaticBox(-wall_x - th, -wall_y, -wall_x, wall_y);
-    for (const auto& b : goalBoxes()) addStaticBox(b[0], b[1], b[2], b[3]);
+    goal_boxes = goalBoxes();
+    for (const auto& b : goal_boxes) addStaticBox(b[0], b[1], b[2], b[3]);
   }
 
   void buildBall() {
@@ -280,16 +293,15 @@ struct PhysicsWorld::Impl : b2ContactListener {
   }
 
   // -- the step --
-  Vec2 heading(const Robot& r) const { return rotated(Vec2(1, 0), r.body->GetAngle()); }
-  Vec2 position(const Robot& r) const { return fromB2(r.body->GetPosition()); }
-  Vec2 ballPosition() const { return fromB2(ball_body->GetPosition()); }
+  Vec2 position(const Robot& r) const { return r.p_F; }
+  Vec2 ballPosition() const { return ball_p; }
   // Where the ball would sit touching the front, in the robot frame [m].
   double frontContact() const { return sim.center_to_dribbler + field.ball_radius; }
 
   // The ball in r's frame when it is at the front (within the reach, and `half_width` sideways).
   std::optional<Vec2> ballAtFront(const Robot& r, double half_width) const {
     if (ball_z > field.ball_radius) return std::nullopt;
-    const Vec2 b_R = rotated(ballPosition() - position(r), -r.body->GetAngle());
+    const Vec2 b_R = rotated(ballPosition() - position(r), -r.theta);
     if (b_R.x() < sim.center_to_dribbler || b_R.x() > frontContact() + sim.kick_reach) return std::nullopt;
     if (std::abs(b_R.y()) > half_width) return std::nullopt;
     return b_R;
@@ -311,7 +323,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
 
   void drive(Robot& r, double h) {
     const RobotCommand& c = r.command;
-    const double theta = r.body->GetAngle();
+    const double theta = r.theta;
     Vec2 target = c.frame == RobotCommand::Frame::kLocal ? rotated(c.velocity, theta) : c.velocity;
     target = clampNorm(target, robot_limits.v_max);
     const Vec2 change = target - r.v_F;
@@ -333,7 +345,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
   // True when the point p_R of robot r's frame accelerates (turning included) over this step faster
   // than a dribbler holds a ball.
   bool tooFastToHold(const Robot& r, const Vec2& p_R, double h) const {
-    const double theta = r.body->GetAngle();
+    const double theta = r.theta;
     const Vec2 v_start = pointVelocity(r.v_F, r.omega, theta, p_R);
     const Vec2 v_end = pointVelocity(r.v_next, r.omega_next, theta + r.omega_mid * h, p_R);
     return (v_end - v_start).norm() > sim.dribbler_release_acceleration * h;
@@ -342,7 +354,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
   void kickAndDribble(double h) {
     for (auto& rp : robots) {
       Robot& r = *rp;
-      const double theta = r.body->GetAngle();
+      const double theta = r.theta;
       if (r.command.kick) {
         if (ballAtFront(r, 0.5 * sim.dribbler_width)) {
           const KickCommand kick = *r.command.kick;
@@ -388,7 +400,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
     const Vec2 p = ballPosition();
     if (holder != nullptr) {
       const Robot& r = *holder;
-      const double theta_end = r.body->GetAngle() + r.omega_mid * h;
+      const double theta_end = r.theta + r.omega_mid * h;
       const Vec2 target = position(r) + r.v_mid * h + rotated(hold_R, theta_end);
       v_mean = (target - p) / h;
       v_end = pointVelocity(r.v_next, r.omega_next, theta_end, hold_R);
@@ -435,11 +447,66 @@ struct PhysicsWorld::Impl : b2ContactListener {
     v_end = dir * g.speed;
   }
 
+  // Whether a contact may act within a step of h [s] with the velocities set: two bodies (their
+  // outlines' bounding circles), or a body and a wall or goal, closer than what they travel in it
+  // plus kContactMargin_m. A ball above the robots' height, or held, meets no robot.
+  bool mayTouch(double h, const Vec2& ball_mean) const {
+    const double robot_r = field.robot_radius + kOutlineExcess_m, ball_r = field.ball_radius;
+    const bool ball_meets_robots = ball_z <= sim.robot_height;
+    const double ball_travel = ball_mean.norm() * h;
+    const auto nearWalls = [&](const Vec2& p, double reach) {
+      if (std::abs(p.x()) + reach > wall_x || std::abs(p.y()) + reach > wall_y) return true;
+      for (const auto& b : goal_boxes) {
+        const Vec2 nearest(std::clamp(p.x(), b[0], b[2]), std::clamp(p.y(), b[1], b[3]));
+        if ((nearest - p).squaredNorm() < reach * reach) return true;
+      }
+      return false;
+    };
+    if (nearWalls(ball_p, ball_r + ball_travel + kContactMargin_m)) return true;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const Robot& a = *robots[i];
+      const double travel_a = a.v_mid.norm() * h;
+      if (nearWalls(a.p_F, robot_r + travel_a + kContactMargin_m)) return true;
+      if (ball_meets_robots && holder != &a) {
+        const double reach = robot_r + ball_r + travel_a + ball_travel + kContactMargin_m;
+        if ((a.p_F - ball_p).squaredNorm() < reach * reach) return true;
+      }
+      for (std::size_t j = i + 1; j < robots.size(); ++j) {
+        const Robot& b = *robots[j];
+        const double reach = 2 * robot_r + travel_a + b.v_mid.norm() * h + kContactMargin_m;
+        if ((a.p_F - b.p_F).squaredNorm() < reach * reach) return true;
+      }
+    }
+    return false;
+  }
+
   void substep(double h) {
     for (auto& r : robots) drive(*r, h);
     kickAndDribble(h);
     Vec2 ball_mean, ball_end;
     advanceBall(h, ball_mean, ball_end);
+    if (!mayTouch(h, ball_mean)) {
+      // Nothing can touch: every body moves as it was set to, and Box2D's copies wait (its broad
+      // phase and per-island solver were most of a step's time, for no contact).
+      for (auto& rp : robots) {
+        Robot& r = *rp;
+        r.p_F += r.v_mid * h;
+        r.theta += r.omega_mid * h;
+        r.v_F = r.v_next;
+        r.omega = r.omega_next;
+      }
+      ball_p += ball_mean * h;
+      ball_v = ball_end;
+      bodies_behind = true;
+      t += h;
+      if (holder != nullptr) last_touch = Touch{holder->team, holder->id, t};
+      return;
+    }
+    if (bodies_behind) {
+      for (auto& rp : robots) rp->body->SetTransform(toB2(rp->p_F), static_cast<float>(rp->theta));
+      ball_body->SetTransform(toB2(ball_p), 0);
+      bodies_behind = false;
+    }
     ball_set_v = toB2(ball_mean);
     ball_body->SetLinearVelocity(ball_set_v);
     ball_contact = false;
@@ -447,6 +514,11 @@ struct PhysicsWorld::Impl : b2ContactListener {
     world.Step(static_cast<float>(h), static_cast<int>(sim.velocity_iterations),
                static_cast<int>(sim.position_iterations));
     t += h;
+    for (auto& rp : robots) {
+      rp->p_F = fromB2(rp->body->GetPosition());
+      rp->theta = rp->body->GetAngle();
+    }
+    ball_p = fromB2(ball_body->GetPosition());
     // The contacts' change of each velocity comes on top of the drive's and the ball model's.
     for (auto& rp : robots) {
       Robot& r = *rp;
@@ -535,6 +607,8 @@ void PhysicsWorld::addRobot(TeamColor team, int id, const Vec2& p_F, double thet
   def.angle = static_cast<float>(theta);
   def.userData.pointer = reinterpret_cast<std::uintptr_t>(robot.get());
   robot->body = w.world.CreateBody(&def);
+  robot->p_F = p_F;
+  robot->theta = theta;
   w.addRobotFixtures(robot->body);
   // The mass centre at the robot's centre (Box2D's velocities are the mass centre's), the mass the sim's.
   b2MassData mass;
@@ -564,6 +638,8 @@ void PhysicsWorld::teleportRobot(TeamColor team, int id, const Vec2& p_F, double
   }
   w.checkInsideWalls(p_F, w.field.robot_radius, what);
   r.body->SetTransform(w.toB2(p_F), static_cast<float>(theta));
+  r.p_F = p_F;
+  r.theta = theta;
   r.v_F = v_F;
   r.omega = omega;
   r.body->SetLinearVelocity(w.toB2(v_F));
@@ -578,6 +654,7 @@ void PhysicsWorld::teleportBall(const Vec2& p_F, const Vec2& v_F, double z, doub
   if (z < 0) throw InputError(fmt::format("ball: z must be >= 0, got {}", z));
   w.checkInsideWalls(p_F, w.field.ball_radius, "ball");
   w.ball_body->SetTransform(w.toB2(p_F), 0);
+  w.ball_p = p_F;
   w.ball_body->SetLinearVelocity(w.toB2(v_F));
   w.holder = nullptr;
   w.ball_v = v_F;
@@ -626,7 +703,7 @@ std::vector<SimRobot> PhysicsWorld::robots() const {
   std::vector<SimRobot> out;
   out.reserve(w.robots.size());
   for (const auto& r : w.robots) {
-    out.push_back(SimRobot{r->team, r->id, w.position(*r), r->v_F, wrapAngle(r->body->GetAngle()), r->omega,
+    out.push_back(SimRobot{r->team, r->id, w.position(*r), r->v_F, wrapAngle(r->theta), r->omega,
                            w.holder == r.get()});
   }
   return out;

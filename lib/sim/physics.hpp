@@ -19,7 +19,10 @@
 //     the sim thresholds) until a kick, the dribbler off, or the front accelerating beyond
 //     sim.dribbler_release_acceleration.
 // Box2D works in units of sim.world_scale per metre (its 5 mm slop becomes 0.5 mm at the default 10)
-// and in single precision: positions are exact to about a micrometre.
+// and in single precision: positions are exact to about a micrometre. A step runs on Box2D only
+// where a contact may act within it (two bodies, or a body and a wall, closer than their travel in
+// the step plus a centimetre); in the others every body moves exactly as its drive or the ball
+// model sets it, in double precision, and Box2D's bodies are moved there before its next step.
 // Not modelled: spin and curved balls, the ball's height against walls and goals (they stop a flying
 // ball as they stop a rolling one: no crossbar), robots tipping, wheel slip, command latency.
 #pragma once

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "ssltool/model/ball_model.hpp"
 #include "ssltool/model/chip_model.hpp"
 #include "ssltool/params/params.hpp"
+#include "support/property.hpp"
 
 namespace ssl {
 namespace {
@@ -357,6 +359,82 @@ std::string runScene() {
     all += snapshot(s.world);
   }
   return all;
+}
+
+// How deep robot a's outline (a circle of radius r cut by the flat front at `front` from the centre)
+// reaches into robot b's: the deepest of 96 points along a's outline, each as deep as it is inside
+// b's circle and behind b's front [m]; ≤ 0 when they do not overlap.
+double outlineOverlap(const SimRobot& a, const SimRobot& b, double r, double front) {
+  const double alpha = std::acos(front / r);  // the front's half angle
+  double deepest = -1e9;
+  for (int k = 0; k < 96; ++k) {
+    Vec2 q_A;
+    if (k < 16) {
+      q_A = Vec2(front, r * std::sin(alpha) * (k / 7.5 - 1.0));  // along the flat front
+    } else {
+      const double angle = alpha + (2 * kPi - 2 * alpha) * (k - 16) / 79.0;
+      q_A = r * Vec2(std::cos(angle), std::sin(angle));
+    }
+    const Vec2 p_F = a.p_F + Vec2(std::cos(a.theta) * q_A.x() - std::sin(a.theta) * q_A.y(),
+                                  std::sin(a.theta) * q_A.x() + std::cos(a.theta) * q_A.y());
+    const Vec2 d = p_F - b.p_F;
+    const Vec2 q_B(std::cos(b.theta) * d.x() + std::sin(b.theta) * d.y(),
+                   -std::sin(b.theta) * d.x() + std::cos(b.theta) * d.y());
+    deepest = std::max(deepest, std::min(r - q_B.norm(), front - q_B.x()));
+  }
+  return deepest;
+}
+
+TEST_CASE("a crowd driving at random never overlaps and stays inside the walls", "[sim][physics][property]") {
+  // 8 robots on a 3 m x 3 m patch by a goal, each driving at up to v_max towards random points and
+  // spinning, the ball kicked about among them: contacts, and steps in which nothing touches (which
+  // run without Box2D: physics.cpp, mayTouch) between them. Robots that meet front to front have centres 2 x center_to_dribbler
+  // apart: the overlap is measured on the outlines.
+  Scene s;
+  std::mt19937_64 rng(test::propertySeed(3));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double r = s.p.field.robot_radius;
+  for (int i = 0; i < 8; ++i) {
+    const Vec2 p(3.0 + 0.8 * (i % 4), -0.9 + 1.2 * (i / 4));
+    s.world.addRobot(i % 2 == 0 ? TeamColor::kYellow : TeamColor::kBlue, i / 2, p, 2 * kPi * unit(rng));
+  }
+  s.world.teleportBall(Vec2(3.4, 0.0), Vec2(2.0, 1.0));
+  const double wall_x = 0.5 * s.p.field.length + s.p.field.boundary_width_goal;
+  const double wall_y = 0.5 * s.p.field.width + s.p.field.boundary_width_touch;
+  double worst_overlap = -1, worst_outside = -1;
+  const int frames = static_cast<int>(test::propertyCount(20) * 75);  // 20 s at 75 Hz
+  for (int f = 0; f < frames; ++f) {
+    if (f % 30 == 0) {
+      for (int i = 0; i < 8; ++i) {
+        const Vec2 goal(3.0 + 3.5 * unit(rng), -1.5 + 3.0 * unit(rng));
+        const Vec2 from = s.world.robots()[static_cast<std::size_t>(i)].p_F;
+        RobotCommand c = globalVelocity((goal - from).normalized() * (s.p.robot.v_max * unit(rng)),
+                                        6.0 * (unit(rng) - 0.5));
+        if (unit(rng) < 0.3) c.kick = KickCommand{6.0 * unit(rng), unit(rng) < 0.3};
+        c.dribbler = unit(rng) < 0.3;
+        s.world.setCommand(i % 2 == 0 ? TeamColor::kYellow : TeamColor::kBlue, i / 2, c);
+      }
+    }
+    s.world.step(1.0 / 75);
+    const std::vector<SimRobot> robots = s.world.robots();
+    for (std::size_t a = 0; a < robots.size(); ++a) {
+      const Vec2& p = robots[a].p_F;
+      worst_outside = std::max({worst_outside, std::abs(p.x()) + r - wall_x, std::abs(p.y()) + r - wall_y});
+      for (std::size_t b = a + 1; b < robots.size(); ++b) {
+        const double front = s.p.sim.center_to_dribbler;
+        worst_overlap = std::max({worst_overlap, outlineOverlap(robots[a], robots[b], r, front),
+                                  outlineOverlap(robots[b], robots[a], r, front)});
+      }
+    }
+    const SimBall ball = s.world.ball();
+    REQUIRE(std::isfinite(ball.p_F.x()));
+    worst_outside = std::max({worst_outside, std::abs(ball.p_F.x()) + s.p.field.ball_radius - wall_x,
+                              std::abs(ball.p_F.y()) + s.p.field.ball_radius - wall_y});
+  }
+  INFO("worst overlap " << worst_overlap << " m, worst reach beyond a wall " << worst_outside << " m");
+  CHECK(worst_overlap < kMaxOverlap_m);
+  CHECK(worst_overlap > 0);  // they did push each other: overlap within Box2D's slop
+  CHECK(worst_outside < kMaxOverlap_m);
 }
 
 TEST_CASE("the same calls give byte-identical states", "[sim][physics]") {
