@@ -236,6 +236,14 @@ struct FastGap {
 // model's own tolerance); NaN when there is none.
 inline constexpr double kSlopeBase_s = 1e-3;
 
+// Where the gap falls faster than this at the crossing, the reported time T (= t + t_thres there)
+// falls faster than t (dT/dt = slope + 1 < −1 with a margin for the secant's error): any two
+// brackets of width kFastTimeTolerance_s may report times further apart than that tolerance. There
+// the search makes the same brackets as the search without estimates (search, below), so that
+// where the answer depends on the bracket, it is one answer; and a Newton bracket (searchFastFrom)
+// is not tried where the closing rate measured is that steep [s/s].
+inline constexpr double kSteepGapSlope = -1.5;
+
 SSL_HD inline void recordCrossing(PursuitHint* hint, const Gap& gap, const Sample& accepted) {
   double slope = std::numeric_limits<double>::quiet_NaN();
   double nearest = kInf;
@@ -306,7 +314,7 @@ SSL_HD inline PursuitResult searchFastFrom(const FastGap& f, Sample lo, double g
     const double g_hi = f.openBound(hi);
     closing_rate = std::isfinite(g_lo) && std::isfinite(g_hi) ? (g_lo - g_hi) / (hi.t - lo.t) : 0.0;
     if (g_hi > 0 && gap.pursuit && f.newton && !estimated && lo.evaluated && hi.evaluated && closing_rate > 0 &&
-        std::isfinite(closing_rate)) {
+        closing_rate < -kSteepGapSlope) {
       // Pursuit, two full evaluations still open: a Newton step with the closing rate they measured
       // estimates the crossing; bracket it there (at most kWarmAttempts tries), else step on from
       // the latest open point.
@@ -377,12 +385,6 @@ SSL_HD inline PursuitResult searchFastCold(const FastGap& f, PursuitHint* hint) 
 // kWarmAttempts the cold search takes over from the latest open point (or from the start when none
 // is known), so a wrong hint costs evaluations, never the answer. Interception has no such
 // monotonicity (its gap may close for a short while and reopen): it stays cold.
-// Where the gap falls faster than this at the crossing, the reported time T (= t + t_thres there)
-// falls faster than t (dT/dt = slope + 1 < −1 with a margin for the secant's error): any two
-// brackets of width kFastTimeTolerance_s may report times further apart than that tolerance. There
-// the search makes the same brackets as the search without estimates (search, below), so that
-// where the answer depends on the bracket, it is one answer [s/s].
-inline constexpr double kSteepGapSlope = -1.5;
 inline constexpr double kWarmBracket_s = 0.9 * kFastTimeTolerance_s;  // within the tolerance, rounding included
 inline constexpr int kWarmAttempts = 3;
 
@@ -534,15 +536,19 @@ SSL_HD inline PursuitResult search(const PredictParams& params, const PursuitSce
     const double t_begin = pursuit ? timeBallSlowerThan(path, params.robot.v_max - 2 * kSpeedMargin_mps) : 0.0;
     const FastGap f{&gap, threshold, params.pursuit.dt, std::min(t_begin, path.t_end)};
     const PursuitHint before = hint != nullptr ? *hint : PursuitHint{};
-    r = pursuit && hint != nullptr ? searchFastWarm(f, *hint) : searchFastCold(f, nullptr);
+    FastGap plain = f;
+    plain.newton = false;
+    if (pursuit && hint != nullptr && hint->slope < kSteepGapSlope) {
+      r = searchFastCold(plain, hint);  // the neighbour's crossing was steep: this one likely is too
+    } else {
+      r = pursuit && hint != nullptr ? searchFastWarm(f, *hint) : searchFastCold(f, nullptr);
+    }
     const double slope = std::isfinite(log.crossing_slope) ? log.crossing_slope : log.near_slope;
     if (log.estimated && !(slope >= kSteepGapSlope)) {
       // Steep, or not known not to be: the reported time may move faster than the crossing, and a
       // bracket placed elsewhere could move it by more than the tolerance. Search again the way
       // without estimates does.
       if (hint != nullptr) *hint = before;
-      FastGap plain = f;
-      plain.newton = false;
       r = searchFastCold(plain, hint);
     }
   }
