@@ -153,6 +153,29 @@ std::string encodeVisionPacket(const CameraFrame& frame, const VisionGeometry* g
       m.set_acc_roll(geometry->ball_model->acc_roll);
       m.set_k_switch(geometry->ball_model->k_switch);
     }
+    if (geometry->chip_model) {
+      SSL_BallModelChipFixedLoss& m = *g.mutable_models()->mutable_chip_fixed_loss();
+      m.set_damping_xy_first_hop(geometry->chip_model->xy_first_hop);
+      m.set_damping_xy_other_hops(geometry->chip_model->xy_other_hops);
+      m.set_damping_z(geometry->chip_model->z);
+    }
+    // A calibration a camera id: only its id is known here (no lens model); the required intrinsics
+    // are 0, the rotation the identity quaternion.
+    for (std::uint32_t id : geometry->calibrated_camera_ids) {
+      SSL_GeometryCameraCalibration& c = *g.add_calib();
+      c.set_camera_id(id);
+      c.set_focal_length(0);
+      c.set_principal_point_x(0);
+      c.set_principal_point_y(0);
+      c.set_distortion(0);
+      c.set_q0(0);
+      c.set_q1(0);
+      c.set_q2(0);
+      c.set_q3(1);
+      c.set_tx(0);
+      c.set_ty(0);
+      c.set_tz(0);
+    }
   }
   return wrapper.SerializeAsString();
 }

@@ -47,7 +47,8 @@ struct VisionPacket {
 std::optional<VisionPacket> decodeVisionPacket(std::string_view payload);
 
 /// An SSL_WrapperPacket carrying `frame` (and `geometry` when given: every field of its FieldGeometry
-/// and its straight ball model; the has_ flags, the chip model and the calibrations are not sent),
+/// and its ball models; one calibration a calibrated_camera_ids entry, its id alone meaningful:
+/// intrinsics and translation 0, rotation the identity; the has_ flags are not sent),
 /// in the league's units.
 std::string encodeVisionPacket(const CameraFrame& frame, const VisionGeometry* geometry = nullptr);
 

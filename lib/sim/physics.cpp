@@ -126,6 +126,15 @@ struct PhysicsWorld::Impl : b2ContactListener {
   bool ball_contact = false;  // a contact acted on the ball in this Box2D step
   Robot* ball_toucher = nullptr;  // the robot of that contact, if any
   std::optional<Touch> last_touch;
+  std::vector<RobotRef> step_ball_contacts;   // during the last step()
+  std::vector<RobotContact> step_contacts_begun;
+
+  void noteBallContact(const Robot& r) {
+    const RobotRef ref{r.team, r.id};
+    if (std::find(step_ball_contacts.begin(), step_ball_contacts.end(), ref) == step_ball_contacts.end()) {
+      step_ball_contacts.push_back(ref);
+    }
+  }
 
   // -- units --
   b2Vec2 toB2(const Vec2& v) const { return b2Vec2(static_cast<float>(v.x() * scale), static_cast<float>(v.y() * scale)); }
@@ -146,6 +155,18 @@ struct PhysicsWorld::Impl : b2ContactListener {
   }
 
   // -- contacts (b2ContactListener) --
+  // Robot-robot contacts that begin, with the velocities Box2D holds before this step's impulses.
+  void BeginContact(b2Contact* contact) override {
+    Robot* a = robotOf(contact->GetFixtureA()->GetBody());
+    Robot* b = robotOf(contact->GetFixtureB()->GetBody());
+    if (a == nullptr || b == nullptr || a == b) return;
+    const RobotRef ra{a->team, a->id}, rb{b->team, b->id};
+    for (const RobotContact& c : step_contacts_begun) {
+      if ((c.a == ra && c.b == rb) || (c.a == rb && c.b == ra)) return;
+    }
+    step_contacts_begun.push_back(RobotContact{ra, rb, fromB2(a->body->GetLinearVelocity()),
+                                               fromB2(b->body->GetLinearVelocity())});
+  }
   // The ball's contacts: over robots while high, not with its holder, with the sim's restitutions.
   void PreSolve(b2Contact* contact, const b2Manifold*) override {
     b2Body* a = contact->GetFixtureA()->GetBody();
@@ -171,7 +192,10 @@ struct PhysicsWorld::Impl : b2ContactListener {
     for (int i = 0; i < impulse->count; ++i) pushed = pushed || impulse->normalImpulses[i] > 0;
     if (!pushed) return;
     ball_contact = true;
-    if (Robot* r = robotOf(a == ball_body ? b : a)) ball_toucher = r;
+    if (Robot* r = robotOf(a == ball_body ? b : a)) {
+      ball_toucher = r;
+      noteBallContact(*r);
+    }
   }
 
   // -- construction --
@@ -457,6 +481,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
     if (holder != nullptr) {
       ball_v = ball_end;
       last_touch = Touch{holder->team, holder->id, t};
+      noteBallContact(*holder);
       return;
     }
     const b2Vec2 v = ball_body->GetLinearVelocity();
@@ -611,6 +636,8 @@ void PhysicsWorld::step(double dt_s) {
   const int substeps = static_cast<int>(w.sim.substeps);
   const double h = dt_s / steps / substeps;
   const long long n = static_cast<long long>(steps) * substeps;
+  w.step_ball_contacts.clear();
+  w.step_contacts_begun.clear();
   for (long long i = 0; i < n; ++i) w.substep(h);
 }
 
@@ -633,6 +660,8 @@ std::vector<SimRobot> PhysicsWorld::robots() const {
 }
 
 std::optional<Touch> PhysicsWorld::lastTouch() const { return impl_->last_touch; }
+std::vector<RobotRef> PhysicsWorld::ballContacts() const { return impl_->step_ball_contacts; }
+std::vector<RobotContact> PhysicsWorld::contactsBegun() const { return impl_->step_contacts_begun; }
 
 WorldState PhysicsWorld::truth() const {
   const Impl& w = *impl_;

@@ -33,6 +33,7 @@
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/model/ball_params.hpp"
 #include "ssltool/model/robot_params.hpp"
+#include "ssltool/sim/robot_contact.hpp"
 #include "ssltool/sim/sim_params.hpp"
 
 namespace ssl {
@@ -114,6 +115,12 @@ class PhysicsWorld {
   /// Every robot, in the order they were added.
   std::vector<SimRobot> robots() const;
   std::optional<Touch> lastTouch() const;
+  /// The robots that pushed the ball or held it during the last step(), each once, in the order they
+  /// first did (what the referee's RefereeObservation::ball_contacts takes).
+  std::vector<RobotRef> ballContacts() const;
+  /// The robot-robot contacts that began during the last step(), each once a step, with the robots'
+  /// velocities of the Box2D step in which they began (before its contact impulses).
+  std::vector<RobotContact> contactsBegun() const;
   /// The true state at time(): ball and robots (the ball's z is left out: see ball()).
   WorldState truth() const;
 

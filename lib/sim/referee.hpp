@@ -54,16 +54,9 @@
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/protocol/league_packets.hpp"
 #include "ssltool/sim/referee_params.hpp"
+#include "ssltool/sim/robot_contact.hpp"
 
 namespace ssl {
-
-/// A robot by team and id.
-struct RobotRef {
-  TeamColor team = TeamColor::kYellow;
-  int id = 0;  ///< 0..kMaxRobotId
-
-  bool operator==(const RobotRef&) const = default;
-};
 
 /// What the physics knows at one step: SI units, field frame F.
 struct RefereeObservation {
@@ -83,11 +76,7 @@ struct RefereeObservation {
   std::vector<RobotRef> ball_contacts;   ///< the robots touching the ball at this step
   /// Two robots that began touching at this step (each contact reported once), with their
   /// velocities just before the impact [m/s].
-  struct Contact {
-    RobotRef a, b;
-    Vec2 v_a_F = Vec2::Zero();
-    Vec2 v_b_F = Vec2::Zero();
-  };
+  using Contact = RobotContact;
   std::vector<Contact> contacts;
 };
 

@@ -1,0 +1,236 @@
+#include "ssltool/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include <fmt/format.h>
+
+#include "ssltool/core/error.hpp"
+#include "ssltool/protocol/league_packets.hpp"
+
+namespace ssl {
+namespace {
+
+/// Events within this of each other are at the same time [s] (the loop's sums of steps).
+constexpr double kTimeTolerance_s = 1e-9;
+/// Division A's field is 12 m long, B's 9 m: a field longer than this is A's [m].
+constexpr double kDivisionALength_m = 10.5;
+/// Kick-off formation: the goalkeeper this far inside its goal line, the two rows of field players
+/// this far from the half-way line [m], the rows across this share of the field's width.
+constexpr double kKeeperInset_m = 0.3;
+constexpr double kFrontRow_m = 1.0;
+constexpr double kBackRow_m = 2.5;
+constexpr double kRowWidthShare = 0.8;
+
+struct Pending {
+  SimMessage message;
+  std::size_t sequence = 0;
+};
+
+bool before(const Pending& a, const Pending& b) {
+  const int oa = a.message.type == SimMessage::Type::kReferee ? 0 : 1;
+  const int ob = b.message.type == SimMessage::Type::kReferee ? 0 : 1;
+  return std::tie(a.message.t_receive, oa, a.sequence) < std::tie(b.message.t_receive, ob, b.sequence);
+}
+
+}  // namespace
+
+int robotsPerTeam(const FieldGeometry& field) { return field.length > kDivisionALength_m ? 11 : 6; }
+
+SimPlacement kickoffPlacement(const FieldGeometry& field, int per_team) {
+  SSL_DEMAND(per_team >= 1 && per_team <= 11);
+  SimPlacement p;
+  for (TeamColor team : {TeamColor::kYellow, TeamColor::kBlue}) {
+    const double side = team == TeamColor::kYellow ? 1.0 : -1.0;  // the half it defends
+    const double facing = team == TeamColor::kYellow ? M_PI : 0.0;
+    p.robots.push_back({team, 0, Vec2(side * (0.5 * field.length - kKeeperInset_m), 0), facing});
+    const int others = per_team - 1;
+    const int front = others / 2, back = others - front;
+    int id = 1;
+    for (auto [count, x] : {std::pair{front, kFrontRow_m}, std::pair{back, kBackRow_m}}) {
+      for (int i = 0; i < count; ++i) {
+        const double y = count == 1 ? 0.0
+                                    : kRowWidthShare * field.width * (static_cast<double>(i) / (count - 1) - 0.5);
+        p.robots.push_back({team, id++, Vec2(side * x, y), facing});
+      }
+    }
+  }
+  return p;
+}
+
+CameraModelConfig simCameraConfig(const FieldGeometry& field, std::uint64_t seed) {
+  CameraModelConfig config;
+  config.cameras = cameraGrid(field, 2, 2, kSimCameraOverlap, kSimFrameRate);
+  config.seed = seed;
+  return config;
+}
+
+SimulationSummary runSimulation(const SimulationConfig& config, const SimPlacement& placement,
+                                std::span<const TimedCommand> commands, SimulationSink& sink,
+                                const std::function<void(double)>& progress) {
+  if (!(std::isfinite(config.duration) && config.duration > 0 && config.duration <= 3600)) {
+    throw InputError(fmt::format("--duration: expected seconds in (0, 3600], got {}", config.duration));
+  }
+  SSL_DEMAND(config.referee_step > 0 && config.referee_step <= kMaxRefereeStep);
+  for (std::size_t i = 1; i < commands.size(); ++i) {
+    if (commands[i].t < commands[i - 1].t) {
+      throw InputError(fmt::format("{}t: {} s is before the previous command's {} s (times must not decrease)",
+                                   commands[i].source, commands[i].t, commands[i - 1].t));
+    }
+  }
+
+  PhysicsWorld world(config.sim, config.robot, config.ball, config.field);
+  for (std::size_t i = 0; i < placement.robots.size(); ++i) {
+    const SimPlacement::Robot& r = placement.robots[i];
+    try {
+      world.addRobot(r.team, r.id, r.p_F, r.theta);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}robots[{}]: {}", placement.source, i, e.what()));
+    }
+  }
+  try {
+    world.teleportBall(placement.ball_p_F, placement.ball_v_F);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}ball: {}", placement.source, e.what()));
+  }
+  for (const TimedCommand& c : commands) {
+    const bool known = std::any_of(placement.robots.begin(), placement.robots.end(), [&](const SimPlacement::Robot& r) {
+      return r.team == c.robot.team && r.id == c.robot.id;
+    });
+    if (!known) {
+      throw InputError(fmt::format("{}there is no {} robot {} on the field", c.source, toString(c.robot.team), c.robot.id));
+    }
+    if (!std::isfinite(c.t) || c.t < 0) throw InputError(fmt::format("{}t: expected a time ≥ 0 s, got {}", c.source, c.t));
+  }
+  CameraModel cameras(config.cameras);
+
+  std::optional<BuiltInReferee> referee;
+  if (config.referee) {
+    RefereeSetup setup = config.referee_setup;
+    setup.start_epoch_us = static_cast<std::uint64_t>(kSimEpoch_ns / 1000);
+    referee.emplace(*config.referee, config.field, setup);
+  }
+
+  VisionGeometry geometry;
+  geometry.field = config.field;
+  geometry.ball_model = config.ball;
+  geometry.chip_model = config.sim.chipDamping();
+  for (const CameraView& c : config.cameras.cameras) {
+    geometry.calibrated_camera_ids.push_back(static_cast<std::uint32_t>(c.id));
+  }
+
+  SimulationSummary summary;
+  summary.duration = config.duration;
+  summary.referee = referee.has_value();
+
+  std::vector<Pending> pending;
+  std::size_t sequence = 0;
+  auto push = [&](SimMessage m) { pending.push_back({std::move(m), sequence++}); };
+  auto flush = [&](double t_before, bool all) {
+    std::sort(pending.begin(), pending.end(), before);
+    std::size_t n = 0;
+    while (n < pending.size() && (all || pending[n].message.t_receive < t_before)) {
+      const SimMessage& m = pending[n].message;
+      if (m.type == SimMessage::Type::kReferee) {
+        ++summary.referee_messages;
+      } else {
+        ++summary.vision_messages;
+        if (m.has_geometry) ++summary.geometry_packets;
+      }
+      sink.message(m);
+      ++n;
+    }
+    pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(n));
+  };
+
+  std::size_t next_command = 0;
+  long referee_updates = 0;     // the next update is at referee_updates × referee_step
+  long referee_messages = 0;    // the next periodic message at referee_messages × kSimRefereePeriod
+  std::optional<std::uint32_t> last_counter;
+  double next_geometry_t = 0;
+  const double end = config.duration;
+
+  for (;;) {
+    double t = cameras.nextCaptureTime();
+    if (next_command < commands.size()) t = std::min(t, commands[next_command].t);
+    const double referee_t = static_cast<double>(referee_updates) * config.referee_step;
+    if (referee) t = std::min(t, referee_t);
+    if (t > end + kTimeTolerance_s) break;
+    t = std::max(t, world.time());
+    world.step(std::max(0.0, t - world.time()));
+    flush(t, false);
+
+    while (next_command < commands.size() && commands[next_command].t <= t + kTimeTolerance_s) {
+      const TimedCommand& c = commands[next_command++];
+      try {
+        world.setCommand(c.robot.team, c.robot.id, c.command);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("{}{}", c.source, e.what()));
+      }
+      ++summary.commands;
+    }
+
+    if (referee && referee_t <= t + kTimeTolerance_s) {
+      ++referee_updates;
+      RefereeObservation o;
+      o.t = t;
+      const SimBall ball = world.ball();
+      o.ball_p_F = ball.p_F;
+      o.ball_v_F = ball.v_F;
+      o.ball_z = ball.z;
+      o.ball_vz = ball.vz;
+      for (const SimRobot& r : world.robots()) o.robots.push_back({r.team, r.id, r.p_F, r.v_F});
+      if (const std::optional<Touch> touch = world.lastTouch()) o.last_touch = RobotRef{touch->team, touch->id};
+      o.ball_contacts = world.ballContacts();
+      o.contacts = world.contactsBegun();
+      const RefereeAction action = referee->update(o);
+      if (action.place_ball) world.teleportBall(*action.place_ball, Vec2::Zero());
+      const bool periodic = static_cast<double>(referee_messages) * kSimRefereePeriod <= t + kTimeTolerance_s;
+      if (periodic) {
+        while (static_cast<double>(referee_messages) * kSimRefereePeriod <= t + kTimeTolerance_s) ++referee_messages;
+      }
+      if (periodic || last_counter != referee->commandCounter()) {
+        last_counter = referee->commandCounter();
+        push({SimMessage::Type::kReferee, t, false, encodeReferee(referee->message())});
+      }
+    }
+
+    if (cameras.nextCaptureTime() <= t + kTimeTolerance_s) {
+      SimTruth truth;
+      truth.state = world.truth();
+      truth.state.t = cameras.nextCaptureTime();
+      truth.ball = world.ball();
+      if (referee) truth.state.referee = referee->message().info;
+      std::optional<ReceivedFrame> frame = cameras.captureNext(truth.state);
+      ++summary.captures;
+      if (frame) {
+        for (BallDetection& b : frame->frame.balls) {
+          if ((b.pos - truth.ball.p_F).norm() <= kAirborneMatchDistance) b.z = truth.ball.z;
+        }
+        bool with_geometry = false;
+        if (frame->frame.camera_id == 0 && frame->frame.t_capture >= next_geometry_t) {
+          with_geometry = true;
+          while (next_geometry_t <= frame->frame.t_capture) next_geometry_t += kSimGeometryPeriod;
+        }
+        push({SimMessage::Type::kVision, frame->t_receive, with_geometry,
+              encodeVisionPacket(frame->frame, with_geometry ? &geometry : nullptr)});
+        if (progress && frame->frame.camera_id == 0) progress(frame->frame.t_capture);
+      }
+      sink.truth(truth);
+    }
+  }
+  world.step(std::max(0.0, end - world.time()));
+  flush(0, true);
+  if (referee) {
+    summary.yellow_score = referee->score(TeamColor::kYellow);
+    summary.blue_score = referee->score(TeamColor::kBlue);
+    summary.yellow_fouls = referee->fouls().total(TeamColor::kYellow);
+    summary.blue_fouls = referee->fouls().total(TeamColor::kBlue);
+    summary.stage = std::string(toString(referee->stage()));
+    summary.command = std::string(toString(referee->command()));
+  }
+  return summary;
+}
+
+}  // namespace ssl
