@@ -10,6 +10,7 @@ add_executable(ssltool
   cmd_imu_calib.cpp
   cmd_run_ai.cpp
   cmd_flash.cpp
+  cmd_sim.cpp
   log/log.cpp
   log/info.cpp
   log/cut.cpp

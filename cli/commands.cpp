@@ -16,6 +16,7 @@ Runner attachImuCalib(CLI::App& app);
 Runner attachRunAi(CLI::App& app);
 Runner attachFlash(CLI::App& app);
 Runner attachLog(CLI::App& app);
+Runner attachSim(CLI::App& app);
 
 std::span<const Command> commands() {
   static constexpr std::array kCommands = {
@@ -24,6 +25,7 @@ std::span<const Command> commands() {
       Command{"possession", "Which team gets the ball, per frame, from world states or logs", attachPossession},
       Command{"dribbler-sim", "The 2-DOF dribbler contact model: metrics, sweeps, figures", attachDribblerSim},
       Command{"imu-calib", "IMU-to-vision yaw calibration from robot logs", attachImuCalib},
+      Command{"sim", "The built-in simulator offline: placement and commands in, an SSL log and the truth out", attachSim},
       Command{"run-ai", "The strategy stack on the built-in simulator or the league's UDP", attachRunAi},
       Command{"flash", "Firmware and parameters to robots", attachFlash},
       Command{"log", "SSL log files: info, cut, index, record, export (tracked world states), generate", attachLog},
