@@ -225,22 +225,26 @@ TEST_CASE("the physics reports who touches the ball and the robot contacts that 
   const Params p = Params::defaults();
   PhysicsWorld world(p.sim, p.robot, p.ball, p.field);
   world.addRobot(TeamColor::kBlue, 0, Vec2(-1, 0), 0);
-  world.addRobot(TeamColor::kYellow, 5, Vec2(1, 0), M_PI);
+  world.addRobot(TeamColor::kBlue, 6, Vec2(-1, 2), 0);
+  world.addRobot(TeamColor::kYellow, 5, Vec2(1, 2), M_PI);
   world.teleportBall(Vec2(-0.5, 0), Vec2(-2, 0));  // rolls into blue 0's front
   RobotCommand c;
   c.frame = RobotCommand::Frame::kGlobal;
-  c.velocity = Vec2(1, 0);
-  world.setCommand(TeamColor::kYellow, 5, c);  // drives into blue 0
+  c.velocity = Vec2(-1, 0);
+  world.setCommand(TeamColor::kYellow, 5, c);  // drives into blue 6
   bool ball_touched = false;
   int begun = 0;
   for (int i = 0; i < 300; ++i) {
     world.step(0.01);
     for (const RobotRef& r : world.ballContacts()) ball_touched = ball_touched || (r == RobotRef{TeamColor::kBlue, 0});
     for (const RobotContact& k : world.contactsBegun()) {
-      ++begun;
-      // Yellow at 1 m/s towards blue at rest (the ball pushed it a little).
+      if (++begun > 1) continue;  // blue, pushed, brakes and is caught again: only the first impact from rest
+      // Yellow at its commanded 1 m/s towards blue, blue at rest.
       const Vec2 v_yellow = k.a.team == TeamColor::kYellow ? k.v_a_F : k.v_b_F;
-      CHECK(v_yellow.x() == Approx(1.0).margin(0.05));
+      const Vec2 v_blue = k.a.team == TeamColor::kYellow ? k.v_b_F : k.v_a_F;
+      CHECK(v_yellow.x() == Approx(-1.0).margin(1e-6));
+      CHECK(v_blue.norm() < 1e-6);
+      CHECK(((k.a == RobotRef{TeamColor::kBlue, 6}) || (k.b == RobotRef{TeamColor::kBlue, 6})));
     }
   }
   CHECK(ball_touched);
