@@ -78,6 +78,8 @@ add_dependencies(log_cli_test ssltool)
 ssl_add_test(pipeline_test pipeline/log_world_test.cpp pipeline/capture_steps_test.cpp pipeline/capture_time_check_test.cpp)
 ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp cli/log_live_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_export_cli_test ssltool)
+ssl_add_test(sim_cli_test cli/sim_cli_test.cpp support/run_ssltool.cpp)
+add_dependencies(sim_cli_test ssltool)
 ssl_add_test(signal_cli_test cli/signal_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(signal_cli_test ssltool)
 
