@@ -11,9 +11,12 @@
 #include "cli/command.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
+#include "ssltool/core/error.hpp"
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/world_state_json.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
+#include "ssltool/plot/figure.hpp"
+#include "ssltool/sim/sim_figure.hpp"
 #include "ssltool/sim/sim_script_json.hpp"
 #include "ssltool/sim/simulation.hpp"
 
@@ -28,6 +31,7 @@ struct Options {
   std::string referee = "off";
   std::string log;
   std::string truth;
+  std::string plot;
   bool json = false;
 };
 
@@ -45,6 +49,7 @@ Outputs (written whole or not at all):
                       and `log export` read it. Receive time stamps from 2024-07-03 09:46:40 UTC = t 0.
   --truth OUT.jsonl   the true state at every camera capture, in `log export`'s world-state schema
                       plus "z" in "ball" (its bottom's height, m) and "referee" with --referee on
+  --plot OUT.png|svg  the field with the ball's and the robots' paths over the run
 JSON fields (--json): duration [s], captures (camera frames taken), vision_messages (received),
   geometry_packets, referee_messages, commands (applied), referee (on: true), and with the referee
   score {yellow, blue}, fouls {yellow, blue}, stage, command (at the end).
@@ -85,7 +90,7 @@ nlohmann::json summaryJson(const SimulationSummary& s) {
 /// Writes the log and the truth file as the simulation hands them out.
 class FileSink final : public SimulationSink {
  public:
-  FileSink(const std::string& log_path, const std::string& truth_path) {
+  FileSink(const std::string& log_path, const std::string& truth_path, bool keep_states) : keep_states_(keep_states) {
     if (!log_path.empty()) log_.emplace(log_path, LogWriteMode::kAtomic);
     if (!truth_path.empty()) truth_ = std::make_unique<AtomicFile>(truth_path);
   }
@@ -99,6 +104,7 @@ class FileSink final : public SimulationSink {
     log_->write(out);
   }
   void truth(const SimTruth& t) override {
+    if (keep_states_) states_.push_back(t.state);
     if (!truth_) return;
     nlohmann::json j = toJson(t.state);
     if (j.contains("ball") && j["ball"].is_object()) j["ball"]["z"] = t.ball.z;
@@ -110,11 +116,14 @@ class FileSink final : public SimulationSink {
     if (log_) log_->close();
     if (truth_) truth_->commit();
   }
+  const std::vector<WorldState>& states() const { return states_; }
 
  private:
   std::optional<LogWriter> log_;
   std::unique_ptr<AtomicFile> truth_;
   std::string line_;
+  bool keep_states_ = false;
+  std::vector<WorldState> states_;
 };
 
 void run(const Options& o, const Context& ctx) {
@@ -132,12 +141,19 @@ void run(const Options& o, const Context& ctx) {
   if (o.referee == "on") config.referee = params.referee;
   config.duration = o.duration;
 
-  FileSink sink(o.log, o.truth);
+  if (!o.plot.empty() && !figureFormatOf(o.plot)) {
+    throw InputError(fmt::format("--plot {}: expected a .png or .svg file name", o.plot));
+  }
+  FileSink sink(o.log, o.truth, !o.plot.empty());
   ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::milliseconds(500), std::chrono::milliseconds(100)});
   const SimulationSummary summary = runSimulation(config, placement, commands, sink, [&](double t) {
     if (progress.due()) progress.draw(fmt::format("sim: {:.1f} / {:.1f} s", t, o.duration));
   });
   progress.finish();
+  if (!o.plot.empty() && !sink.states().empty()) {
+    writeSimPathsFigure(params.field, sink.states(), fmt::format("ssltool sim: {:.1f} s, seed {}", o.duration, o.seed),
+                        o.plot);
+  }
   sink.commit();
   if (o.json) {
     fmt::print("{}\n", summaryJson(summary).dump());
@@ -164,6 +180,7 @@ Runner attachSim(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--log", o->log, "The SSL log to write (gzip when it ends in .gz)");
   app.add_option("--truth", o->truth, "The true states to write (JSON Lines)");
+  app.add_option("--plot", o->plot, "A figure of the ball's and the robots' paths (.png or .svg)");
   app.add_flag("--json", o->json, "Print the summary as JSON");
   app.footer(kFooter);
   return [o](const Context& ctx) { run(*o, ctx); };
