@@ -24,6 +24,14 @@ enum class TeamColor { kYellow, kBlue };
 
 /// "yellow" / "blue".
 std::string_view toString(TeamColor team);
+/// A robot by team and id.
+struct RobotRef {
+  TeamColor team = TeamColor::kYellow;
+  int id = 0;  ///< 0..kMaxRobotId
+
+  bool operator==(const RobotRef&) const = default;
+};
+
 /// The other team.
 inline TeamColor opponentOf(TeamColor team) {
   return team == TeamColor::kYellow ? TeamColor::kBlue : TeamColor::kYellow;

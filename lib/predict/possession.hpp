@@ -125,12 +125,6 @@ struct RobotTimes {
   Vec2 intercept_point = Vec2::Zero();
 };
 
-/// A robot by team and id.
-struct RobotRef {
-  TeamColor team = TeamColor::kYellow;
-  int id = 0;
-};
-
 struct PossessionResult {
   PossessionVerdict verdict = PossessionVerdict::kNone;
   std::optional<RobotCatch> our_best;    ///< none when we have no robot that may go for the ball

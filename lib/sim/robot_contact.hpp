@@ -1,4 +1,4 @@
-// A robot by team and id, and a contact between two robots: what the physics (sim/physics.hpp)
+// A contact between two robots (RobotRef: core/world_state.hpp): what the physics (sim/physics.hpp)
 // reports and the referee (sim/referee.hpp) reads. SI units, field frame F.
 #pragma once
 
@@ -6,14 +6,6 @@
 #include "ssltool/core/world_state.hpp"
 
 namespace ssl {
-
-/// A robot by team and id.
-struct RobotRef {
-  TeamColor team = TeamColor::kYellow;
-  int id = 0;  ///< 0..kMaxRobotId
-
-  bool operator==(const RobotRef&) const = default;
-};
 
 /// Two robots that began touching, with their velocities just before the impact [m/s].
 struct RobotContact {

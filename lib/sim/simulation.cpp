@@ -201,7 +201,13 @@ SimulationSummary runSimulation(const SimulationConfig& config, const SimPlaceme
       truth.state = world.truth();
       truth.state.t = cameras.nextCaptureTime();
       truth.ball = world.ball();
-      if (referee) truth.state.referee = referee->message().info;
+      if (referee) {
+        truth.state.referee = referee->message().info;
+        for (RobotState& r : truth.state.robots) {
+          r.goalie = r.id == (r.team == TeamColor::kYellow ? truth.state.referee->yellow_goalkeeper
+                                                           : truth.state.referee->blue_goalkeeper);
+        }
+      }
       std::optional<ReceivedFrame> frame = cameras.captureNext(truth.state);
       ++summary.captures;
       if (frame) {

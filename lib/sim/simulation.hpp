@@ -16,6 +16,7 @@
 //             both ball models, a calibration entry a camera)
 //   referee   (referee on only) every kSimRefereePeriod from t = 0 and at each command change
 //   truth     at every capture (lost packets too): the physics' state, the ball's z, the referee's info
+//             and the goalkeepers marked (goalie) when the referee is on
 // Left out: the robots' own AI (they do what the commands say), command latency, the camera model's
 // limits (sim/camera_model.hpp). Deterministic: the same config, placement and commands give the same
 // messages, byte for byte.

@@ -38,10 +38,7 @@ ScriptedScene sampleScene(const FieldGeometry& field, const BallParams& ball_mod
 }
 
 CameraModelConfig sampleCameraConfig(const FieldGeometry& field, std::uint64_t seed) {
-  CameraModelConfig config;
-  config.cameras = cameraGrid(field, 2, 2, 0.4, 75.0);
-  config.seed = seed;
-  return config;
+  return simCameraConfig(field, seed);
 }
 
 std::uint64_t writeSampleLog(const std::string& path, const FieldGeometry& field, const BallParams& ball_model,

@@ -25,13 +25,14 @@
 #include "ssltool/core/field.hpp"
 #include "ssltool/model/ball_params.hpp"
 #include "ssltool/sim/camera_model.hpp"
+#include "ssltool/sim/simulation.hpp"
 #include "ssltool/synth/scripted_scene.hpp"
 
 namespace ssl {
 
-inline constexpr std::int64_t kSampleLogStart_ns = 1'720'000'000'000'000'000;  ///< 2024-07-03 09:46:40 UTC
-inline constexpr double kSampleGeometryPeriod = 3.0;   ///< [s]
-inline constexpr double kSampleRefereePeriod = 0.1;    ///< [s]
+inline constexpr std::int64_t kSampleLogStart_ns = kSimEpoch_ns;  ///< 2024-07-03 09:46:40 UTC, as the simulator's
+inline constexpr double kSampleGeometryPeriod = kSimGeometryPeriod;   ///< [s]
+inline constexpr double kSampleRefereePeriod = kSimRefereePeriod;     ///< [s]
 inline constexpr int kSampleYellowGoalkeeper = 1;
 inline constexpr int kSampleBlueGoalkeeper = 2;
 
@@ -54,8 +55,8 @@ std::vector<SampleRefereeStep> sampleRefereeSchedule();
 /// The scene: standardScene(field) with the ball model `ball_model`.
 ScriptedScene sampleScene(const FieldGeometry& field, const BallParams& ball_model);
 
-/// The cameras: a 2 × 2 grid (cameraGrid, 0.4 m overlap) at 75 Hz, the camera model's default
-/// noise and faults, `seed`.
+/// The cameras: the simulator's (sim/simulation.hpp: simCameraConfig, a 2 × 2 grid with 0.4 m
+/// overlap at 75 Hz, the camera model's default noise and faults), `seed`.
 CameraModelConfig sampleCameraConfig(const FieldGeometry& field, std::uint64_t seed);
 
 /// Writes the sample log to `path` (gzip when it ends in .gz), atomically; returns the messages

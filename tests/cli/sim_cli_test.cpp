@@ -1,7 +1,11 @@
 // End-to-end tests of `ssltool sim`: the summary, the log that `log info` reads, the truth lines,
 // bad input (exit 2, one line naming the problem, no file written).
+#include <signal.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -115,6 +119,37 @@ TEST_CASE("sim refuses bad input with exit 2 and one line, writing nothing", "[c
   CHECK(runSsltool("sim --duration 0").exit_code == 2);
   CHECK(runSsltool("sim --referee maybe").exit_code == 2);
   CHECK(runSsltool("sim --place " + dir + "/missing.json").exit_code == 2);
+}
+
+TEST_CASE("sim fails with exit 1 when an output cannot be written", "[cli][sim]") {
+  const TempDir tmp("sim_cli_fail");
+  const RunResult r = runSsltool("sim --duration 0.1 --log " + tmp.string() + "/missing/out.log");
+  CHECK(r.exit_code == 1);
+  CHECK(lineCount(r.err) == 1);
+}
+
+TEST_CASE("SIGINT during sim leaves neither the log nor the truth file", "[cli][sim][signal]") {
+  using namespace std::chrono_literals;
+  const TempDir tmp("sim_cli_signal");
+  const std::filesystem::path out = tmp.path() / "out";
+  std::filesystem::create_directory(out);
+  // An hour of 22 robots: minutes, unless signalled.
+  BackgroundSsltool run({"sim", "--duration", "3600", "--log", (out / "s.log.gz").string(), "--truth",
+                         (out / "t.jsonl").string()});
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  std::size_t temporaries = 0;
+  while (temporaries < 2 && std::chrono::steady_clock::now() < deadline) {
+    temporaries = 0;
+    for (const auto& e : std::filesystem::directory_iterator(out)) {
+      temporaries += e.path().filename().string().find(".tmp.") != std::string::npos ? 1 : 0;
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+  REQUIRE(temporaries == 2);
+  std::this_thread::sleep_for(100ms);  // writing
+  run.signal(SIGINT);
+  CHECK(run.wait(20s) == 128 + SIGINT);
+  CHECK(std::filesystem::is_empty(out));
 }
 
 }  // namespace ssl::test

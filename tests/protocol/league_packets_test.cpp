@@ -92,6 +92,32 @@ TEST_CASE("geometry and its ball model cross the boundary in SI units") {
   CHECK(back->geometry->field.ball_radius == Approx(0.0215));
   REQUIRE(back->geometry->ball_model);
   CHECK(back->geometry->ball_model->k_switch == 0.64);
+  // Without a chip model or calibrations, none is sent.
+  CHECK_FALSE(wire.geometry().models().has_chip_fixed_loss());
+  CHECK(wire.geometry().calib_size() == 0);
+}
+
+TEST_CASE("the geometry's chip model and camera calibrations are sent and read back") {
+  VisionGeometry g;
+  g.field.length = 12.0;
+  g.field.width = 9.0;
+  g.chip_model = ChipBallDamping{0.8, 0.85, 0.47};
+  g.calibrated_camera_ids = {0, 1, 2, 3};
+  const std::string bytes = encodeVisionPacket(sampleFrame(), &g);
+  SSL_WrapperPacket wire;
+  REQUIRE(wire.ParseFromString(bytes));
+  CHECK(wire.geometry().models().chip_fixed_loss().damping_z() == 0.47);  // doubles on the wire: exact
+  REQUIRE(wire.geometry().calib_size() == 4);
+  CHECK(wire.geometry().calib(2).camera_id() == 2);
+  CHECK(wire.geometry().calib(2).q3() == 1.0f);  // the identity rotation: no lens model here
+  const auto back = decodeVisionPacket(bytes);
+  REQUIRE(back);
+  REQUIRE(back->geometry);
+  REQUIRE(back->geometry->chip_model);
+  CHECK(back->geometry->chip_model->xy_first_hop == 0.8);
+  CHECK(back->geometry->chip_model->xy_other_hops == 0.85);
+  CHECK(back->geometry->calibrated_camera_ids == std::vector<std::uint32_t>{0, 1, 2, 3});
+  CHECK_FALSE(back->geometry->ball_model);
 }
 
 TEST_CASE("a packet is not trusted: garbage is refused and non-finite detections dropped") {
