@@ -76,6 +76,16 @@ TEST_CASE("sim writes a log that log info reads and a truth file of world states
   // The referee moves the ball to the centre at 1 s; the chip at 0.2 s left the ground before.
   CHECK(max_z > 0.05);
 
+  // log export tracks it: a state with both robots and the referee's command.
+  const RunResult exported = runSsltool("log export --jsonl " + dir + "/out.log.gz --output " + dir + "/states.jsonl");
+  REQUIRE(exported.exit_code == 0);
+  std::istringstream states(readFile(dir + "/states.jsonl"));
+  std::string last, state_line;
+  while (std::getline(states, state_line)) last = state_line;
+  const json last_state = json::parse(last);
+  CHECK(last_state["robots"].size() == 2);
+  CHECK(last_state["referee"]["stage"] == "NORMAL_FIRST_HALF_PRE");  // the kick-off's STOP lasts 4 s
+
   // The same run again: the same bytes.
   const RunResult again = runSsltool("sim --place " + dir + "/place.json --commands " + dir + "/cmd.jsonl --duration 2 --log " +
                                      dir + "/again.log.gz --truth " + dir + "/again.jsonl --referee on");
@@ -83,6 +93,15 @@ TEST_CASE("sim writes a log that log info reads and a truth file of world states
   CHECK(readFile(dir + "/again.log.gz") == readFile(dir + "/out.log.gz"));
   CHECK(readFile(dir + "/again.jsonl") == truth);
   CHECK_THAT(again.out, Catch::Contains("referee:"));
+}
+
+TEST_CASE("sim --plot draws the paths on the field", "[cli][sim]") {
+  const TempDir tmp("sim_cli_plot");
+  const std::string png = tmp.string() + "/paths.png";
+  const RunResult r = runSsltool("sim --duration 0.5 --plot " + png);
+  REQUIRE(r.exit_code == 0);
+  CHECK(readFile(png).substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  CHECK(runSsltool("sim --duration 0.5 --plot " + tmp.string() + "/paths.gif").exit_code == 2);
 }
 
 TEST_CASE("sim without a placement puts both teams in kick-off formation", "[cli][sim]") {
