@@ -523,7 +523,10 @@ struct PhysicsWorld::Impl : b2ContactListener {
       ball_v = ball_end;
       bodies_behind = true;
       t += h;
-      if (holder != nullptr) last_touch = Touch{holder->team, holder->id, t};
+      if (holder != nullptr) {
+        last_touch = Touch{holder->team, holder->id, t};
+        noteBallContact(*holder);
+      }
       return;
     }
     if (bodies_behind) {
