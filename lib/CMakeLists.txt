@@ -72,7 +72,7 @@ ssl_module(imu SOURCES trackline_params.cpp yaw_calibration.cpp trackline_sim.cp
   PRIVATE_LINK ssl_firmware)
 ssl_embed_params(imu kTracklineParamsJson=data/params/trackline.json)
 # The geometry packet carries the ball model's parameters (model/ball_params.hpp).
-ssl_module(protocol SOURCES league_packets.cpp USES model PRIVATE_LINK ssl_proto)
+ssl_module(protocol SOURCES league_packets.cpp simulator_packets.cpp USES model PRIVATE_LINK ssl_proto)
 ssl_module(net SOURCES udp.cpp USES core)
 # log record writes what net receives into a log file.
 ssl_module(logfile SOURCES ssl_log.cpp log_summary.cpp log_record.cpp USES protocol net PRIVATE_LINK ZLIB::ZLIB)

@@ -58,7 +58,7 @@ ssl_add_test(plot_test plot/figure_test.cpp plot/png_encoder_test.cpp)
 target_link_libraries(plot_test PRIVATE PkgConfig::CAIRO)  # the test reads its PNGs back with cairo
 ssl_add_test(net_test net/udp_test.cpp)
 # The wire tests write league packets with protoc's classes: the only tests that see *.pb.h.
-ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.cpp)
+ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.cpp protocol/simulator_packets_test.cpp)
 target_link_libraries(protocol_test PRIVATE ssl_proto)
 ssl_add_test(logfile_test logfile/ssl_log_test.cpp logfile/log_summary_test.cpp)
 target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
