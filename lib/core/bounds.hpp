@@ -5,7 +5,8 @@
 // The bounds are checked at the edge, where input becomes a value of the library: the scenario and
 // world-state validation (predict/pursuit.hpp validateScenario, core/world_state.hpp
 // validateWorldState), the parameter loader's per-key ranges (core/param_section.hpp), the
-// opponent profile, the IMU CSV reader, the dribbler and heatmap settings. Inside the bounds every
+// opponent profile, the IMU CSV reader, the dribbler and heatmap settings, a simulator's packets
+// (protocol/simulator_packets.hpp: refused items left out there, not thrown). Inside the bounds every
 // model stays finite, so no input reaches an SSL_DEMAND; outside them the input is refused with an
 // InputError naming the option or key, its value and the bound. They are generous (a ball is
 // never kicked faster than 6.5 m/s; 20 m/s is allowed): they refuse nonsense, not unusual setups.
@@ -54,6 +55,13 @@ inline constexpr double kMaxAngle_rad = 1e6;
 inline constexpr double kMaxAngularSpeed_radps = 1000.0;
 /// An angular acceleration [rad/s²].
 inline constexpr double kMaxAngularAcceleration_radps2 = 1e5;
+/// A dribbler's spin speed [rad/s] (95,493 rpm: about twice the no-load speed of the fastest motors
+/// in the league, so that no real team's command is refused).
+inline constexpr double kMaxDribblerSpeed_radps = 1e4;
+/// A kick's elevation [rad]: from flat (0) to straight up (π/2).
+inline constexpr double kMaxKickAngle_rad = 1.5707963267948966;
+/// A simulation speed factor (1 = real time, 0 pauses).
+inline constexpr double kMaxSimulationSpeed = 1e4;
 /// A sample or frame rate [Hz].
 inline constexpr Range kRateRange_Hz{0.1, 1e6};
 /// A mass [kg] (the ball is 0.046).

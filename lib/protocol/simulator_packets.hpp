@@ -32,18 +32,11 @@
 #include <variant>
 #include <vector>
 
+#include "ssltool/core/bounds.hpp"  // kMaxDribblerSpeed_radps, kMaxKickAngle_rad, kMaxSimulationSpeed
 #include "ssltool/core/vec2.hpp"
 #include "ssltool/core/world_state.hpp"  // TeamColor, kMaxRobotId
 
 namespace ssl {
-
-/// The fastest a dribbler may be told to spin [rad/s] (95,493 rpm: about twice the no-load speed of
-/// the fastest motors in the league, so that no real team's command is refused).
-inline constexpr double kMaxDribblerSpeed_radps = 1e4;
-/// The largest simulation speed factor a SimulatorCommand may ask for (1 = real time; 0 pauses).
-inline constexpr double kMaxSimulationSpeed = 1e4;
-/// The steepest kick elevation [rad]: 90° (straight up); a kick angle is in [0, π/2].
-inline constexpr double kMaxKickAngle_rad = 1.5707963267948966;
 
 // ---------------------------------------------------------------------------------------------
 // Errors (ssl_simulation_error.proto): what a simulator answers over the simulation protocol.

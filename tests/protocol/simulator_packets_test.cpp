@@ -348,6 +348,21 @@ TEST_CASE("a RobotControl refuses commands that are not finite or out of bounds,
   CHECK(decoded->refused[7].message.find("robot_commands[7]: dribbler_speed") == 0);
 }
 
+TEST_CASE("a RobotControl's bounds are inclusive: a kick straight up at 20 m/s is kept") {
+  RobotControl wire;
+  RobotCommand& c = *wire.add_robot_commands();
+  c.set_id(15);
+  c.set_kick_speed(20.0f);   // kMaxSpeed_mps
+  c.set_kick_angle(90.0f);   // the steepest: π/2 rad, kMaxKickAngle_rad
+  const auto decoded = decodeRobotControl(wire.SerializeAsString());
+  REQUIRE(decoded);
+  CHECK(decoded->refused.empty());
+  REQUIRE(decoded->commands.size() == 1);
+  CHECK(decoded->commands[0].kick_speed == std::optional<double>(20.0));
+  CHECK(decoded->commands[0].kick_angle == Approx(kMaxKickAngle_rad).epsilon(1e-15));
+  CHECK(decoded->commands[0].kick_angle <= kMaxKickAngle_rad);
+}
+
 TEST_CASE("garbage is not a RobotControl") {
   CHECK_FALSE(decodeRobotControl(std::string("\x0a\x05\x08", 3)));  // a truncated sub-message
   RobotControl missing;
