@@ -1,5 +1,6 @@
 // ssltool sim: the built-in simulator offline: a placement and timed robot commands in, an SSL log
 // (vision + referee, as a team's receiver would record it) and the truth out (lib/sim/simulation.hpp).
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -90,7 +91,9 @@ nlohmann::json summaryJson(const SimulationSummary& s) {
 /// Writes the log and the truth file as the simulation hands them out.
 class FileSink final : public SimulationSink {
  public:
-  FileSink(const std::string& log_path, const std::string& truth_path, bool keep_states) : keep_states_(keep_states) {
+  /// keep_states: the states for --plot, one every `keep_interval_s` of simulated time at most.
+  FileSink(const std::string& log_path, const std::string& truth_path, bool keep_states, double keep_interval_s)
+      : keep_states_(keep_states), keep_interval_s_(keep_interval_s) {
     if (!log_path.empty()) log_.emplace(log_path, LogWriteMode::kAtomic);
     if (!truth_path.empty()) truth_ = std::make_unique<AtomicFile>(truth_path);
   }
@@ -104,7 +107,7 @@ class FileSink final : public SimulationSink {
     log_->write(out);
   }
   void truth(const SimTruth& t) override {
-    if (keep_states_) states_.push_back(t.state);
+    if (keep_states_ && (states_.empty() || t.state.t >= states_.back().t + keep_interval_s_)) states_.push_back(t.state);
     if (!truth_) return;
     nlohmann::json j = toJson(t.state);
     if (j.contains("ball") && j["ball"].is_object()) j["ball"]["z"] = t.ball.z;
@@ -123,6 +126,7 @@ class FileSink final : public SimulationSink {
   std::unique_ptr<AtomicFile> truth_;
   std::string line_;
   bool keep_states_ = false;
+  double keep_interval_s_ = 0;
   std::vector<WorldState> states_;
 };
 
@@ -144,7 +148,10 @@ void run(const Options& o, const Context& ctx) {
   if (!o.plot.empty() && !figureFormatOf(o.plot)) {
     throw InputError(fmt::format("--plot {}: expected a .png or .svg file name", o.plot));
   }
-  FileSink sink(o.log, o.truth, !o.plot.empty());
+  // The figure's paths: a state every 50 ms, and no more than kMaxPlottedStates of them on long runs.
+  constexpr double kPlotInterval_s = 0.05;
+  constexpr double kMaxPlottedStates = 4000;
+  FileSink sink(o.log, o.truth, !o.plot.empty(), std::max(kPlotInterval_s, o.duration / kMaxPlottedStates));
   ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::milliseconds(500), std::chrono::milliseconds(100)});
   const SimulationSummary summary = runSimulation(config, placement, commands, sink, [&](double t) {
     if (progress.due()) progress.draw(fmt::format("sim: {:.1f} / {:.1f} s", t, o.duration));

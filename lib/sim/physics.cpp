@@ -97,7 +97,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
     int id = 0;
     b2Body* body = nullptr;
     Vec2 p_F = Vec2::Zero();  // centre [m]: this world's state, Box2D's body a copy (see substep)
-    double theta = 0;         // heading [rad], not wrapped
+    double theta = 0;         // heading [rad], wrapped where a step runs without Box2D
     RobotCommand command;
     Vec2 v_F = Vec2::Zero();  // the drive's velocity [m/s]
     double omega = 0;         // [rad/s]
@@ -515,7 +515,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
       for (auto& rp : robots) {
         Robot& r = *rp;
         r.p_F += r.v_mid * h;
-        r.theta += r.omega_mid * h;
+        r.theta = wrapAngle(r.theta + r.omega_mid * h);  // bounded, so that Box2D's float holds it
         r.v_F = r.v_next;
         r.omega = r.omega_next;
       }

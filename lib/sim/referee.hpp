@@ -73,8 +73,8 @@ struct RefereeObservation {
   };
   std::vector<Robot> robots;
   std::optional<RobotRef> last_touch;    ///< who touched the ball last, none before anyone has
-  std::vector<RobotRef> ball_contacts;   ///< the robots touching the ball at this step
-  /// Two robots that began touching at this step (each contact reported once), with their
+  std::vector<RobotRef> ball_contacts;   ///< the robots that touched the ball since the last update
+  /// Two robots that began touching since the last update (each contact reported once), with their
   /// velocities just before the impact [m/s].
   using Contact = RobotContact;
   std::vector<Contact> contacts;

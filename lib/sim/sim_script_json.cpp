@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/core/json_text.hpp"
 #include "ssltool/core/json_vec2.hpp"
 #include "ssltool/core/json_view.hpp"
 #include "ssltool/core/text_file.hpp"
@@ -16,14 +17,6 @@ namespace ssl {
 namespace {
 
 using Json = nlohmann::json;
-
-Json parseJson(std::string_view text, std::string_view label) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw InputError(fmt::format("{}not valid JSON: {}", label, e.what()));
-  }
-}
 
 void requireObject(const Json& j, std::string_view label, std::string_view key) {
   if (!j.is_object()) throw InputError(fmt::format("{}{}expected a JSON object, got {}", label, key, shownValue(j.dump())));
@@ -73,7 +66,7 @@ const Json& required(const Json& object, std::string_view name, std::string_view
 }  // namespace
 
 SimPlacement placementFromJson(std::string_view text, std::string_view label) {
-  const Json j = parseJson(text, label);
+  const Json j = parseJsonText(text, label);
   requireObject(j, label, "");
   refuseUnknown(j, {"ball", "robots"}, label, "");
   SimPlacement p;
@@ -131,7 +124,7 @@ std::vector<TimedCommand> commandsFromJsonLines(std::string_view text, std::stri
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
     const std::string where = fmt::format("{}line {}: ", label, line_number);
-    const Json j = parseJson(line, where);
+    const Json j = parseJsonText(line, where);
     requireObject(j, where, "");
     refuseUnknown(j, {"t", "team", "id", "vel_local", "vel_global", "kick", "dribbler"}, where, "");
     TimedCommand c;

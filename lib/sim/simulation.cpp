@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/protocol/league_packets.hpp"
 
@@ -43,7 +44,7 @@ SimPlacement kickoffPlacement(const FieldGeometry& field, int per_team) {
   SimPlacement p;
   for (TeamColor team : {TeamColor::kYellow, TeamColor::kBlue}) {
     const double side = team == TeamColor::kYellow ? 1.0 : -1.0;  // the half it defends
-    const double facing = team == TeamColor::kYellow ? M_PI : 0.0;
+    const double facing = team == TeamColor::kYellow ? kPi : 0.0;
     p.robots.push_back({team, 0, Vec2(side * (0.5 * field.length - kKeeperInset_m), 0), facing});
     const int others = per_team - 1;
     const int front = others / 2, back = others - front;
@@ -144,6 +145,18 @@ SimulationSummary runSimulation(const SimulationConfig& config, const SimPlaceme
     pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(n));
   };
 
+  // The contacts of the physics' steps since the referee's last update (each step() reports its own).
+  std::vector<RobotRef> ball_contacts;
+  std::vector<RobotContact> contacts;
+  auto stepTo = [&](double t_s) {
+    world.step(std::max(0.0, t_s - world.time()));
+    if (!referee) return;
+    for (const RobotRef& r : world.ballContacts()) {
+      if (std::find(ball_contacts.begin(), ball_contacts.end(), r) == ball_contacts.end()) ball_contacts.push_back(r);
+    }
+    for (const RobotContact& c : world.contactsBegun()) contacts.push_back(c);
+  };
+
   std::size_t next_command = 0;
   long referee_updates = 0;     // the next update is at referee_updates × referee_step
   long referee_messages = 0;    // the next periodic message at referee_messages × kSimRefereePeriod
@@ -158,7 +171,7 @@ SimulationSummary runSimulation(const SimulationConfig& config, const SimPlaceme
     if (referee) t = std::min(t, referee_t);
     if (t > end + kTimeTolerance_s) break;
     t = std::max(t, world.time());
-    world.step(std::max(0.0, t - world.time()));
+    stepTo(t);
     flush(t, false);
 
     while (next_command < commands.size() && commands[next_command].t <= t + kTimeTolerance_s) {
@@ -182,8 +195,10 @@ SimulationSummary runSimulation(const SimulationConfig& config, const SimPlaceme
       o.ball_vz = ball.vz;
       for (const SimRobot& r : world.robots()) o.robots.push_back({r.team, r.id, r.p_F, r.v_F});
       if (const std::optional<Touch> touch = world.lastTouch()) o.last_touch = RobotRef{touch->team, touch->id};
-      o.ball_contacts = world.ballContacts();
-      o.contacts = world.contactsBegun();
+      o.ball_contacts = std::move(ball_contacts);
+      o.contacts = std::move(contacts);
+      ball_contacts.clear();
+      contacts.clear();
       const RefereeAction action = referee->update(o);
       if (action.place_ball) world.teleportBall(*action.place_ball, Vec2::Zero());
       const bool periodic = static_cast<double>(referee_messages) * kSimRefereePeriod <= t + kTimeTolerance_s;

@@ -42,6 +42,11 @@ TEST_CASE("a bad placement is refused naming the key", "[sim][script]") {
                                                     {"team": "blue", "id": 1, "pos": [1, 0]}]})", l),
                     "--place p.json: robots[1]: a second blue robot 1");
   CHECK_THROWS_WITH(placementFromJson("[1", l), Catch::StartsWith("--place p.json: not valid JSON"));
+  // Hostile texts go through the bounded parse (core/json_text.hpp): an input error, not a crash.
+  CHECK_THROWS_AS(placementFromJson(R"({"ball": {"pos": [1e999, 0]}})", l), InputError);
+  CHECK_THROWS_AS(placementFromJson(std::string(100000, '['), l), InputError);
+  CHECK_THROWS_AS(commandsFromJsonLines(R"({"t": 1e999, "team": "blue", "id": 0, "vel_local": [0, 0, 0]})", l),
+                  InputError);
   CHECK_THROWS_AS(placementFromJson(R"({"ball": {"pos": [0]}})", l), InputError);
 }
 
