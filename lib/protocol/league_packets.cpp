@@ -286,8 +286,6 @@ std::optional<Vec2> locationOf(bool has, const Vector2& v) {
   return Vec2(v.x(), v.y());
 }
 
-bool isFinite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
 // The fields most sub-messages share (by_team = 1, by_bot = 2, location = 3).
 template <class M>
 void readCommon(const M& m, RefereeGameEvent& e) {
@@ -391,7 +389,7 @@ void fillGameEvent(GameEvent& wire, const RefereeGameEvent& e) {
     return static_cast<std::uint32_t>(*id);
   };
   const auto location = [&](Vector2& v) {
-    if (!isFinite(*e.location) || std::abs(e.location->x()) > kMaxLength_m || std::abs(e.location->y()) > kMaxLength_m) {
+    if (!allFinite(*e.location) || std::abs(e.location->x()) > kMaxLength_m || std::abs(e.location->y()) > kMaxLength_m) {
       throw InputError(fmt::format("referee: game event {}: location: expected finite coordinates within ±{} m",
                                    e.type, kMaxLength_m));
     }

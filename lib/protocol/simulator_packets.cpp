@@ -21,7 +21,7 @@ namespace {
 constexpr double kRadiansPerDegree = kPi / 180.0;
 constexpr double kRadpsPerRpm = 2.0 * kPi / 60.0;
 /// A kick's elevation on the wire [deg]: flat (0) to straight up (90); kMaxKickAngle_rad in degrees.
-constexpr Range kKickAngleRange_deg{0.0, 90.0};
+constexpr Range kKickAngleRange_deg{0.0, kMaxKickAngle_rad / kRadiansPerDegree};
 constexpr Range kKickSpeedRange_mps{0.0, kMaxSpeed_mps};
 constexpr Range kDribblerSpeedRange_radps{-kMaxDribblerSpeed_radps, kMaxDribblerSpeed_radps};
 constexpr Range kSimulationSpeedRange{0.0, kMaxSimulationSpeed};

@@ -19,8 +19,6 @@ std::uint64_t microseconds(double t_s) { return static_cast<std::uint64_t>(std::
 /// +1 for x ≥ 0, −1 below: the side of a point (the centre line counts as +x).
 double sideOf(double x) { return x >= 0 ? 1.0 : -1.0; }
 
-bool isFinite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
 bool contains(const std::vector<RobotRef>& robots, const RobotRef& r) {
   return std::find(robots.begin(), robots.end(), r) != robots.end();
 }
@@ -42,7 +40,7 @@ void validateObservation(const RefereeObservation& o) {
   if (!std::isfinite(o.t) || o.t < 0 || o.t > kMaxTimestamp_s) {
     throw InputError(fmt::format("referee: observation t: expected a time in [0, {:g}] s, got {}", kMaxTimestamp_s, o.t));
   }
-  if (!isFinite(o.ball_p_F) || !isFinite(o.ball_v_F) || !std::isfinite(o.ball_z) || !std::isfinite(o.ball_vz)) {
+  if (!allFinite(o.ball_p_F) || !allFinite(o.ball_v_F) || !std::isfinite(o.ball_z) || !std::isfinite(o.ball_vz)) {
     throw InputError(fmt::format("referee: t = {} s: the ball's position, velocity or height is not finite", o.t));
   }
   for (std::size_t i = 0; i < o.robots.size(); ++i) {
@@ -50,7 +48,7 @@ void validateObservation(const RefereeObservation& o) {
     if (r.id < 0 || r.id > kMaxRobotId) {
       throw InputError(fmt::format("referee: t = {} s: robots[{}].id: expected 0..{}, got {}", o.t, i, kMaxRobotId, r.id));
     }
-    if (!isFinite(r.p_F) || !isFinite(r.v_F)) {
+    if (!allFinite(r.p_F) || !allFinite(r.v_F)) {
       throw InputError(fmt::format("referee: t = {} s: robots[{}] ({} {}): position or velocity not finite", o.t, i,
                                    toString(r.team), r.id));
     }
