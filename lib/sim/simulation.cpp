@@ -67,68 +67,70 @@ CameraModelConfig simCameraConfig(const FieldGeometry& field, std::uint64_t seed
   return config;
 }
 
-SimulationSummary runSimulation(const SimulationConfig& config, const SimPlacement& placement,
-                                std::span<const TimedCommand> commands, SimulationSink& sink,
-                                const std::function<void(double)>& progress) {
-  if (!(std::isfinite(config.duration) && config.duration > 0 && config.duration <= 3600)) {
-    throw InputError(fmt::format("--duration: expected seconds in (0, 3600], got {}", config.duration));
-  }
-  SSL_DEMAND(config.referee_step > 0 && config.referee_step <= kMaxRefereeStep);
-  for (std::size_t i = 1; i < commands.size(); ++i) {
-    if (commands[i].t < commands[i - 1].t) {
-      throw InputError(fmt::format("{}t: {} s is before the previous command's {} s (times must not decrease)",
-                                   commands[i].source, commands[i].t, commands[i - 1].t));
+struct Simulation::Impl {
+  Impl(const SimulationConfig& c, const SimPlacement& placement)
+      : config(c), world(c.sim, c.robot, c.ball, c.field), cameras((place(placement), c.cameras)) {
+    SSL_DEMAND(config.referee_step > 0 && config.referee_step <= kMaxRefereeStep);
+    if (config.referee) {
+      RefereeSetup setup = config.referee_setup;
+      setup.start_epoch_us = static_cast<std::uint64_t>(kSimEpoch_ns / 1000);
+      referee.emplace(*config.referee, config.field, setup);
     }
+    geometry.field = config.field;
+    geometry.ball_model = config.ball;
+    geometry.chip_model = config.sim.chipDamping();
+    for (const CameraView& cam : config.cameras.cameras) {
+      geometry.calibrated_camera_ids.push_back(static_cast<std::uint32_t>(cam.id));
+    }
+    summary.referee = referee.has_value();
   }
 
-  PhysicsWorld world(config.sim, config.robot, config.ball, config.field);
-  for (std::size_t i = 0; i < placement.robots.size(); ++i) {
-    const SimPlacement::Robot& r = placement.robots[i];
+  /// Puts the placement into the world (before the cameras are made: the member initialiser's order).
+  void place(const SimPlacement& placement) {
+    for (std::size_t i = 0; i < placement.robots.size(); ++i) {
+      const SimPlacement::Robot& r = placement.robots[i];
+      try {
+        world.addRobot(r.team, r.id, r.p_F, r.theta);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("{}robots[{}]: {}", placement.source, i, e.what()));
+      }
+    }
     try {
-      world.addRobot(r.team, r.id, r.p_F, r.theta);
+      world.teleportBall(placement.ball_p_F, placement.ball_v_F);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}robots[{}]: {}", placement.source, i, e.what()));
+      throw InputError(fmt::format("{}ball: {}", placement.source, e.what()));
     }
   }
-  try {
-    world.teleportBall(placement.ball_p_F, placement.ball_v_F);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}ball: {}", placement.source, e.what()));
-  }
-  for (const TimedCommand& c : commands) {
-    const bool known = std::any_of(placement.robots.begin(), placement.robots.end(), [&](const SimPlacement::Robot& r) {
-      return r.team == c.robot.team && r.id == c.robot.id;
-    });
-    if (!known) {
-      throw InputError(fmt::format("{}there is no {} robot {} on the field", c.source, toString(c.robot.team), c.robot.id));
-    }
-    if (!std::isfinite(c.t) || c.t < 0) throw InputError(fmt::format("{}t: expected a time ≥ 0 s, got {}", c.source, c.t));
-  }
-  CameraModel cameras(config.cameras);
 
+  SimulationConfig config;
+  PhysicsWorld world;
+  CameraModel cameras;
   std::optional<BuiltInReferee> referee;
-  if (config.referee) {
-    RefereeSetup setup = config.referee_setup;
-    setup.start_epoch_us = static_cast<std::uint64_t>(kSimEpoch_ns / 1000);
-    referee.emplace(*config.referee, config.field, setup);
-  }
-
   VisionGeometry geometry;
-  geometry.field = config.field;
-  geometry.ball_model = config.ball;
-  geometry.chip_model = config.sim.chipDamping();
-  for (const CameraView& c : config.cameras.cameras) {
-    geometry.calibrated_camera_ids.push_back(static_cast<std::uint32_t>(c.id));
-  }
-
   SimulationSummary summary;
-  summary.duration = config.duration;
-  summary.referee = referee.has_value();
 
   std::vector<Pending> pending;
   std::size_t sequence = 0;
-  auto push = [&](SimMessage m) { pending.push_back({std::move(m), sequence++}); };
-  auto flush = [&](double t_before, bool all) {
+  // The contacts of the physics' steps since the referee's last update (each step() reports its own).
+  std::vector<RobotRef> ball_contacts;
+  std::vector<RobotContact> contacts;
+  long referee_updates = 0;   // the next update is at referee_updates × referee_step
+  long referee_messages = 0;  // the next periodic message at referee_messages × kSimRefereePeriod
+  std::optional<std::uint32_t> last_counter;
+  double next_geometry_t = 0;
+
+  double refereeTime() const { return static_cast<double>(referee_updates) * config.referee_step; }
+
+  /// The next capture or referee update.
+  double nextStepEvent() const {
+    double t = cameras.nextCaptureTime();
+    if (referee) t = std::min(t, refereeTime());
+    return t;
+  }
+
+  void push(SimMessage m) { pending.push_back({std::move(m), sequence++}); }
+
+  void flush(double t_before, bool all, SimulationSink& sink) {
     std::sort(pending.begin(), pending.end(), before);
     std::size_t n = 0;
     while (n < pending.size() && (all || pending[n].message.t_receive < t_before)) {
@@ -143,114 +145,176 @@ SimulationSummary runSimulation(const SimulationConfig& config, const SimPlaceme
       ++n;
     }
     pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(n));
-  };
+  }
 
-  // The contacts of the physics' steps since the referee's last update (each step() reports its own).
-  std::vector<RobotRef> ball_contacts;
-  std::vector<RobotContact> contacts;
-  auto stepTo = [&](double t_s) {
+  void stepTo(double t_s) {
     world.step(std::max(0.0, t_s - world.time()));
     if (!referee) return;
     for (const RobotRef& r : world.ballContacts()) {
       if (std::find(ball_contacts.begin(), ball_contacts.end(), r) == ball_contacts.end()) ball_contacts.push_back(r);
     }
     for (const RobotContact& c : world.contactsBegun()) contacts.push_back(c);
-  };
+  }
 
-  std::size_t next_command = 0;
-  long referee_updates = 0;     // the next update is at referee_updates × referee_step
-  long referee_messages = 0;    // the next periodic message at referee_messages × kSimRefereePeriod
-  std::optional<std::uint32_t> last_counter;
-  double next_geometry_t = 0;
+  /// The events before t_limit (within kTimeTolerance_s of it: only when `inclusive`), each at its
+  /// time: the referee first, then the capture.
+  void runEvents(double t_limit, bool inclusive, SimulationSink& sink, const std::function<void(double)>& progress) {
+    for (;;) {
+      double t = nextStepEvent();
+      if (inclusive ? t > t_limit + kTimeTolerance_s : t >= t_limit - kTimeTolerance_s) break;
+      t = std::max(t, world.time());
+      stepTo(t);
+      flush(t, false, sink);
+      if (referee && refereeTime() <= t + kTimeTolerance_s) updateReferee(t);
+      if (cameras.nextCaptureTime() <= t + kTimeTolerance_s) capture(sink, progress);
+    }
+    stepTo(std::max(t_limit, world.time()));
+    flush(t_limit, false, sink);
+  }
+
+  void updateReferee(double t) {
+    ++referee_updates;
+    RefereeObservation o;
+    o.t = t;
+    const SimBall ball = world.ball();
+    o.ball_p_F = ball.p_F;
+    o.ball_v_F = ball.v_F;
+    o.ball_z = ball.z;
+    o.ball_vz = ball.vz;
+    for (const SimRobot& r : world.robots()) o.robots.push_back({r.team, r.id, r.p_F, r.v_F});
+    if (const std::optional<Touch> touch = world.lastTouch()) o.last_touch = RobotRef{touch->team, touch->id};
+    o.ball_contacts = std::move(ball_contacts);
+    o.contacts = std::move(contacts);
+    ball_contacts.clear();
+    contacts.clear();
+    const RefereeAction action = referee->update(o);
+    if (action.place_ball) world.teleportBall(*action.place_ball, Vec2::Zero());
+    const bool periodic = static_cast<double>(referee_messages) * kSimRefereePeriod <= t + kTimeTolerance_s;
+    if (periodic) {
+      while (static_cast<double>(referee_messages) * kSimRefereePeriod <= t + kTimeTolerance_s) ++referee_messages;
+    }
+    if (periodic || last_counter != referee->commandCounter()) {
+      last_counter = referee->commandCounter();
+      push({SimMessage::Type::kReferee, t, false, encodeReferee(referee->message())});
+    }
+  }
+
+  void capture(SimulationSink& sink, const std::function<void(double)>& progress) {
+    SimTruth truth;
+    truth.state = world.truth();
+    truth.state.t = cameras.nextCaptureTime();
+    truth.ball = world.ball();
+    if (referee) {
+      truth.state.referee = referee->message().info;
+      for (RobotState& r : truth.state.robots) {
+        r.goalie = r.id == (r.team == TeamColor::kYellow ? truth.state.referee->yellow_goalkeeper
+                                                         : truth.state.referee->blue_goalkeeper);
+      }
+    }
+    std::optional<ReceivedFrame> frame = cameras.captureNext(truth.state);
+    ++summary.captures;
+    if (frame) {
+      for (BallDetection& b : frame->frame.balls) {
+        if ((b.pos - truth.ball.p_F).norm() <= kAirborneMatchDistance) b.z = truth.ball.z;
+      }
+      bool with_geometry = false;
+      if (frame->frame.camera_id == 0 && frame->frame.t_capture >= next_geometry_t) {
+        with_geometry = true;
+        while (next_geometry_t <= frame->frame.t_capture) next_geometry_t += kSimGeometryPeriod;
+      }
+      push({SimMessage::Type::kVision, frame->t_receive, with_geometry,
+            encodeVisionPacket(frame->frame, with_geometry ? &geometry : nullptr)});
+      if (progress && frame->frame.camera_id == 0) progress(frame->frame.t_capture);
+    }
+    sink.truth(truth);
+  }
+};
+
+Simulation::Simulation(const SimulationConfig& config, const SimPlacement& placement)
+    : impl_(std::make_unique<Impl>(config, placement)) {}
+Simulation::~Simulation() = default;
+
+void Simulation::advanceTo(double t_s, SimulationSink& sink, const std::function<void(double)>& progress) {
+  SSL_DEMAND(std::isfinite(t_s));
+  impl_->runEvents(t_s, false, sink, progress);
+}
+
+void Simulation::finish(double t_s, SimulationSink& sink, const std::function<void(double)>& progress) {
+  SSL_DEMAND(std::isfinite(t_s));
+  impl_->runEvents(t_s, true, sink, progress);
+  impl_->flush(0, true, sink);
+}
+
+double Simulation::nextEventTime() const {
+  double t = impl_->nextStepEvent();
+  for (const Pending& p : impl_->pending) t = std::min(t, p.message.t_receive);
+  return t;
+}
+
+double Simulation::time() const { return impl_->world.time(); }
+
+void Simulation::setCommand(const RobotRef& robot, const RobotCommand& command) {
+  impl_->world.setCommand(robot.team, robot.id, command);
+  ++impl_->summary.commands;
+}
+
+PhysicsWorld& Simulation::world() { return impl_->world; }
+const PhysicsWorld& Simulation::world() const { return impl_->world; }
+const BuiltInReferee* Simulation::referee() const { return impl_->referee ? &*impl_->referee : nullptr; }
+
+SimulationSummary Simulation::summary() const {
+  SimulationSummary s = impl_->summary;
+  s.duration = time();
+  if (const BuiltInReferee* r = referee()) {
+    s.yellow_score = r->score(TeamColor::kYellow);
+    s.blue_score = r->score(TeamColor::kBlue);
+    s.yellow_fouls = r->fouls().total(TeamColor::kYellow);
+    s.blue_fouls = r->fouls().total(TeamColor::kBlue);
+    s.stage = std::string(toString(r->stage()));
+    s.command = std::string(toString(r->command()));
+  }
+  return s;
+}
+
+SimulationSummary runSimulation(const SimulationConfig& config, const SimPlacement& placement,
+                                std::span<const TimedCommand> commands, SimulationSink& sink,
+                                const std::function<void(double)>& progress) {
+  if (!(std::isfinite(config.duration) && config.duration > 0 && config.duration <= 3600)) {
+    throw InputError(fmt::format("--duration: expected seconds in (0, 3600], got {}", config.duration));
+  }
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const TimedCommand& c = commands[i];
+    if (!std::isfinite(c.t) || c.t < 0) throw InputError(fmt::format("{}t: expected a time ≥ 0 s, got {}", c.source, c.t));
+    if (i > 0 && c.t < commands[i - 1].t) {
+      throw InputError(fmt::format("{}t: {} s is before the previous command's {} s (times must not decrease)",
+                                   c.source, c.t, commands[i - 1].t));
+    }
+    const bool known = std::any_of(placement.robots.begin(), placement.robots.end(), [&](const SimPlacement::Robot& r) {
+      return r.team == c.robot.team && r.id == c.robot.id;
+    });
+    if (!known) {
+      throw InputError(fmt::format("{}there is no {} robot {} on the field", c.source, toString(c.robot.team), c.robot.id));
+    }
+  }
+
+  Simulation simulation(config, placement);
   const double end = config.duration;
-
-  for (;;) {
-    double t = cameras.nextCaptureTime();
-    if (next_command < commands.size()) t = std::min(t, commands[next_command].t);
-    const double referee_t = static_cast<double>(referee_updates) * config.referee_step;
-    if (referee) t = std::min(t, referee_t);
-    if (t > end + kTimeTolerance_s) break;
-    t = std::max(t, world.time());
-    stepTo(t);
-    flush(t, false);
-
-    while (next_command < commands.size() && commands[next_command].t <= t + kTimeTolerance_s) {
-      const TimedCommand& c = commands[next_command++];
+  for (std::size_t next = 0; next < commands.size() && commands[next].t <= end + kTimeTolerance_s;) {
+    const double t = commands[next].t;
+    simulation.advanceTo(t, sink, progress);
+    // The commands within the tolerance of this one's time come with it, as at one time.
+    while (next < commands.size() && commands[next].t <= t + kTimeTolerance_s) {
+      const TimedCommand& c = commands[next++];
       try {
-        world.setCommand(c.robot.team, c.robot.id, c.command);
+        simulation.setCommand(c.robot, c.command);
       } catch (const InputError& e) {
         throw InputError(fmt::format("{}{}", c.source, e.what()));
       }
-      ++summary.commands;
-    }
-
-    if (referee && referee_t <= t + kTimeTolerance_s) {
-      ++referee_updates;
-      RefereeObservation o;
-      o.t = t;
-      const SimBall ball = world.ball();
-      o.ball_p_F = ball.p_F;
-      o.ball_v_F = ball.v_F;
-      o.ball_z = ball.z;
-      o.ball_vz = ball.vz;
-      for (const SimRobot& r : world.robots()) o.robots.push_back({r.team, r.id, r.p_F, r.v_F});
-      if (const std::optional<Touch> touch = world.lastTouch()) o.last_touch = RobotRef{touch->team, touch->id};
-      o.ball_contacts = std::move(ball_contacts);
-      o.contacts = std::move(contacts);
-      ball_contacts.clear();
-      contacts.clear();
-      const RefereeAction action = referee->update(o);
-      if (action.place_ball) world.teleportBall(*action.place_ball, Vec2::Zero());
-      const bool periodic = static_cast<double>(referee_messages) * kSimRefereePeriod <= t + kTimeTolerance_s;
-      if (periodic) {
-        while (static_cast<double>(referee_messages) * kSimRefereePeriod <= t + kTimeTolerance_s) ++referee_messages;
-      }
-      if (periodic || last_counter != referee->commandCounter()) {
-        last_counter = referee->commandCounter();
-        push({SimMessage::Type::kReferee, t, false, encodeReferee(referee->message())});
-      }
-    }
-
-    if (cameras.nextCaptureTime() <= t + kTimeTolerance_s) {
-      SimTruth truth;
-      truth.state = world.truth();
-      truth.state.t = cameras.nextCaptureTime();
-      truth.ball = world.ball();
-      if (referee) {
-        truth.state.referee = referee->message().info;
-        for (RobotState& r : truth.state.robots) {
-          r.goalie = r.id == (r.team == TeamColor::kYellow ? truth.state.referee->yellow_goalkeeper
-                                                           : truth.state.referee->blue_goalkeeper);
-        }
-      }
-      std::optional<ReceivedFrame> frame = cameras.captureNext(truth.state);
-      ++summary.captures;
-      if (frame) {
-        for (BallDetection& b : frame->frame.balls) {
-          if ((b.pos - truth.ball.p_F).norm() <= kAirborneMatchDistance) b.z = truth.ball.z;
-        }
-        bool with_geometry = false;
-        if (frame->frame.camera_id == 0 && frame->frame.t_capture >= next_geometry_t) {
-          with_geometry = true;
-          while (next_geometry_t <= frame->frame.t_capture) next_geometry_t += kSimGeometryPeriod;
-        }
-        push({SimMessage::Type::kVision, frame->t_receive, with_geometry,
-              encodeVisionPacket(frame->frame, with_geometry ? &geometry : nullptr)});
-        if (progress && frame->frame.camera_id == 0) progress(frame->frame.t_capture);
-      }
-      sink.truth(truth);
     }
   }
-  world.step(std::max(0.0, end - world.time()));
-  flush(0, true);
-  if (referee) {
-    summary.yellow_score = referee->score(TeamColor::kYellow);
-    summary.blue_score = referee->score(TeamColor::kBlue);
-    summary.yellow_fouls = referee->fouls().total(TeamColor::kYellow);
-    summary.blue_fouls = referee->fouls().total(TeamColor::kBlue);
-    summary.stage = std::string(toString(referee->stage()));
-    summary.command = std::string(toString(referee->command()));
-  }
+  simulation.finish(end, sink, progress);
+  SimulationSummary summary = simulation.summary();
+  summary.duration = config.duration;
   return summary;
 }
 

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -132,6 +133,47 @@ struct SimulationSummary {
   int yellow_score = 0, blue_score = 0;
   int yellow_fouls = 0, blue_fouls = 0;
   std::string stage, command;          ///< the referee's at the end (referee on)
+};
+
+/// The simulation as a stepping object, for a caller that decides what happens between events (the
+/// server's robot commands and teleports as they arrive; runSimulation's timed commands). Time
+/// only moves forward, through advanceTo: what the caller does between two calls happens at time().
+class Simulation {
+ public:
+  /// `config.duration` is not used (the caller decides when to stop).
+  /// @throws InputError for a placement the physics refuses (overlap, beyond the walls; the message
+  ///         prefixed by placement.source and the item), a bad camera config.
+  Simulation(const SimulationConfig& config, const SimPlacement& placement);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Runs every event before `t_s` [s] (captures, referee updates; those within 1e-9 s of it wait
+  /// for the next call, so a command given at t_s comes first), steps the physics to t_s and hands
+  /// `sink` the messages received before t_s. `progress(t)` at each of camera 0's captures. A t_s
+  /// not after time() only hands out what is due. @pre t_s finite.
+  void advanceTo(double t_s, SimulationSink& sink, const std::function<void(double)>& progress = {});
+  /// advanceTo(t_s), then runs the events at t_s too and hands out every message still pending,
+  /// whatever its receive time: the end of a run.
+  void finish(double t_s, SimulationSink& sink, const std::function<void(double)>& progress = {});
+  /// The earliest time at which something is due [s]: a capture, a referee update, or a message's
+  /// receive time.
+  double nextEventTime() const;
+  double time() const;  ///< [s]
+
+  /// As PhysicsWorld::setCommand, counted in the summary. @throws InputError.
+  void setCommand(const RobotRef& robot, const RobotCommand& command);
+  /// The physics, for teleports and robots added or removed between events.
+  PhysicsWorld& world();
+  const PhysicsWorld& world() const;
+  /// nullptr when config.referee was none.
+  const BuiltInReferee* referee() const;
+  /// The counts so far (duration: time()), and the referee's state now.
+  SimulationSummary summary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Runs the simulation. `commands` sorted by t (non-decreasing; a command for a robot the placement
