@@ -3,6 +3,7 @@ add_executable(ssltool
   commands.cpp
   options.cpp
   progress.cpp
+  stop_signal.cpp
   cmd_predict.cpp
   cmd_heatmap.cpp
   cmd_possession.cpp

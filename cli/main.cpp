@@ -120,8 +120,8 @@ void refuseGivenTwice(const std::vector<SharedOption>& shared) {
 
 // Signals (issue #15, point 1): the live temporaries are unlinked (core/atomic_file.hpp), then the
 // signal, its handler reset to the default, kills the process once the handler returns, so a shell
-// sees what it would without the handler (exit status 128 + N, 130 for Ctrl-C). `log record`
-// installs its own SIGINT/SIGTERM handler while it records (it stops and closes the log).
+// sees what it would without the handler (exit status 128 + N, 130 for Ctrl-C). `log record` and
+// `sim --serve` stop on SIGINT/SIGTERM instead while they run (cli/stop_signal.hpp).
 extern "C" void removeTemporariesThenDie(int signal_number) {
   ssl::removeLiveTemporaries();
   ::raise(signal_number);  // blocked until the handler returns, then the default action

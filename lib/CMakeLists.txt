@@ -80,7 +80,7 @@ ssl_module(world SOURCES tracker_params.cpp robot_filter.cpp ball_filter.cpp tra
 ssl_embed_params(world kTrackerParamsJson=data/params/tracker.json)
 # The physics runs on Box2D (sim/physics.cpp), privately: no public header includes it.
 ssl_module(sim SOURCES camera_model.cpp sim_params.cpp physics.cpp referee_params.cpp referee.cpp simulation.cpp
-  sim_script_json.cpp sim_figure.cpp
+  sim_script_json.cpp sim_figure.cpp wheel_kinematics.cpp sim_server.cpp
   USES model protocol net plot PRIVATE_LINK box2d::box2d)
 ssl_embed_params(sim kSimParamsJson=data/params/sim.json kRefereeParamsJson=data/params/referee.json)
 ssl_module(pipeline SOURCES log_world.cpp capture_steps.cpp capture_time_check.cpp USES logfile net protocol world sim)

@@ -68,7 +68,7 @@ ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
 ssl_add_test(trackline_test imu/trackline_params_test.cpp imu/trackline_sim_test.cpp)
 ssl_add_test(world_test world/tracker_params_test.cpp world/tracker_test.cpp world/ball_filter_test.cpp world/robot_filter_test.cpp world/cv_covariance_test.cpp)
 ssl_add_test(sim_test sim/camera_model_test.cpp sim/physics_test.cpp sim/referee_test.cpp sim/simulation_test.cpp
-  sim/sim_script_json_test.cpp)
+  sim/sim_script_json_test.cpp sim/wheel_kinematics_test.cpp)
 ssl_add_test(params_test params/params_test.cpp)
 ssl_add_test(synth_test synth/scripted_scene_test.cpp)
 ssl_add_test(cli_test cli/ssltool_test.cpp cli/bounds_cli_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp cli/options_cli_test.cpp support/run_ssltool.cpp)
@@ -80,6 +80,10 @@ ssl_add_test(log_export_cli_test cli/log_export_cli_test.cpp cli/log_live_cli_te
 add_dependencies(log_export_cli_test ssltool)
 ssl_add_test(sim_cli_test cli/sim_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(sim_cli_test ssltool)
+# The server's loopback test speaks grSim and the simulation protocol as a client: protoc's classes.
+ssl_add_test(sim_serve_cli_test cli/sim_serve_cli_test.cpp support/run_ssltool.cpp)
+target_link_libraries(sim_serve_cli_test PRIVATE ssl_proto)
+add_dependencies(sim_serve_cli_test ssltool)
 ssl_add_test(signal_cli_test cli/signal_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(signal_cli_test ssltool)
 

@@ -1,7 +1,6 @@
 // ssltool log record: vision, referee and tracker multicast written into a log until Ctrl-C.
-#include <atomic>
-#include <csignal>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +8,7 @@
 
 #include "cli/log/verbs.hpp"
 #include "cli/progress.hpp"
+#include "cli/stop_signal.hpp"
 #include "ssltool/logfile/log_record.hpp"
 #include "ssltool/logfile/ssl_log.hpp"
 
@@ -24,11 +24,6 @@ struct Options {
   bool no_tracker = false;
 };
 
-// The one process-wide flag of ssltool: a signal handler can only reach a global. SIGINT/SIGTERM
-// set it; `log record` polls it.
-std::atomic<bool> g_stop_recording{false};
-extern "C" void onStopSignal(int) { g_stop_recording.store(true); }
-
 void run(const Options& o) {
   std::vector<RecordSource> sources;
   auto add = [&](LogMessageType type, const std::string& text, const UdpEndpoint& defaults, const char* option) {
@@ -42,22 +37,17 @@ void run(const Options& o) {
 
   RecordReceivers input = openRecordReceivers(sources);  // bound before the file is touched
   LogWriter writer(o.file);
-  g_stop_recording.store(false);
-  struct sigaction action {};
-  action.sa_handler = onStopSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  std::optional<StopOnSignal> stop;
+  stop.emplace();
   ProgressLine progress(ProgressLine::Finish::kNewline);
   fmt::print(stderr, "{}: recording", o.file);
   for (const RecordSource& s : sources) fmt::print(stderr, " {} {}", logMessageTypeName(static_cast<std::int32_t>(s.type)), toString(s.endpoint));
   fmt::print(stderr, " until Ctrl-C\n");
-  const RecordStats stats = recordLog(input, writer, g_stop_recording, [&](const RecordStats& so_far) {
+  const RecordStats stats = recordLog(input, writer, stop->flag(), [&](const RecordStats& so_far) {
     if (progress.enabled()) progress.draw(fmt::format("{} packets received, {} written", so_far.received, so_far.written));
   });
   writer.close();
-  signal(SIGINT, SIG_DFL);
-  signal(SIGTERM, SIG_DFL);
+  stop.reset();
   progress.finish();
   std::string by_source;
   for (std::size_t i = 0; i < sources.size(); ++i) {

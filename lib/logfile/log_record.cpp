@@ -1,10 +1,6 @@
 #include "ssltool/logfile/log_record.hpp"
 
-#include <poll.h>
-
-#include <cerrno>
 #include <chrono>
-#include <system_error>
 
 namespace ssl {
 
@@ -29,22 +25,16 @@ RecordStats recordLog(RecordReceivers& input, LogWriter& writer, const std::atom
 
   RecordStats stats;
   stats.received_by_source.assign(sources.size(), 0);
-  std::vector<pollfd> fds(receivers.size());
-  for (std::size_t i = 0; i < receivers.size(); ++i) fds[i] = pollfd{receivers[i].fd(), POLLIN, 0};
+  std::vector<bool> ready;
 
   Datagram datagram;
   LogMessage message;
-  constexpr int kPollSliceMs = 100;
+  constexpr std::chrono::milliseconds kPollSlice(100);
   while (!stop.load()) {
-    const int ready = ::poll(fds.data(), fds.size(), kPollSliceMs);
-    if (ready < 0) {
-      if (errno == EINTR) continue;  // a signal: the loop condition decides
-      throw std::system_error(errno, std::generic_category(), "log record: poll");
-    }
-    if (ready == 0) continue;
+    waitReadable(receivers, kPollSlice, ready);  // none ready on a timeout or a signal: the loop condition decides
     bool wrote = false;
     for (std::size_t i = 0; i < receivers.size(); ++i) {
-      if ((fds[i].revents & POLLIN) == 0) continue;
+      if (!ready[i]) continue;
       // Drain what is queued on this socket without waiting.
       while (receivers[i].receive(datagram, std::chrono::milliseconds(0))) {
         ++stats.received;

@@ -591,4 +591,23 @@ std::optional<Datagram> UdpSender::receiveReply(std::chrono::milliseconds timeou
   return datagram;
 }
 
+void waitReadable(std::span<UdpReceiver> receivers, std::chrono::nanoseconds timeout, std::vector<bool>& ready) {
+  ready.assign(receivers.size(), false);
+  std::vector<pollfd> fds(receivers.size());
+  for (std::size_t i = 0; i < receivers.size(); ++i) fds[i] = pollfd{receivers[i].fd(), POLLIN, 0};
+  timespec wait{};
+  const timespec* wait_for = nullptr;
+  if (timeout.count() >= 0) {
+    wait.tv_sec = static_cast<time_t>(timeout.count() / 1'000'000'000);
+    wait.tv_nsec = static_cast<long>(timeout.count() % 1'000'000'000);
+    wait_for = &wait;
+  }
+  const int n = ::ppoll(fds.data(), fds.size(), wait_for, nullptr);
+  if (n < 0) {
+    if (errno == EINTR) return;  // a signal: the caller's loop decides
+    throw systemError("udp receivers: ppoll");
+  }
+  for (std::size_t i = 0; i < receivers.size(); ++i) ready[i] = (fds[i].revents & POLLIN) != 0;
+}
+
 }  // namespace ssl

@@ -34,6 +34,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -202,6 +203,13 @@ std::uint64_t receiveLoop(UdpReceiver& receiver, Stop&& stop, OnDatagram&& on_da
   }
   return count;
 }
+
+/// Waits up to `timeout` (0: only a look; negative: no limit) until one of `receivers` has a datagram
+/// queued, and says which: ready[i] for receivers[i] (resized to match). All false on timeout and on
+/// a signal (EINTR), so that a caller's loop checks its stop flag. Nanosecond timeouts (ppoll):
+/// a real-time loop waits for its next event, not for the next millisecond.
+/// @throws std::system_error when poll fails.
+void waitReadable(std::span<UdpReceiver> receivers, std::chrono::nanoseconds timeout, std::vector<bool>& ready);
 
 /// Multicast TTL by default: 1, the local network segment. League networks are one switched
 /// segment (vision, game controller and team computers on one subnet) and TTL 1 keeps the field's

@@ -107,6 +107,7 @@ struct PhysicsWorld::Impl : b2ContactListener {
     double omega_mid = 0;
     Vec2 v_next = Vec2::Zero();  // the drive's velocity at the step's end, before contacts
     double omega_next = 0;
+    std::uint64_t flat_kicks = 0, chip_kicks = 0;
   };
 
   SimParams sim;
@@ -388,12 +389,15 @@ struct PhysicsWorld::Impl : b2ContactListener {
           const Vec2 dir = rotated(Vec2(1, 0), theta);
           holder = nullptr;
           if (kick.chip) {
-            ball_v = front_v + dir * (speed * std::cos(sim.chip_angle));
-            ball_vz = speed * std::sin(sim.chip_angle);
+            const double elevation = kick.elevation_rad.value_or(sim.chip_angle);
+            ball_v = front_v + dir * (speed * std::cos(elevation));
+            ball_vz = speed * std::sin(elevation);
             airborne = true;
             hops = 0;
+            ++r.chip_kicks;
           } else {
             ball_v = front_v + dir * speed;
+            ++r.flat_kicks;
           }
           startSliding();
           last_touch = Touch{r.team, r.id, t};
@@ -703,6 +707,11 @@ void PhysicsWorld::setCommand(TeamColor team, int id, const RobotCommand& comman
   if (command.kick && !(std::isfinite(command.kick->speed_mps) && command.kick->speed_mps >= 0)) {
     throw InputError(fmt::format("{}: kick speed must be a finite number >= 0, got {}", what, command.kick->speed_mps));
   }
+  if (command.kick && command.kick->elevation_rad &&
+      !(*command.kick->elevation_rad > 0 && *command.kick->elevation_rad < 0.5 * kPi)) {
+    throw InputError(fmt::format("{}: a chip's elevation must be in (0, pi/2) rad, got {}", what,
+                                 *command.kick->elevation_rad));
+  }
   r.command = command;
 }
 
@@ -733,8 +742,10 @@ std::vector<SimRobot> PhysicsWorld::robots() const {
   std::vector<SimRobot> out;
   out.reserve(w.robots.size());
   for (const auto& r : w.robots) {
-    out.push_back(SimRobot{r->team, r->id, w.position(*r), r->v_F, wrapAngle(r->theta), r->omega,
-                           w.holder == r.get()});
+    const bool holds = w.holder == r.get();
+    const bool at_dribbler = holds || w.ballAtFront(*r, 0.5 * w.sim.dribbler_width).has_value();
+    out.push_back(SimRobot{r->team, r->id, w.position(*r), r->v_F, wrapAngle(r->theta), r->omega, holds, at_dribbler,
+                           r->flat_kicks, r->chip_kicks});
   }
   return out;
 }

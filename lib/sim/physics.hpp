@@ -27,6 +27,7 @@
 // ball as they stop a rolling one: no crossbar), robots tipping, wheel slip, command latency.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -43,8 +44,10 @@ namespace ssl {
 
 /// A kick, fired once when the ball is at the front.
 struct KickCommand {
-  double speed_mps = 0;  ///< ≥ 0, capped at sim.max_kick_speed
-  bool chip = false;     ///< a chip leaves at sim.chip_angle above the ground
+  double speed_mps = 0;  ///< ≥ 0 (a chip's: the speed along its elevation), capped at sim.max_kick_speed
+  bool chip = false;     ///< a chip leaves at its elevation above the ground
+  /// A chip's elevation [rad], in (0, π/2); none: sim.chip_angle (the league's protocols give one).
+  std::optional<double> elevation_rad;
 };
 
 /// What a robot is told; it holds until replaced.
@@ -73,6 +76,11 @@ struct SimRobot {
   double theta = 0;         ///< heading [rad], in (−π, π]
   double omega = 0;         ///< [rad/s]
   bool holds_ball = false;  ///< its dribbler holds the ball
+  /// The ball touches the flat front within the dribbler's width (kick_reach allowed): grSim's
+  /// infrared, the simulation protocol's dribbler_ball_contact. True while holding it.
+  bool ball_at_dribbler = false;
+  std::uint64_t flat_kicks = 0;  ///< kicks fired since the robot was added
+  std::uint64_t chip_kicks = 0;
 };
 
 /// The last robot that touched the ball (a contact, a kick, or holding it), and when.

@@ -92,6 +92,20 @@ constexpr ParamKey<SimParams> kKeys[] = {
      "Box2D length units per metre; default 10, as the ER-Force simulator scales Bullet: Box2D's 5 mm "
      "slop becomes 0.5 mm [7a, 7c]",
      &SimParams::world_scale},
+    {"sim.wheel_front_angle", ParamRule::kPositive, Range{1e-3, 0.5 * kPi}, "rad",
+     "the front wheels' positions at +-this from the heading (the wheel velocity commands' kinematics); "
+     "default 60 degrees (grSim's 60 and 300) [7b]",
+     &SimParams::wheel_front_angle},
+    {"sim.wheel_back_angle", ParamRule::kPositive, Range{0.5 * kPi, kPi - 1e-3}, "rad",
+     "the back wheels' positions at +-this from the heading; default 135 degrees (grSim's 135 and 225) [7b]",
+     &SimParams::wheel_back_angle},
+    {"sim.wheel_distance", ParamRule::kPositive, kBodyLength_m, "m",
+     "from the robot's centre to a wheel's contact; default 0.09 (grSim's inverse kinematics take the "
+     "robot radius) [7b]",
+     &SimParams::wheel_distance},
+    {"sim.wheel_radius", ParamRule::kPositive, kBodyLength_m, "m",
+     "grSim's wheel speed commands are in rad/s of a wheel this size; default 0.0325 (grSim) [7b]",
+     &SimParams::wheel_radius},
 };
 
 constexpr ParamSection<SimParams> kSection{"sim", kKeys, "data/params/sim.json", detail::kSimParamsJson};

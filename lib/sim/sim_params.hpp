@@ -40,6 +40,10 @@ struct SimParams {
   double velocity_iterations = 0;    ///< Box2D's velocity iterations [−], integer part, ≥ 1
   double position_iterations = 0;    ///< Box2D's position iterations [−], integer part, ≥ 1
   double world_scale = 0;            ///< Box2D length units per metre [−], > 0
+  double wheel_front_angle = 0;      ///< the front wheels sit at ±this from the heading, CCW [rad] (sim/wheel_kinematics.hpp)
+  double wheel_back_angle = 0;       ///< the back wheels at ±this [rad], > wheel_front_angle
+  double wheel_distance = 0;         ///< robot centre to each wheel's contact [m], > 0
+  double wheel_radius = 0;           ///< [m], > 0: grSim's wheel speeds are in rad/s
 
   /// The chip model's factors.
   ChipBallDamping chipDamping() const { return {damping_xy_first_hop, damping_xy_other_hops, damping_z}; }

@@ -47,7 +47,7 @@ void BM_Physics11v11(benchmark::State& state) {
           const double phase = 3.75 * t + i;  // 1.5 m/s on a 0.4 m circle: 3.75 rad/s
           c.velocity = 1.5 * Vec2(-std::sin(phase), std::cos(phase));
           c.angular_velocity = 2.0;
-          if (f % 75 == 0) c.kick = KickCommand{5.0, (f / 75) % 2 == 0};  // kick whenever the ball is at the front
+          if (f % 75 == 0) c.kick = KickCommand{5.0, (f / 75) % 2 == 0, std::nullopt};  // kick whenever the ball is at the front
           world.setCommand(team == 0 ? TeamColor::kYellow : TeamColor::kBlue, i, c);
         }
       }
@@ -109,7 +109,7 @@ void BM_Simulation11v11(benchmark::State& state) {
         const double phase = 3.75 * t + i;
         c.command.velocity = 1.5 * Vec2(-std::sin(phase), std::cos(phase));
         c.command.angular_velocity = 2.0;
-        if (f % 75 == 0) c.command.kick = KickCommand{5.0, (f / 75) % 2 == 0};
+        if (f % 75 == 0) c.command.kick = KickCommand{5.0, (f / 75) % 2 == 0, std::nullopt};
         commands.push_back(c);
       }
     }

@@ -119,7 +119,7 @@ TEST_CASE("a flat kick's distance over time follows the two-phase model until it
   const Vec2 start = frontSpot(s.p, robot, 0, 0.002);
   s.world.teleportBall(start, Vec2::Zero());
   RobotCommand c;
-  c.kick = KickCommand{5.0, false};
+  c.kick = KickCommand{5.0, false, std::nullopt};
   s.world.setCommand(TeamColor::kYellow, 5, c);
   // The two-phase model from 5 m/s: slides to k_switch·5 = 3.2 m/s in 0.6 s over 2.46 m, then rolls.
   const BallPhases phases = ballPhases(s.p.ball, 5.0);
@@ -149,6 +149,30 @@ TEST_CASE("a flat kick's distance over time follows the two-phase model until it
   CHECK(s.world.lastTouch()->t == 0);
 }
 
+TEST_CASE("a chip at a given elevation leaves at it; the robot reports the ball at its dribbler and counts its kicks", "[sim][physics]") {
+  Scene s;
+  const Vec2 robot(-3, 1);
+  s.world.addRobot(TeamColor::kYellow, 1, robot, 0);
+  s.world.teleportBall(frontSpot(s.p, robot, 0, 0.002), Vec2::Zero());
+  s.world.step(0.005);
+  CHECK(s.world.robots()[0].ball_at_dribbler);
+  CHECK(s.world.robots()[0].chip_kicks == 0);
+  RobotCommand c;
+  c.kick = KickCommand{4.0, true, 60 * kPi / 180};
+  s.world.setCommand(TeamColor::kYellow, 1, c);
+  s.world.step(0.005);
+  // 4 m/s at 60°: 2 m/s along the heading, 3.4641 m/s up, less g for at most the one step (0.05 m/s).
+  const SimBall ball = s.world.ball();
+  CHECK(ball.v_F.x() == Approx(2.0).margin(1e-3));
+  CHECK(ball.vz == Approx(4.0 * std::sin(60 * kPi / 180)).margin(0.05));
+  CHECK(ball.vz < 4.0 * std::sin(60 * kPi / 180) + 1e-9);
+  CHECK(s.world.robots()[0].chip_kicks == 1);
+  CHECK(s.world.robots()[0].flat_kicks == 0);
+  CHECK_FALSE(s.world.robots()[0].ball_at_dribbler);  // airborne
+  c.kick = KickCommand{4.0, true, kPi / 2};
+  CHECK_THROWS_AS(s.world.setCommand(TeamColor::kYellow, 1, c), InputError);  // straight up is no chip
+}
+
 // One hop of a chip: from time t0 at x0 with horizontal speed vx and vertical speed vz (upwards).
 struct Hop {
   double t0, x0, vx, vz;
@@ -164,7 +188,7 @@ TEST_CASE("a chip lands at the ballistic distance, its hops follow the hop model
   const Vec2 start = frontSpot(s.p, robot, 0, 0.002);
   s.world.teleportBall(start, Vec2::Zero());
   RobotCommand c;
-  c.kick = KickCommand{4.0, true};
+  c.kick = KickCommand{4.0, true, std::nullopt};
   s.world.setCommand(TeamColor::kYellow, 1, c);
   // The hops, by hand: 4 m/s at 45° is 2.8284 m/s each way; touchdown after 2 vz/g = 0.5767 s at
   // 1.6310 m. Then vz × 0.47 and vx × 0.8 (first hop), vx × 0.85 (later), while the apex vz²/2g is at
@@ -350,7 +374,7 @@ std::string runScene() {
         RobotCommand c;
         c.velocity = Vec2(std::cos(0.1 * k + i), std::sin(0.07 * k - i)) * 2.0;
         c.angular_velocity = std::sin(0.05 * k + i) * 3.0;
-        c.kick = KickCommand{4.0, i % 2 == 0};
+        c.kick = KickCommand{4.0, i % 2 == 0, std::nullopt};
         c.dribbler = i == 3;
         s.world.setCommand(i % 2 ? TeamColor::kBlue : TeamColor::kYellow, i, c);
       }
@@ -410,7 +434,7 @@ TEST_CASE("a crowd driving at random never overlaps and stays inside the walls",
         const Vec2 from = s.world.robots()[static_cast<std::size_t>(i)].p_F;
         RobotCommand c = globalVelocity((goal - from).normalized() * (s.p.robot.v_max * unit(rng)),
                                         6.0 * (unit(rng) - 0.5));
-        if (unit(rng) < 0.3) c.kick = KickCommand{6.0 * unit(rng), unit(rng) < 0.3};
+        if (unit(rng) < 0.3) c.kick = KickCommand{6.0 * unit(rng), unit(rng) < 0.3, std::nullopt};
         c.dribbler = unit(rng) < 0.3;
         s.world.setCommand(i % 2 == 0 ? TeamColor::kYellow : TeamColor::kBlue, i / 2, c);
       }
@@ -460,7 +484,7 @@ TEST_CASE("bad placements and commands are refused", "[sim][physics]") {
   CHECK_THROWS_AS(s.world.teleportBall(Vec2(0, 1), Vec2::Zero(), -0.1), InputError);
   CHECK_THROWS_AS(s.world.setCommand(TeamColor::kBlue, 9, RobotCommand{}), InputError);
   RobotCommand c;
-  c.kick = KickCommand{-1, false};
+  c.kick = KickCommand{-1, false, std::nullopt};
   CHECK_THROWS_AS(s.world.setCommand(TeamColor::kBlue, 0, c), InputError);
   CHECK_THROWS_AS(s.world.removeRobot(TeamColor::kBlue, 9), InputError);
   s.world.removeRobot(TeamColor::kBlue, 0);

@@ -126,7 +126,7 @@ TEST_CASE("a chipped ball shows its height in the detections, up to the apex of 
   place.ball_p_F = frontSpot(p, Vec2(-2, 0), 0, 0.001);
   TimedCommand chip = command(0.1, TeamColor::kBlue, 0, Vec2::Zero());
   const double speed = 4.0;
-  chip.command.kick = KickCommand{speed, true};
+  chip.command.kick = KickCommand{speed, true, std::nullopt};
   Recorder r;
   runSimulation(config(p, 1.5), place, std::vector<TimedCommand>{chip}, r);
   double max_z = 0;
@@ -155,7 +155,7 @@ TEST_CASE("referee on: a ball kicked into the goal scores, and the messages show
   // The referee places the ball at the centre at placement_delay (1 s), PREPARE_KICKOFF_YELLOW at
   // stop_duration (4 s), NORMAL_START kickoff_ready_delay later (7 s); the kick at 7.5 s.
   TimedCommand kick = command(7.5, TeamColor::kYellow, 0, Vec2(0.5, 0));
-  kick.command.kick = KickCommand{5.0, false};
+  kick.command.kick = KickCommand{5.0, false, std::nullopt};
   const std::vector<TimedCommand> cmds = {kick, command(8.5, TeamColor::kYellow, 0, Vec2::Zero())};
   SimulationConfig c = config(p, 15);
   c.referee = p.referee;

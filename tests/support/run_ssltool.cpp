@@ -99,5 +99,6 @@ int BackgroundSsltool::wait(std::chrono::milliseconds timeout) {
 }
 
 std::string BackgroundSsltool::err() const { return readFile(dir_.path() / "stderr"); }
+std::string BackgroundSsltool::out() const { return readFile(dir_.path() / "stdout"); }
 
 }  // namespace ssl::test

@@ -45,6 +45,8 @@ class BackgroundSsltool {
   int wait(std::chrono::milliseconds timeout);
   /// What it printed on stderr so far.
   std::string err() const;
+  /// What it printed on stdout so far.
+  std::string out() const;
 
  private:
   TempDir dir_{"background"};
