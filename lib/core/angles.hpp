@@ -9,6 +9,7 @@
 namespace ssl {
 
 inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDeg = kPi / 180.0;  ///< one degree [rad]: a value in degrees times kDeg is in radians
 
 /// `angle_rad` wrapped to (−π, π]. Exact for inputs already in range; -π maps to +π.
 /// @pre angle_rad is finite.

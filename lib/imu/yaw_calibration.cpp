@@ -179,7 +179,7 @@ YawCalibration calibrateOne(int robot_id, std::vector<YawSample> seen, const Yaw
   cal.status = YawCalibrationStatus::ok;
   cal.offset_rad = wrapAngle(line.a);
   cal.offset_end_rad = wrapAngle(line.a + line.b * (cal.t_last_s - t0));
-  cal.offset_deg = cal.offset_rad * 180.0 / kPi;
+  cal.offset_deg = cal.offset_rad / kDeg;
   cal.drift_rad_per_s = line.b;
   cal.rms_rad = std::sqrt(sum_sq / static_cast<double>(inliers));
   if (options.keep_points) {

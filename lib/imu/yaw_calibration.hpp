@@ -15,6 +15,8 @@
 #include <span>
 #include <vector>
 
+#include "ssltool/core/angles.hpp"
+
 namespace ssl {
 
 /// One matched pair of yaw readings of one robot. `vision_yaw_rad` is meaningful only when
@@ -47,7 +49,7 @@ struct YawCalibrationOptions {
   /// k of the rejection threshold max(k · 1.4826 · MAD, floor) on the circular residuals; > 0.
   double outlier_mad_factor = 3.5;
   /// Floor of the rejection threshold (rad), in (0, π). Default 2°.
-  double outlier_floor_rad = 2.0 * 3.14159265358979323846 / 180.0;
+  double outlier_floor_rad = 2.0 * kDeg;
   /// A robot with fewer inliers than this gets status too_few_samples; ≥ 2.
   std::size_t min_inliers = 3;
   /// Fit the drift b; when false, b = 0 and only the offset is fitted.

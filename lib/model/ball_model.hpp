@@ -29,6 +29,11 @@ struct BallPhases {
 /// The phases of a ball starting at `speed0` [m/s]. @pre speed0 ≥ 0 and finite; params validated.
 SSL_HD inline BallPhases ballPhases(const BallParams& params, double speed0);
 
+/// The phases of a ball that is at `speed` [m/s] now and slides until `switch_speed` (already
+/// rolling when switch_speed ≥ speed), e.g. one part way along its path (the simulator's step).
+/// ballPhases(params, v0) is ballPhasesFrom(params, v0, k_switch·v0). @pre 0 ≤ switch_speed, speed finite.
+SSL_HD inline BallPhases ballPhasesFrom(const BallParams& params, double speed, double switch_speed);
+
 /// Distance travelled along the path after `t` seconds (constant after the stop; 0 for t ≤ 0).
 SSL_HD inline double ballDistanceAt(const BallPhases& phases, const BallParams& params, double t);
 

@@ -46,10 +46,15 @@ SSL_HD inline double timeRolling(const BallPhases& ph, const BallParams& p, doub
 
 SSL_HD inline BallPhases ballPhases(const BallParams& params, double speed0) {
   SSL_DEMAND(std::isfinite(speed0) && speed0 >= 0);
+  return ballPhasesFrom(params, speed0, params.k_switch * speed0);
+}
+
+SSL_HD inline BallPhases ballPhasesFrom(const BallParams& params, double speed0, double switch_speed) {
+  SSL_DEMAND(std::isfinite(speed0) && speed0 >= 0 && switch_speed >= 0);
   SSL_DEMAND(params.acc_slide < 0 && params.acc_roll < 0);
   BallPhases ph;
   ph.speed0 = speed0;
-  ph.switch_speed = params.k_switch * speed0;
+  ph.switch_speed = std::min(switch_speed, speed0);
   ph.switch_time = (speed0 - ph.switch_speed) / -params.acc_slide;
   ph.switch_distance = 0.5 * (speed0 + ph.switch_speed) * ph.switch_time;
   const double roll_time = ph.switch_speed / -params.acc_roll;

@@ -18,10 +18,9 @@
 namespace ssl {
 namespace {
 
-constexpr double kRadiansPerDegree = kPi / 180.0;
 constexpr double kRadpsPerRpm = 2.0 * kPi / 60.0;
 /// A kick's elevation on the wire [deg]: flat (0) to straight up (90); kMaxKickAngle_rad in degrees.
-constexpr Range kKickAngleRange_deg{0.0, kMaxKickAngle_rad / kRadiansPerDegree};
+constexpr Range kKickAngleRange_deg{0.0, kMaxKickAngle_rad / kDeg};
 constexpr Range kKickSpeedRange_mps{0.0, kMaxSpeed_mps};
 constexpr Range kDribblerSpeedRange_radps{-kMaxDribblerSpeed_radps, kMaxDribblerSpeed_radps};
 constexpr Range kSimulationSpeedRange{0.0, kMaxSimulationSpeed};
@@ -115,14 +114,14 @@ std::optional<GrSimRobotReplacement> robotReplacementOf(const grSim_RobotReplace
   check.robotId(r.id());
   check.range(r.x(), kPositionRange_m, "m", "x");
   check.range(r.y(), kPositionRange_m, "m", "y");
-  check.range(r.dir(), Range{kAngleRange_rad.lo / kRadiansPerDegree, kAngleRange_rad.hi / kRadiansPerDegree}, "deg",
+  check.range(r.dir(), Range{kAngleRange_rad.lo / kDeg, kAngleRange_rad.hi / kDeg}, "deg",
               "dir");
   if (!check.ok()) return std::nullopt;
   GrSimRobotReplacement out;
   out.team = r.yellowteam() ? TeamColor::kYellow : TeamColor::kBlue;
   out.id = static_cast<int>(r.id());
   out.p_F = Vec2(r.x(), r.y());
-  out.theta_F = wrapAngle(r.dir() * kRadiansPerDegree);
+  out.theta_F = wrapAngle(r.dir() * kDeg);
   if (r.has_turnon()) out.turn_on = r.turnon();
   return out;
 }
@@ -170,7 +169,7 @@ std::optional<SimRobotCommand> simRobotCommandOf(const RobotCommand& c, ItemChec
   }
   const double kick_angle_deg = c.kick_angle();  // the proto's default 0 when absent
   check.range(kick_angle_deg, kKickAngleRange_deg, "deg", "kick_angle");
-  out.kick_angle = kick_angle_deg * kRadiansPerDegree;
+  out.kick_angle = kick_angle_deg * kDeg;
   if (c.has_dribbler_speed()) {
     out.dribbler_speed = static_cast<double>(c.dribbler_speed()) * kRadpsPerRpm;
     check.range(*out.dribbler_speed, kDribblerSpeedRange_radps, "rad/s", "dribbler_speed (rpm as rad/s)");

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "ssltool/core/angles.hpp"
+#include "ssltool/model/ball_model.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/model/chip_model.hpp"
 
@@ -60,33 +61,9 @@ struct GroundAdvance {
 };
 
 GroundAdvance advanceOnGround(const BallParams& ball, double speed, bool& sliding, double switch_speed, double h) {
-  GroundAdvance out;
-  double rest = h;
-  if (sliding && speed > switch_speed) {
-    // Sliding: |acc_slide| until switch_speed.
-    const double a = -ball.acc_slide;
-    const double t_switch = (speed - switch_speed) / a;
-    if (t_switch >= rest) {
-      const double end = speed - a * rest;
-      return {0.5 * (speed + end) * rest, end};
-    }
-    out.distance = 0.5 * (speed + switch_speed) * t_switch;
-    speed = switch_speed;
-    rest -= t_switch;
-  }
-  sliding = false;
-  // Rolling: |acc_roll| until the stop.
-  const double a = -ball.acc_roll;
-  const double t_stop = speed / a;
-  if (t_stop >= rest) {
-    const double end = speed - a * rest;
-    out.distance += 0.5 * (speed + end) * rest;
-    out.speed = end;
-  } else {
-    out.distance += 0.5 * speed * t_stop;
-    out.speed = 0;
-  }
-  return out;
+  const BallPhases phases = ballPhasesFrom(ball, speed, sliding ? switch_speed : speed);
+  sliding = sliding && phases.switch_time >= h;
+  return {ballDistanceAt(phases, ball, h), ballSpeedAt(phases, ball, h)};
 }
 
 }  // namespace

@@ -21,7 +21,6 @@
 
 namespace ssl {
 
-inline constexpr double kDeg = kPi / 180.0;  ///< one degree [rad]
 
 struct RobotTruth {
   int robot_id = 0;
