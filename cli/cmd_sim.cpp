@@ -69,7 +69,8 @@ Outputs (written whole or not at all):
                       plus "z" in "ball" (its bottom's height, m) and "referee" with --referee on
   --plot OUT.png|svg  the field with the ball's and the robots' paths over the run
 Serving (--serve): the same simulator for other software, on the league's ports, in real time
-  (--realtime, the default) or at --speed X, until Ctrl-C or SIGTERM (exit 0) or --duration:
+  (--realtime, the default) or at --speed X (0.001 to 10000), until Ctrl-C or SIGTERM (exit 0) or --duration;
+  a robot without a command for sim.command_timeout (0.1 s) stops:
   grSim_Packet (commands, replacement) on --grsim-port 20011, Robots_Status back to the sender on
   --status-ports 30011,30012 (blue, yellow); the simulation protocol's SimulatorCommand on
   --control-port 10300 and RobotControl on --blue-port 10301 / --yellow-port 10302, answered to the
@@ -81,7 +82,8 @@ JSON fields (--json): duration [s], captures (camera frames taken), vision_messa
   geometry_packets, referee_messages, commands (applied), referee (on: true), and with the referee
   score {yellow, blue}, fouls {yellow, blue}, stage, command (at the end); serving, also served
   {grsim_packets, control_packets, robot_control_packets, malformed_packets, refused_items, replies,
-  max_late_s}.
+  expired_commands (robots stopped by sim.command_timeout), send_errors, max_late_s, dropped_s (simulated
+  time skipped where the simulation could not keep up with --speed)}.
 The same inputs and --seed give the same bytes. Units: m, s, rad, field frame.)";
 
 std::string summaryText(const SimulationSummary& s) {
@@ -119,7 +121,9 @@ nlohmann::json summaryJson(const SimulationSummary& s) {
 /// Writes the log and the truth file as the simulation hands them out.
 class FileSink final : public SimulationSink {
  public:
-  /// keep_states: the states for --plot, one every `keep_interval_s` of simulated time at most.
+  /// keep_states: the states for --plot, one every `keep_interval_s` of simulated time at most, and
+  /// never more than kMaxKeptStates (a served run has no end: every other is then dropped and the
+  /// interval doubled).
   FileSink(const std::string& log_path, const std::string& truth_path, bool keep_states, double keep_interval_s)
       : keep_states_(keep_states), keep_interval_s_(keep_interval_s) {
     if (!log_path.empty()) log_.emplace(log_path, LogWriteMode::kAtomic);
@@ -135,7 +139,15 @@ class FileSink final : public SimulationSink {
     log_->write(out);
   }
   void truth(const SimTruth& t) override {
-    if (keep_states_ && (states_.empty() || t.state.t >= states_.back().t + keep_interval_s_)) states_.push_back(t.state);
+    if (keep_states_ && (states_.empty() || t.state.t >= states_.back().t + keep_interval_s_)) {
+      states_.push_back(t.state);
+      if (states_.size() > kMaxKeptStates) {
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < states_.size(); i += 2) states_[kept++] = std::move(states_[i]);
+        states_.resize(kept);
+        keep_interval_s_ *= 2;
+      }
+    }
     if (!truth_) return;
     nlohmann::json j = toJson(t.state);
     if (j.contains("ball") && j["ball"].is_object()) j["ball"]["z"] = t.ball.z;
@@ -148,6 +160,7 @@ class FileSink final : public SimulationSink {
     if (truth_) truth_->commit();
   }
   const std::vector<WorldState>& states() const { return states_; }
+  static constexpr std::size_t kMaxKeptStates = 4000;
 
  private:
   std::optional<LogWriter> log_;
@@ -173,10 +186,16 @@ std::pair<std::uint16_t, std::uint16_t> statusPorts(const std::string& text) {
 }
 
 nlohmann::json servedJson(const SimServerStats& s) {
-  return {{"grsim_packets", s.grsim_packets},         {"control_packets", s.control_packets},
-          {"robot_control_packets", s.robot_control_packets}, {"malformed_packets", s.malformed_packets},
-          {"refused_items", s.refused_items},         {"replies", s.replies},
-          {"max_late_s", s.max_late_s}};
+  return {{"grsim_packets", s.grsim_packets},
+          {"control_packets", s.control_packets},
+          {"robot_control_packets", s.robot_control_packets},
+          {"malformed_packets", s.malformed_packets},
+          {"refused_items", s.refused_items},
+          {"replies", s.replies},
+          {"expired_commands", s.expired_commands},
+          {"send_errors", s.send_errors},
+          {"max_late_s", s.max_late_s},
+          {"dropped_s", s.dropped_s}};
 }
 
 void run(const Options& o, const Context& ctx) {
@@ -207,10 +226,10 @@ void run(const Options& o, const Context& ctx) {
   if (!o.plot.empty() && !figureFormatOf(o.plot)) {
     throw InputError(fmt::format("--plot {}: expected a .png or .svg file name", o.plot));
   }
-  // The figure's paths: a state every 50 ms, and no more than kMaxPlottedStates of them on long runs.
+  // The figure's paths: a state every 50 ms, and no more than FileSink::kMaxKeptStates of them on long runs.
   constexpr double kPlotInterval_s = 0.05;
-  constexpr double kMaxPlottedStates = 4000;
-  FileSink sink(o.log, o.truth, !o.plot.empty(), std::max(kPlotInterval_s, o.duration / kMaxPlottedStates));
+  FileSink sink(o.log, o.truth, !o.plot.empty(),
+                std::max(kPlotInterval_s, o.duration / static_cast<double>(FileSink::kMaxKeptStates)));
   ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::milliseconds(500), std::chrono::milliseconds(100)});
   SimulationSummary summary;
   std::optional<SimServerStats> served;
@@ -252,7 +271,7 @@ void run(const Options& o, const Context& ctx) {
   }
   progress.finish();
   if (!o.plot.empty() && !sink.states().empty()) {
-    writeSimPathsFigure(params.field, sink.states(), fmt::format("ssltool sim: {:.1f} s, seed {}", o.duration, o.seed),
+    writeSimPathsFigure(params.field, sink.states(), fmt::format("ssltool sim: {:.1f} s, seed {}", summary.duration, o.seed),
                         o.plot);
   }
   sink.commit();
@@ -264,9 +283,11 @@ void run(const Options& o, const Context& ctx) {
     fmt::print("{}\n", summaryText(summary));
     if (served) {
       fmt::print("served: {} grSim packets, {} simulator control, {} robot control; {} malformed, {} items refused; "
-                 "{} replies; messages at most {:.1f} ms late\n",
+                 "{} replies; {} commands timed out; messages at most {:.1f} ms late{}\n",
                  served->grsim_packets, served->control_packets, served->robot_control_packets,
-                 served->malformed_packets, served->refused_items, served->replies, 1e3 * served->max_late_s);
+                 served->malformed_packets, served->refused_items, served->replies, served->expired_commands,
+                 1e3 * served->max_late_s,
+                 served->dropped_s > 0 ? fmt::format(", {:.1f} s skipped to keep up", served->dropped_s) : "");
     }
   }
 }

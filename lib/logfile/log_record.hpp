@@ -1,7 +1,8 @@
 // Recording the league's multicast traffic into an SSL log: the library side of `ssltool log record`.
 //
 // One receiver per source (vision, referee, tracker), polled together; every datagram is written as
-// a message of its source's type with its kernel receive time, and the file is flushed after each
+// a message of its source's type with its kernel receive time, a burst (what the ready sockets hold,
+// up to 1,024 datagrams each) in the order of those times, and the file is flushed after each
 // burst, so a recorder killed at any moment loses at most the burst in hand. Payloads are written
 // as received (not parsed): a recorder must not drop what a later tool may understand.
 #pragma once

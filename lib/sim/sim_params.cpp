@@ -92,7 +92,7 @@ constexpr ParamKey<SimParams> kKeys[] = {
      "Box2D length units per metre; default 10, as the ER-Force simulator scales Bullet: Box2D's 5 mm "
      "slop becomes 0.5 mm [7a, 7c]",
      &SimParams::world_scale},
-    {"sim.wheel_front_angle", ParamRule::kPositive, Range{1e-3, 0.5 * kPi}, "rad",
+    {"sim.wheel_front_angle", ParamRule::kPositive, Range{1e-3, 0.5 * kPi - 1e-3}, "rad",
      "the front wheels' positions at +-this from the heading (the wheel velocity commands' kinematics); "
      "default 60 degrees (grSim's 60 and 300) [7b]",
      &SimParams::wheel_front_angle},
@@ -106,6 +106,10 @@ constexpr ParamKey<SimParams> kKeys[] = {
     {"sim.wheel_radius", ParamRule::kPositive, kBodyLength_m, "m",
      "grSim's wheel speed commands are in rad/s of a wheel this size; default 0.0325 (grSim) [7b]",
      &SimParams::wheel_radius},
+    {"sim.command_timeout", ParamRule::kPositive, Range{0.01, 3600}, "s",
+     "sim --serve: a robot whose last command over the network is older than this stops (its dribbler "
+     "off, no kick armed); default 0.1, the ER-Force simulator's; offline commands hold until the next [7a]",
+     &SimParams::command_timeout},
 };
 
 constexpr ParamSection<SimParams> kSection{"sim", kKeys, "data/params/sim.json", detail::kSimParamsJson};

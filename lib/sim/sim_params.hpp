@@ -44,6 +44,7 @@ struct SimParams {
   double wheel_back_angle = 0;       ///< the back wheels at ±this [rad], > wheel_front_angle
   double wheel_distance = 0;         ///< robot centre to each wheel's contact [m], > 0
   double wheel_radius = 0;           ///< [m], > 0: grSim's wheel speeds are in rad/s
+  double command_timeout = 0;        ///< serving: a robot without a command for this long stops [s], > 0
 
   /// The chip model's factors.
   ChipBallDamping chipDamping() const { return {damping_xy_first_hop, damping_xy_other_hops, damping_z}; }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -22,12 +23,27 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// The longest wait between two looks at the stop flag [wall s] (a signal that lands between two
-/// system calls is noticed by then).
+/// system calls is noticed by then), and the longest the loop computes before it reads the sockets
+/// again.
 constexpr double kStopCheck_s = 0.1;
+/// The simulation advances in chunks of at most this [simulated s], so that it can stop between them.
+constexpr double kAdvanceChunk_s = 0.01;
+/// Behind the clock by more than this [wall s] (the simulation slower than the speed asked), the
+/// server drops the lag rather than never catching up.
+constexpr double kMaxLag_s = 0.25;
+/// The loop wakes this long after an event's time [simulated s], so that the event is due (the
+/// simulation's events within 1e-9 s wait for the next call).
+constexpr double kWakeMargin_s = 1e-6;
+/// Datagrams taken from one socket per look, so that a flood on one port stops nothing else.
+constexpr int kMaxDatagramsPerLook = 64;
+/// A speed below this is a pause (simulation_speed 0 is one; 1e-300 would overflow the clock).
+constexpr double kMinSpeed = 1e-3;
 /// The longest a served run may last [simulated s]: a day.
 constexpr double kMaxServeDuration_s = 24 * 3600.0;
 /// A chip's elevation is kept this far inside (0, π/2) [rad] (grSim's kickspeedx 0 is straight up).
 constexpr double kElevationMargin_rad = 1e-3;
+/// grSim: a kick with kickspeedz below this is flat (its status' FLAT_KICK), at or above it a chip.
+constexpr double kGrSimChipThreshold_mps = 1.0;
 /// teleport_safely: robots are moved to this far beyond touching the ball's new spot [m].
 constexpr double kSafeClearance_m = 0.01;
 
@@ -35,20 +51,22 @@ constexpr double kSafeClearance_m = 0.01;
 class SimClock {
  public:
   explicit SimClock(double speed) : speed_(speed), wall_origin_(Clock::now()) {}
-  double now() const { return at(Clock::now()); }
-  double at(Clock::time_point wall) const {
-    return sim_origin_ + speed_ * std::chrono::duration<double>(wall - wall_origin_).count();
+  double now() const {
+    return sim_origin_ + speed_ * std::chrono::duration<double>(Clock::now() - wall_origin_).count();
   }
-  /// The wall time at which simulated time reaches t (the far future when paused).
-  Clock::time_point wallAt(double t) const {
-    if (speed_ <= 0) return Clock::time_point::max();
-    return wall_origin_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((t - sim_origin_) / speed_));
+  /// Wall seconds until simulated time reaches t (≤ 0: it has; +∞ while paused).
+  double wallSecondsUntil(double t) const {
+    return speed_ > 0 ? (t - now()) / speed_ : std::numeric_limits<double>::infinity();
   }
+  /// From now on at `speed` (below kMinSpeed: paused).
   void setSpeed(double speed) {
-    const Clock::time_point wall = Clock::now();
-    sim_origin_ = at(wall);
-    wall_origin_ = wall;
-    speed_ = speed;
+    rebase(now());
+    speed_ = speed < kMinSpeed ? 0.0 : speed;
+  }
+  /// Simulated time now is t (dropping a lag).
+  void rebase(double t) {
+    sim_origin_ = t;
+    wall_origin_ = Clock::now();
   }
   double speed() const { return speed_; }
 
@@ -61,17 +79,18 @@ class SimClock {
 class SendingSink final : public SimulationSink {
  public:
   SendingSink(UdpSender& vision, UdpSender* referee, SimulationSink* also, const SimClock& clock,
-              SimServerStats& stats)
-      : vision_(vision), referee_(referee), also_(also), clock_(clock), stats_(stats) {}
+              SimServerStats& stats, std::function<void(const std::string&)> on_error)
+      : vision_(vision), referee_(referee), also_(also), clock_(clock), stats_(stats), on_error_(std::move(on_error)) {}
   void message(const SimMessage& m) override {
-    if (clock_.speed() > 0) {  // paused, no message is late
-      const double late = std::chrono::duration<double>(Clock::now() - clock_.wallAt(m.t_receive)).count();
-      stats_.max_late_s = std::max(stats_.max_late_s, late);
-    }
-    if (m.type == SimMessage::Type::kVision) {
-      vision_.send(m.payload);
-    } else if (referee_ != nullptr) {
-      referee_->send(m.payload);
+    if (clock_.speed() > 0) stats_.max_late_s = std::max(stats_.max_late_s, -clock_.wallSecondsUntil(m.t_receive));
+    UdpSender* to = m.type == SimMessage::Type::kVision ? &vision_ : referee_;
+    if (to != nullptr) {
+      try {
+        to->send(m.payload);
+      } catch (const std::system_error& e) {  // a network that drops us for a moment ends nothing
+        ++stats_.send_errors;
+        if (on_error_) on_error_(e.what());
+      }
     }
     if (also_ != nullptr) also_->message(m);
   }
@@ -85,6 +104,7 @@ class SendingSink final : public SimulationSink {
   SimulationSink* also_;
   const SimClock& clock_;
   SimServerStats& stats_;
+  std::function<void(const std::string&)> on_error_;
 };
 
 std::string teamName(TeamColor team) { return std::string(toString(team)); }
@@ -109,30 +129,49 @@ class Server {
 
     SimClock clock(config_.speed);
     clock_ = &clock;
-    SendingSink sink(vision, referee ? &*referee : nullptr, hooks_.also, clock, stats_);
+    SendingSink sink(vision, referee ? &*referee : nullptr, hooks_.also, clock, stats_,
+                     [this](const std::string& e) { note(fmt::format("send: {}", e)); });
     const double end = config_.duration.value_or(kMaxServeDuration_s);
+    // Advances the simulation to the clock's time (at most `end`), in chunks, for kStopCheck_s of
+    // wall time at most; false when it could not catch up within that.
+    auto catchUp = [&] {
+      const double target = std::min(clock.now(), end);
+      const Clock::time_point budget =
+          Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStopCheck_s));
+      while (simulation_.time() < target && Clock::now() < budget && !stop.load()) {
+        simulation_.advanceTo(std::min(target, simulation_.time() + kAdvanceChunk_s), sink);
+      }
+      return simulation_.time() >= target;
+    };
     std::vector<bool> ready;
     Datagram datagram;
     Clock::time_point next_progress = Clock::now();
-    while (!stop.load()) {
-      const double t = std::min(clock.now(), end);
-      simulation_.advanceTo(t, sink);
-      if (t >= end) break;
+    while (!stop.load() && simulation_.time() < end) {
+      bool caught_up = catchUp();
+      if (!caught_up && -clock.wallSecondsUntil(simulation_.time()) > kMaxLag_s) {
+        stats_.dropped_s += clock.now() - simulation_.time();
+        clock.rebase(simulation_.time());
+        caught_up = true;
+      }
+      expireCommands();
       if (hooks_.progress && Clock::now() >= next_progress) {
         hooks_.progress(simulation_.time());
         next_progress = Clock::now() + std::chrono::milliseconds(500);
       }
-      // Wait for the next event (or a packet), looking at the stop flag now and then.
-      const Clock::time_point limit = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                         std::chrono::duration<double>(kStopCheck_s));
-      const Clock::time_point until = std::min(limit, clock.wallAt(std::min(simulation_.nextEventTime(), end)));
-      waitReadable(receivers_, std::max(Clock::duration::zero(), until - Clock::now()), ready);
+      // Wait for the next event (or a packet), looking at the stop flag now and then; behind, only look.
+      double wait_s = 0;
+      if (caught_up) {
+        const double next = std::min(simulation_.nextEventTime() + kWakeMargin_s, end);
+        wait_s = std::clamp(clock.wallSecondsUntil(next), 0.0, kStopCheck_s);
+      }
+      waitReadable(receivers_, std::chrono::nanoseconds(static_cast<std::int64_t>(std::ceil(wait_s * 1e9))), ready);
       if (std::none_of(ready.begin(), ready.end(), [](bool r) { return r; })) continue;
-      // What arrives acts at its arrival: the simulation first catches up to now.
-      simulation_.advanceTo(std::min(clock.now(), end), sink);
+      // What arrives acts when it is read: the simulation first catches up to now.
+      catchUp();
       for (std::size_t i = 0; i < receivers_.size(); ++i) {
-        if (!ready[i]) continue;
-        while (receivers_[i].receive(datagram, std::chrono::milliseconds(0))) handle(static_cast<Port>(i), datagram);
+        for (int n = 0; ready[i] && n < kMaxDatagramsPerLook && receivers_[i].receive(datagram, std::chrono::milliseconds(0)); ++n) {
+          handle(static_cast<Port>(i), datagram);
+        }
       }
     }
     simulation_.finish(simulation_.time(), sink);
@@ -170,11 +209,43 @@ class Server {
                        [&](const SimRobot& r) { return r.team == robot.team && r.id == robot.id; });
   }
 
-  RobotCommand& lastCommand(const RobotRef& robot) {
-    for (auto& [ref, command] : last_commands_) {
-      if (ref == robot) return command;
+  /// What a robot was told last over the network, and when [simulated s].
+  struct Told {
+    RobotRef robot;
+    RobotCommand command;
+    double t = 0;
+    bool idle = true;  ///< no command holds (none yet, expired, or one that asks for nothing)
+    std::uint64_t reported_flat_kicks = 0, reported_chip_kicks = 0;  ///< in the last grSim status
+  };
+
+  /// The entry of `robot` (one for each robot on the field at most: ids are bounded, the decoders
+  /// refuse the others).
+  Told& told(const RobotRef& robot) {
+    for (Told& t : told_) {
+      if (t.robot == robot) return t;
     }
-    return last_commands_.emplace_back(robot, RobotCommand{}).second;
+    return told_.emplace_back(Told{robot, RobotCommand{}, 0, true, 0, 0});
+  }
+
+  /// A robot put on the field or taken off starts afresh.
+  void forget(const RobotRef& robot) { std::erase_if(told_, [&](const Told& t) { return t.robot == robot; }); }
+
+  static bool asksNothing(const RobotCommand& c) {
+    return c.velocity.isZero() && c.angular_velocity == 0 && !c.kick && !c.dribbler;
+  }
+
+  /// Robots whose command is older than sim.command_timeout stop.
+  void expireCommands() {
+    const double timeout = config_.simulation.sim.command_timeout;
+    for (Told& t : told_) {
+      if (t.idle || simulation_.time() - t.t <= timeout) continue;
+      t.idle = true;
+      t.command = RobotCommand{};
+      if (onField(t.robot)) {
+        simulation_.world().setCommand(t.robot.team, t.robot.id, RobotCommand{});
+        ++stats_.expired_commands;
+      }
+    }
   }
 
   /// Gives `command` to `robot`; false (and a refusal counted) when the world refuses it.
@@ -191,14 +262,17 @@ class Server {
       ++stats_.refused_items;
       return false;
     }
-    lastCommand(robot) = c;
+    Told& t = told(robot);
+    t.command = c;
+    t.t = simulation_.time();
+    t.idle = asksNothing(c);
     return true;
   }
 
   static std::optional<KickCommand> kickOf(double horizontal_mps, double vertical_mps) {
     if (horizontal_mps <= 0 && vertical_mps <= 0) return std::nullopt;
     KickCommand k;
-    if (vertical_mps > 0) {
+    if (vertical_mps > 0 && horizontal_mps >= 0) {
       k.chip = true;
       k.speed_mps = std::hypot(horizontal_mps, vertical_mps);
       k.elevation_rad = std::clamp(std::atan2(vertical_mps, horizontal_mps), kElevationMargin_rad,
@@ -235,7 +309,8 @@ class Server {
           c.velocity = g.v_R;
           c.angular_velocity = g.omega;
         }
-        c.kick = kickOf(g.kick_flat, g.kick_chip);
+        // grSim: a chip from kickspeedz ≥ 1 m/s on, a flat kick below (its FLAT_KICK and CHIP_KICK).
+        c.kick = g.kick_chip >= kGrSimChipThreshold_mps ? kickOf(g.kick_flat, g.kick_chip) : kickOf(g.kick_flat, 0);
         c.dribbler = g.dribbler;
         std::string why;
         if (!command({team, g.id}, c, why)) note(fmt::format("grSim from {}: {}", toString(d.sender()), why));
@@ -264,7 +339,7 @@ class Server {
       t.x = rr.p_F.x();
       t.y = rr.p_F.y();
       t.orientation = rr.theta_F;
-      t.present = rr.turn_on.value_or(true);  // grSim's replacement puts a robot on the field unless turnon is false
+      t.present = rr.turn_on;  // absent: the robot stays on or off the field as it is
       std::string why;
       if (!teleportRobot(t, why)) note(fmt::format("grSim from {}: robot replacement: {}", toString(d.sender()), why));
     }
@@ -274,20 +349,14 @@ class Server {
     std::vector<GrSimRobotStatus> status;
     for (const SimRobot& r : simulation_.world().robots()) {
       if (r.team != team) continue;
-      auto& reported = reportedKicks({team, r.id});
-      status.push_back({r.id, r.ball_at_dribbler, r.flat_kicks > reported.first, r.chip_kicks > reported.second});
-      reported = {r.flat_kicks, r.chip_kicks};
+      Told& t = told({team, r.id});
+      status.push_back({r.id, r.ball_at_dribbler, r.flat_kicks > t.reported_flat_kicks, r.chip_kicks > t.reported_chip_kicks});
+      t.reported_flat_kicks = r.flat_kicks;
+      t.reported_chip_kicks = r.chip_kicks;
     }
     const std::uint16_t port =
         team == TeamColor::kBlue ? config_.ports.grsim_blue_status_port : config_.ports.grsim_yellow_status_port;
     reply(receivers_[kGrSim], UdpEndpoint{d.sender_address, port, ""}, encodeRobotsStatus(status));
-  }
-
-  std::pair<std::uint64_t, std::uint64_t>& reportedKicks(const RobotRef& robot) {
-    for (auto& [ref, counts] : reported_kicks_) {
-      if (ref == robot) return counts;
-    }
-    return reported_kicks_.emplace_back(robot, std::pair<std::uint64_t, std::uint64_t>{0, 0}).second;
   }
 
   // -- the simulation protocol --
@@ -307,7 +376,7 @@ class Server {
     stats_.refused_items += control->refused.size();
     for (const SimRobotCommand& rc : control->commands) {
       const RobotRef robot{team, rc.id};
-      RobotCommand c = lastCommand(robot);
+      RobotCommand c = told(robot).command;
       if (rc.move) {
         if (const auto* local = std::get_if<SimLocalVelocity>(&*rc.move)) {
           c.frame = RobotCommand::Frame::kLocal;
@@ -389,7 +458,8 @@ class Server {
     return true;
   }
 
-  /// Moves every robot that would touch a ball at p out along the line from p to its centre.
+  /// Moves every robot that would touch a ball at p out along the line from p to its centre (one
+  /// the walls leave no room for stays where it is: the contacts push the ball off it).
   void clearSpot(const Vec2& p) {
     const FieldGeometry& field = config_.simulation.field;
     const double clear = field.robot_radius + field.ball_radius + kSafeClearance_m;
@@ -397,7 +467,11 @@ class Server {
       const Vec2 away = r.p_F - p;
       if (away.norm() >= clear) continue;
       const Vec2 dir = away.norm() > 0 ? Vec2(away.normalized()) : Vec2(1, 0);
-      simulation_.world().teleportRobot(r.team, r.id, p + clear * dir, r.theta);
+      try {
+        simulation_.world().teleportRobot(r.team, r.id, p + clear * dir, r.theta);
+      } catch (const InputError& e) {
+        note(fmt::format("teleport_safely: {} robot {} stays: {}", teamName(r.team), r.id, e.what()));
+      }
     }
   }
 
@@ -412,6 +486,7 @@ class Server {
     try {
       if (t.present && !*t.present) {
         if (current) world.removeRobot(t.team, t.id);
+        forget(robot);
         return true;
       }
       if (!current) {
@@ -426,7 +501,7 @@ class Server {
           return false;
         }
         world.addRobot(t.team, t.id, Vec2(*t.x, *t.y), t.orientation.value_or(0));
-        lastCommand(robot) = RobotCommand{};
+        forget(robot);
         return true;
       }
       world.teleportRobot(t.team, t.id, Vec2(t.x.value_or(current->p_F.x()), t.y.value_or(current->p_F.y())),
@@ -446,16 +521,15 @@ class Server {
   std::vector<UdpReceiver> receivers_;
   SimClock* clock_ = nullptr;
   SimServerStats stats_;
-  std::vector<std::pair<RobotRef, RobotCommand>> last_commands_;
-  std::vector<std::pair<RobotRef, std::pair<std::uint64_t, std::uint64_t>>> reported_kicks_;
+  std::vector<Told> told_;
 };
 
 }  // namespace
 
 SimServerStats serveSimulation(const SimServerConfig& config, const SimPlacement& placement,
                                const std::atomic<bool>& stop, const SimServerHooks& hooks) {
-  if (!(std::isfinite(config.speed) && config.speed > 0 && config.speed <= kMaxSimulationSpeed)) {
-    throw InputError(fmt::format("--speed: expected a factor in (0, {}], got {}", kMaxSimulationSpeed, config.speed));
+  if (!(std::isfinite(config.speed) && config.speed >= kMinSpeed && config.speed <= kMaxSimulationSpeed)) {
+    throw InputError(fmt::format("--speed: expected a factor in [{}, {}], got {}", kMinSpeed, kMaxSimulationSpeed, config.speed));
   }
   if (config.duration && !(std::isfinite(*config.duration) && *config.duration > 0 &&
                            *config.duration <= kMaxServeDuration_s)) {

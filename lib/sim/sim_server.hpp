@@ -19,17 +19,26 @@
 // time (the camera model's latency is the wire's).
 //
 // Clock: simulated time runs at `speed` × the wall clock (steady_clock) from the start; a
-// simulation_speed from the network changes the factor from then on, 0 pauses. Commands and
-// teleports act at the simulated time of their arrival. Semantics where the protocols leave a
-// choice (ssl-facts.md §7): a command holds until the next for that robot (a RobotCommand without a
-// move keeps the last move; without dribbler_speed the dribbler is off); a teleport's absent
-// position, orientation or ball velocity keeps the current value (ER-Force), an absent robot
-// velocity is 0 (the proto's default); teleport_safely moves robots off the ball's new spot;
-// `by_force` and `roll` are taken as plain teleports; grSim's kick with kickspeedz > 0 is a chip at
-// atan2(kickspeedz, kickspeedx). A command for a robot not on the field is refused
-// (INVALID_ROBOT_COMMAND over the simulation protocol; a note for grSim, which has no error channel).
+// simulation_speed from the network changes the factor from then on, 0 (or below 1e-3) pauses. The
+// simulation advances in chunks and reads the sockets at least every 0.1 s of wall time; when it
+// cannot keep up with the speed asked (11 v 11 at a speed beyond its own), it drops the lag beyond
+// 0.25 s (SimServerStats::dropped_s) rather than fall ever further behind. Commands and teleports
+// act when the server reads them (at once, unless it is behind).
+// Semantics where the protocols leave a choice (ssl-facts.md §7): a command holds until the next for
+// that robot or until sim.command_timeout (0.1 s, the ER-Force simulator's) passes without one; a
+// RobotCommand without a move keeps the last move; without dribbler_speed the dribbler is off. A
+// teleport's absent position, orientation or ball velocity keeps the current value (ER-Force), an
+// absent robot velocity is 0 (the proto's default); a teleport may put a robot onto another (the
+// contacts push them apart), adding one refuses an overlap; teleport_safely moves robots off the
+// ball's new spot; `by_force` and `roll` are taken as plain teleports. grSim's replacement with
+// turnon absent leaves a robot on or off the field as it is; its kick with kickspeedz ≥ 1 m/s is a
+// chip at atan2(kickspeedz, kickspeedx), below that a flat kick (grSim's own FLAT/CHIP_KICK). A
+// command for a robot not on the field is refused (INVALID_ROBOT_COMMAND over the simulation
+// protocol; a note for grSim, which has no error channel).
 // Hostile packets: what does not parse is counted and noted (MALFORMED_PACKET where a reply goes);
-// items the decoders refuse (protocol/simulator_packets.hpp) are answered as errors, never applied.
+// items the decoders refuse (protocol/simulator_packets.hpp) are answered as errors, never applied;
+// at most 64 datagrams a socket are read between two looks at the simulation, so a flood on one
+// port stops nothing else. A send that fails (a network gone for a moment) is counted and noted.
 // Notes beyond kMaxServerNotes are only counted.
 #pragma once
 
@@ -71,10 +80,13 @@ struct SimServerStats {
   std::uint64_t control_packets = 0; ///< parsed SimulatorCommands
   std::uint64_t robot_control_packets = 0;
   std::uint64_t malformed_packets = 0;
-  std::uint64_t refused_items = 0;   ///< items refused by the decoders or by the world (overlap, no such robot)
+  std::uint64_t refused_items = 0;   ///< items refused by the decoders or by the world (no such robot, beyond the walls, an added robot's overlap)
   std::uint64_t replies = 0;         ///< status and responses sent
   std::uint64_t notes = 0;           ///< notes made (on_note had the first kMaxServerNotes)
+  std::uint64_t expired_commands = 0;///< robots stopped by sim.command_timeout
+  std::uint64_t send_errors = 0;     ///< vision or referee sends that failed
   double max_late_s = 0;             ///< the latest a message went out after its wall time [s]
+  double dropped_s = 0;              ///< simulated time skipped to catch up with the clock [s]
 };
 
 /// What serveSimulation calls besides sending.
@@ -90,8 +102,8 @@ struct SimServerHooks {
 };
 
 /// Serves until `stop` becomes true (e.g. from a signal handler) or the duration is simulated.
-/// @throws InputError for a bad placement, speed or duration, a bad endpoint or interface;
-///         std::system_error when a port cannot be bound (in use) or a send to vision fails.
+/// @throws InputError for a bad placement, speed (below 1e-3 or above kMaxSimulationSpeed) or
+///         duration, a bad endpoint or interface; std::system_error when a port cannot be bound (in use).
 SimServerStats serveSimulation(const SimServerConfig& config, const SimPlacement& placement,
                                const std::atomic<bool>& stop, const SimServerHooks& hooks = {});
 

@@ -183,6 +183,13 @@ struct Simulation::Impl {
     o.ball_vz = ball.vz;
     for (const SimRobot& r : world.robots()) o.robots.push_back({r.team, r.id, r.p_F, r.v_F});
     if (const std::optional<Touch> touch = world.lastTouch()) o.last_touch = RobotRef{touch->team, touch->id};
+    // A robot taken off the field since a contact (a server's teleport) is no longer the referee's.
+    auto on_field = [&](const RobotRef& r) {
+      return std::any_of(o.robots.begin(), o.robots.end(),
+                         [&](const RefereeObservation::Robot& x) { return x.team == r.team && x.id == r.id; });
+    };
+    std::erase_if(ball_contacts, [&](const RobotRef& r) { return !on_field(r); });
+    std::erase_if(contacts, [&](const RobotContact& c) { return !on_field(c.a) || !on_field(c.b); });
     o.ball_contacts = std::move(ball_contacts);
     o.contacts = std::move(contacts);
     ball_contacts.clear();

@@ -30,7 +30,7 @@ WheelSpeeds wheelSpeedsOf(const SimParams& sim, const LocalVelocity& v) {
 LocalVelocity localVelocityOf(const SimParams& sim, const WheelSpeeds& wheels) {
   const Eigen::Matrix<double, 4, 3> j = jacobian(sim);
   // The normal equations: JᵀJ is 3 × 3 and invertible for any geometry the params allow (the
-  // wheels at four distinct angles, d > 0).
+  // wheels at four distinct angles: front in (0, π/2), back in [π/2, π); d > 0).
   const Eigen::Vector3d v = (j.transpose() * j).ldlt().solve(j.transpose() * Eigen::Vector4d(wheels.data()));
   return {Vec2(v(0), v(1)), v(2)};
 }

@@ -37,6 +37,11 @@ using nlohmann::json;
 
 void writeTextFile(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
+/// 8 ports on loopback for this process, below Linux's ephemeral range (32768 on) so that no
+/// client socket holds one, and apart from the other tests' (40000 on), so that parallel runs do
+/// not meet.
+int testPortBase() { return 21000 + static_cast<int>(::getpid() % 1400) * 8; }
+
 // Where each robot is seen last in the vision received, and when the ball was.
 struct Seen {
   std::map<std::pair<int, int>, Vec2> robots;  // (team: 0 yellow, 1 blue, id) → the last detection
@@ -95,18 +100,20 @@ TEST_CASE("sim --serve: a robot driven by grSim and one by the simulation protoc
   writeTextFile(dir + "/place.json", R"({"ball": {"pos": [0, -2]},
     "robots": [{"team": "blue", "id": 0, "pos": [-1, 0], "orientation": 0},
                {"team": "yellow", "id": 0, "pos": [1, 1], "orientation": 0}]})");
-  // Random high ports on loopback (8 a process), so that parallel test runs do not meet.
-  const int base = 30000 + static_cast<int>(::getpid() % 4000) * 8;
+  // A command timeout of 0.3 s: longer than any gap a loaded machine puts between our packets.
+  writeTextFile(dir + "/params.json", R"({"sim": {"command_timeout": 0.3}})");
+  const int base = testPortBase();
   auto port = [&](int k) { return std::to_string(base + k); };
   UdpReceiver vision(parseEndpoint("127.0.0.1:" + port(0)));
   UdpReceiver blue_status(parseEndpoint("127.0.0.1:" + port(5)));
-  BackgroundSsltool server({"sim", "--serve", "--place", dir + "/place.json", "--vision", "127.0.0.1:" + port(0),
-                            "--grsim-port", "127.0.0.1:" + port(1), "--control-port", "127.0.0.1:" + port(2),
-                            "--blue-port", "127.0.0.1:" + port(3), "--yellow-port", "127.0.0.1:" + port(4),
-                            "--status-ports", port(5) + "," + port(6), "--log", dir + "/served.log", "--json"});
+  BackgroundSsltool server({"sim", "--serve", "--place", dir + "/place.json", "--params", dir + "/params.json",
+                            "--vision", "127.0.0.1:" + port(0), "--grsim-port", "127.0.0.1:" + port(1),
+                            "--control-port", "127.0.0.1:" + port(2), "--blue-port", "127.0.0.1:" + port(3),
+                            "--yellow-port", "127.0.0.1:" + port(4), "--status-ports", port(5) + "," + port(6),
+                            "--log", dir + "/served.log", "--json"});
   // The server is up once vision arrives.
   Seen seen;
-  for (int i = 0; i < 100 && seen.frames == 0; ++i) readVision(vision, seen, 50ms);
+  for (int i = 0; i < 300 && seen.frames == 0; ++i) readVision(vision, seen, 50ms);
   REQUIRE(seen.frames > 0);
   readVision(vision, seen, 100ms);
   REQUIRE(seen.robots.count({1, 0}) == 1);
@@ -121,10 +128,11 @@ TEST_CASE("sim --serve: a robot driven by grSim and one by the simulation protoc
   UdpSender to_control(parseEndpoint("127.0.0.1:" + port(2)));
   to_grsim.send("not a grSim packet");
 
-  // 1 s of commands at 50 Hz: blue forward (+x, its heading) at 1 m/s over grSim, yellow at
+  // 1 s of commands every 20 ms: blue forward (+x, its heading) at 1 m/s over grSim, yellow at
   // (0, −0.8) m/s in the field frame over the simulation protocol; then both told to stop.
   int responses = 0;
   bool ball_contact_field = false;
+  const auto started = std::chrono::steady_clock::now();
   for (int i = 0; i < 50; ++i) {
     to_grsim.send(grSimForward(1.0));
     to_yellow.send(simGlobal(0, -0.8));
@@ -137,23 +145,33 @@ TEST_CASE("sim --serve: a robot driven by grSim and one by the simulation protoc
       ball_contact_field = response.feedback(0).has_dribbler_ball_contact();
       ++responses;
     }
-    readVision(vision, seen, 20ms);
+    readVision(vision, seen, std::chrono::duration_cast<std::chrono::milliseconds>(started + (i + 1) * 20ms -
+                                                                                    std::chrono::steady_clock::now()));
   }
   to_grsim.send(grSimForward(0));
   to_yellow.send(simGlobal(0, 0));
-  readVision(vision, seen, 1500ms);  // both brake to rest (at most 1 m/s / 3.5 m/s² ≈ 0.3 s)
+  const double driven_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  readVision(vision, seen, 1000ms);  // both brake to rest (at most 1 m/s / 6 m/s² ≈ 0.17 s)
   CHECK(responses >= 40);
   CHECK(ball_contact_field);
 
-  // Each moved as told within what real-time scheduling allows: blue about 1 m along +x (1 s at
-  // 1 m/s less the ramps, 1/(2 a_max) − 1/(2 brake) ≈ 0.06 m, plus the commands' jitter), yellow
-  // about 0.8 m along −y; neither sideways.
+  // Each moved as told for the time it was driven, T: at v with the ramps of the drive, up at
+  // robot.a_max 3.5 m/s² (v²/(2a) lost) and down at sim.brake_acceleration 6 m/s² (v²/(2b) won):
+  // blue T − 0.060 m along +x, yellow 0.8 T − 0.038 m along −y; neither sideways. The margin is
+  // the commands' timing on a loaded machine (a packet 20 ms late moves 2 cm).
   const Vec2 blue_moved = seen.robots[{1, 0}] - blue_start;
   const Vec2 yellow_moved = seen.robots[{0, 0}] - yellow_start;
-  CHECK(blue_moved.x() == Approx(1.0).margin(0.25));
+  CHECK(blue_moved.x() == Approx(driven_s - 1.0 / 7 + 1.0 / 12).margin(0.06));
   CHECK(std::abs(blue_moved.y()) < 0.03);
-  CHECK(yellow_moved.y() == Approx(-0.8).margin(0.2));
+  CHECK(yellow_moved.y() == Approx(-(0.8 * driven_s - 0.64 / 7 + 0.64 / 12)).margin(0.06));
   CHECK(std::abs(yellow_moved.x()) < 0.03);
+
+  // One command, then silence: the robot stops once the timeout (0.3 s) passes. Up to 0.5 m/s in
+  // 0.143 s (0.036 m), 0.157 s at it (0.078 m), braking (0.021 m): 0.135 m, not the 0.5 m a second.
+  to_yellow.send(simGlobal(0.5, 0));
+  readVision(vision, seen, 1000ms);
+  const double timed_out_x = seen.robots[{0, 0}].x() - (yellow_start + yellow_moved).x();
+  CHECK(timed_out_x == Approx(0.135).margin(0.04));
 
   // grSim's status came back to the command sender's address on the blue status port.
   int statuses = 0;
@@ -189,11 +207,12 @@ TEST_CASE("sim --serve: a robot driven by grSim and one by the simulation protoc
   REQUIRE(server.wait(10s) == 0);
   const json summary = json::parse(server.out());
   CHECK(summary["served"]["grsim_packets"] == 51);
-  CHECK(summary["served"]["robot_control_packets"] == 51);
+  CHECK(summary["served"]["robot_control_packets"] == 52);
   CHECK(summary["served"]["control_packets"] == 1);
   CHECK(summary["served"]["malformed_packets"] == 1);
   CHECK(summary["served"]["refused_items"] == 0);
-  CHECK(summary["commands"] == 102);
+  CHECK(summary["commands"] == 103);
+  CHECK(summary["served"]["expired_commands"] == 1);
   CHECK(server.err().find("not a grSim_Packet") != std::string::npos);
   // The log holds what was served: vision all along.
   LogReader log(dir + "/served.log");
@@ -224,7 +243,7 @@ TEST_CASE("sim --serve: the serving options are refused without it, bad ports wi
 }
 
 TEST_CASE("sim --serve --duration ends by itself; a port in use is a failure, exit 1", "[cli][sim][serve]") {
-  const int base = 30000 + static_cast<int>(::getpid() % 4000) * 8;
+  const int base = testPortBase();
   auto port = [&](int k) { return std::to_string(base + k); };
   const std::string ports = " --grsim-port 127.0.0.1:" + port(1) + " --control-port 127.0.0.1:" + port(2) +
                             " --blue-port 127.0.0.1:" + port(3) + " --yellow-port 127.0.0.1:" + port(4) +
