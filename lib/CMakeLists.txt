@@ -85,6 +85,8 @@ ssl_module(sim SOURCES camera_model.cpp sim_params.cpp physics.cpp referee_param
 ssl_embed_params(sim kSimParamsJson=data/params/sim.json kRefereeParamsJson=data/params/referee.json)
 ssl_module(pipeline SOURCES log_world.cpp capture_steps.cpp capture_time_check.cpp USES logfile net protocol world sim)
 ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim protocol logfile)
+# The strategy (issue #19): so far the role matching of the execution layer.
+ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp USES core)
 # The composition root of the parameters: Params, made of the sections the modules declare.
 ssl_module(params SOURCES params.cpp USES model predict dribbler imu world sim)
 
