@@ -1,14 +1,149 @@
-// ssltool run-ai: the strategy stack on the built-in simulator or the league's UDP protocols.
-//
-// Its issue, not filed yet, has not landed yet: the subcommand parses the shared options, so a bad
-// --params file is refused like everywhere else, then says it has not landed and exits 1.
+// ssltool run-ai: a match on the built-in simulator with its referee (lib/match/match.hpp), each
+// team an AI: so far the baselines chaser and idle (lib/strategy/baseline_ai.hpp); the ssltool
+// strategy, Lua plays and the league's UDP come with issues #19 and #20.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "cli/progress.hpp"
+#include "cli/sim_file_sink.hpp"
+#include "ssltool/core/atomic_file.hpp"
+#include "ssltool/core/error.hpp"
+#include "ssltool/match/match.hpp"
+#include "ssltool/strategy/baseline_ai.hpp"
 
 namespace ssl::cli {
+namespace {
+
+struct Options {
+  std::string blue = "ssltool";
+  std::string yellow = "chaser";
+  double duration = 300;
+  std::uint64_t seed = 1;
+  std::string record;
+  std::string report;
+  bool json = false;
+};
+
+constexpr const char* kFooter = R"(Teams (--blue, --yellow): chaser (every robot drives at the ball and kicks it at the
+  opponent goal), idle (every robot stands still); ssltool (the paper's strategy) and FILE.lua (a
+  play of the registered skills) have not landed yet (issue #19). Blue defends -x, yellow +x;
+  yellow kicks off. The built-in referee runs the match (fouls counted, placement by teleport).
+Outputs (written whole or not at all):
+  --record OUT.log[.gz]  vision and referee as a team's receiver logs them (`ssltool log`, `possession
+                         --log` read it)
+  --report OUT.json      the match report (the --json fields)
+JSON fields: score {blue, yellow}, winner (blue, yellow or draw), teams {blue, yellow} (their names),
+  duration_s, seed, fouls {blue, yellow} (each {stop_speed, stop_ball_distance, free_kick_distance,
+  defender_in_defense_area, ball_speed, crash, total}), frame_ms {blue, yellow} (each AI's time per
+  vision frame: {p50, p99, max, frames}), stage and command (the referee's at the end), wall_s.
+  Not yet: possession, passes and shots (issue #19).)";
+
+std::unique_ptr<TeamAi> makeTeam(const std::string& name, const TeamSide& side, const Params& params, const char* option) {
+  if (name == "chaser") return makeChaserAi(side, params.field, params.robot);
+  if (name == "idle") return makeIdleAi(side);
+  if (name == "ssltool" || (name.size() > 4 && name.ends_with(".lua"))) {
+    throw NotLandedError(fmt::format("'run-ai' has not landed yet (issue #19) for {} {}: the teams that play now are "
+                                     "chaser and idle; nothing was computed",
+                                     option, name));
+  }
+  throw InputError(fmt::format("{}: expected ssltool, chaser, idle or a FILE.lua, got '{}'", option, name));
+}
+
+nlohmann::json foulsJson(const TeamReport& t, TeamColor team) {
+  nlohmann::json j;
+  for (int k = 0; k < kFoulKindCount; ++k) {
+    const auto kind = static_cast<FoulKind>(k);
+    j[std::string(toString(kind))] = t.fouls.count(team, kind);
+  }
+  j["total"] = t.fouls_total;
+  return j;
+}
+
+nlohmann::json reportJson(const MatchReport& r, std::uint64_t seed) {
+  auto frames = [](const FrameTimes& f) {
+    return nlohmann::json{{"p50", f.p50}, {"p99", f.p99}, {"max", f.max}, {"frames", f.frames}};
+  };
+  return {{"score", {{"blue", r.blue.score}, {"yellow", r.yellow.score}}},
+          {"winner", r.winner},
+          {"teams", {{"blue", r.blue.name}, {"yellow", r.yellow.name}}},
+          {"duration_s", r.duration_s},
+          {"seed", seed},
+          {"fouls", {{"blue", foulsJson(r.blue, TeamColor::kBlue)}, {"yellow", foulsJson(r.yellow, TeamColor::kYellow)}}},
+          {"frame_ms", {{"blue", frames(r.blue.frame_ms)}, {"yellow", frames(r.yellow.frame_ms)}}},
+          {"stage", r.stage},
+          {"command", r.command},
+          {"wall_s", r.wall_s}};
+}
+
+void run(const Options& o, const Context& ctx) {
+  const Params& params = ctx.params;
+  auto blue = makeTeam(o.blue, TeamSide{TeamColor::kBlue, 1}, params, "--blue");
+  auto yellow = makeTeam(o.yellow, TeamSide{TeamColor::kYellow, -1}, params, "--yellow");
+  MatchConfig config;
+  config.simulation.sim = params.sim;
+  config.simulation.robot = params.robot;
+  config.simulation.ball = params.ball;
+  config.simulation.field = params.field;
+  config.simulation.cameras = simCameraConfig(params.field, o.seed);
+  config.simulation.referee = params.referee;
+  config.simulation.referee_setup.blue_name = std::string(blue->name());
+  config.simulation.referee_setup.yellow_name = std::string(yellow->name());
+  config.simulation.duration = o.duration;
+  config.tracker = params.tracker;
+  std::optional<AtomicFile> report_file;
+  if (!o.report.empty()) report_file.emplace(o.report);
+  SimFileSink record(o.record, "", false, 0);
+  ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::milliseconds(500), std::chrono::milliseconds(100)});
+  const MatchReport report =
+      playMatch(config, kickoffPlacement(params.field, robotsPerTeam(params.field)), *blue, *yellow,
+                o.record.empty() ? nullptr : &record, [&](double t) {
+                  if (progress.due()) progress.draw(fmt::format("run-ai: {:.1f} / {:.1f} s", t, o.duration));
+                });
+  progress.finish();
+  record.commit();
+  const nlohmann::json j = reportJson(report, o.seed);
+  if (report_file) {
+    report_file->write(j.dump(2) + "\n");
+    report_file->commit();
+  }
+  if (o.json) {
+    fmt::print("{}\n", j.dump());
+    return;
+  }
+  fmt::print("{} (blue) {} : {} {} (yellow) after {:.0f} s: {}\n", report.blue.name, report.blue.score,
+             report.yellow.score, report.yellow.name, report.duration_s,
+             report.winner == "draw" ? std::string("a draw") : report.winner + " wins");
+  fmt::print("fouls: blue {}, yellow {}; AI frame p50/p99/max: blue {:.3f}/{:.3f}/{:.3f} ms, yellow {:.3f}/{:.3f}/{:.3f} ms; "
+             "{:.1f} s wall\n",
+             report.blue.fouls_total, report.yellow.fouls_total, report.blue.frame_ms.p50, report.blue.frame_ms.p99,
+             report.blue.frame_ms.max, report.yellow.frame_ms.p50, report.yellow.frame_ms.p99,
+             report.yellow.frame_ms.max, report.wall_s);
+}
+
+}  // namespace
 
 Runner attachRunAi(CLI::App& app) {
-  app.footer("This subcommand has not landed yet: issue not filed yet.");
-  return notLanded("run-ai", "not filed yet");
+  auto o = std::make_shared<Options>();
+  app.add_option("--blue", o->blue, "Blue's AI: ssltool | chaser | idle | FILE.lua")->capture_default_str();
+  app.add_option("--yellow", o->yellow, "Yellow's AI: ssltool | chaser | idle | FILE.lua")->capture_default_str();
+  app.add_option("--duration", o->duration, "Seconds of play, in (0, 3600]; default one half")
+      ->transform(numberIn<double>(kAnyNumber))
+      ->capture_default_str();
+  app.add_option("--seed", o->seed, "The camera model's seed")
+      ->transform(numberIn<std::uint64_t>(kAnyNumber))
+      ->capture_default_str();
+  app.add_option("--record", o->record, "The SSL log to write (gzip when it ends in .gz)");
+  app.add_option("--report", o->report, "The match report to write (JSON)");
+  app.add_flag("--json", o->json, "Print the match report as JSON");
+  app.footer(kFooter);
+  return [o](const Context& ctx) { run(*o, ctx); };
 }
 
 }  // namespace ssl::cli

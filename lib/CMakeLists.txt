@@ -86,7 +86,9 @@ ssl_embed_params(sim kSimParamsJson=data/params/sim.json kRefereeParamsJson=data
 ssl_module(pipeline SOURCES log_world.cpp capture_steps.cpp capture_time_check.cpp USES logfile net protocol world sim)
 ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim protocol logfile)
 # The strategy (issue #19): so far the role matching of the execution layer.
-ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp USES core)
+ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp baseline_ai.cpp USES model)
+# A match on the built-in simulator: the simulation, a tracker a team, the teams' AIs.
+ssl_module(match SOURCES match.cpp USES sim world strategy protocol)
 # The composition root of the parameters: Params, made of the sections the modules declare.
 ssl_module(params SOURCES params.cpp USES model predict dribbler imu world sim)
 

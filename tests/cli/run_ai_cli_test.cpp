@@ -1,0 +1,52 @@
+// ssltool run-ai end to end (issue #19, so far the baselines): a match's report on stdout and in its
+// file, the record that `log info` reads, and the refusals.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "support/files.hpp"
+#include "support/run_ssltool.hpp"
+#include "support/temp_dir.hpp"
+
+namespace ssl::test {
+namespace {
+using nlohmann::json;
+
+TEST_CASE("run-ai: the chaser beats a team standing still; the report, its file and the record agree", "[cli][run-ai]") {
+  const TempDir tmp("run_ai");
+  const std::string dir = tmp.string();
+  const RunResult r = runSsltool("run-ai --blue chaser --yellow idle --duration 30 --seed 2 --json --division B --record " +
+                                 dir + "/match.log.gz --report " + dir + "/report.json");
+  REQUIRE(r.exit_code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["score"]["blue"].get<int>() >= 1);
+  CHECK(j["score"]["yellow"] == 0);
+  CHECK(j["winner"] == "blue");
+  CHECK(j["teams"]["blue"] == "chaser");
+  CHECK(j["teams"]["yellow"] == "idle");
+  CHECK(j["duration_s"] == 30.0);
+  CHECK(j["seed"] == 2);
+  CHECK(j["fouls"]["yellow"]["total"].is_number_integer());
+  CHECK(j["frame_ms"]["blue"]["frames"].get<int>() >= 2240);  // 75 Hz over 30 s, from the first frame seen
+  CHECK(j["frame_ms"]["blue"]["p50"].get<double>() <= j["frame_ms"]["blue"]["p99"].get<double>());
+  json file = json::parse(readFile(dir + "/report.json"));
+  CHECK(file["score"] == j["score"]);
+  CHECK(file["fouls"] == j["fouls"]);
+  // The record: vision (4 cameras at 75 Hz) and the referee's messages, as a team's receiver logs them.
+  const json info = json::parse(runSsltool("log info --json " + dir + "/match.log.gz").out);
+  CHECK(info["messages"].get<int>() > 30 * 4 * 70);
+}
+
+TEST_CASE("run-ai refuses bad teams and durations with exit 2; the ssltool strategy has not landed", "[cli][run-ai]") {
+  const RunResult nosuch = runSsltool("run-ai --blue nosuch");
+  CHECK(nosuch.exit_code == 2);
+  CHECK(nosuch.err == "ssltool run-ai: error: --blue: expected ssltool, chaser, idle or a FILE.lua, got 'nosuch'\n");
+  const RunResult zero = runSsltool("run-ai --blue chaser --duration 0");
+  CHECK(zero.exit_code == 2);
+  CHECK(zero.err.find("--duration") != std::string::npos);
+  const RunResult ours = runSsltool("run-ai --yellow idle");
+  CHECK(ours.exit_code == 1);
+  CHECK(ours.err.find("has not landed yet (issue #19)") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace ssl::test
