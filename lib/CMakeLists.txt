@@ -63,7 +63,12 @@ ssl_module(predict
   USES model plot formats PRIVATE_LINK simdjson::simdjson)
 ssl_embed_params(predict kPursuitParamsJson=data/params/pursuit.json
                  kPossessionParamsJson=data/params/possession.json OPPONENTS)
-ssl_module(compute SOURCES backends.cpp grid.cpp heatmap.cpp heatmap_files.cpp USES predict)
+# The pass, shot and dribble point fields' cells, context and direct check (issue #18); compute runs
+# them on its backends.
+ssl_module(pass SOURCES pass_params.cpp pass_context.cpp direct_kick.cpp USES model)
+ssl_embed_params(pass kPassParamsJson=data/params/pass.json)
+ssl_module(compute SOURCES backends.cpp grid.cpp heatmap.cpp heatmap_files.cpp pass_field.cpp pass_best_points.cpp
+  pass_planner.cpp USES predict pass)
 target_compile_definitions(ssl_compute PRIVATE SSL_VERSION="${PROJECT_VERSION}")  # build info of --version
 ssl_module(dribbler SOURCES dribbler_params.cpp contact_model.cpp sweep.cpp USES core)
 ssl_embed_params(dribbler kDribblerParamsJson=data/params/dribbler.json)
@@ -86,15 +91,15 @@ ssl_embed_params(sim kSimParamsJson=data/params/sim.json kRefereeParamsJson=data
 ssl_module(pipeline SOURCES log_world.cpp capture_steps.cpp capture_time_check.cpp USES logfile net protocol world sim)
 ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim protocol logfile)
 # The composition root of the parameters: Params, made of the sections the modules declare.
-ssl_module(params SOURCES params.cpp USES model predict dribbler imu world sim)
+ssl_module(params SOURCES params.cpp USES model predict pass dribbler imu world sim)
 
 if(SSL_HAVE_CUDA)
-  # The heatmap kernel runs the SSL_HD headers of core/, model/, predict/ and compute/ on the
+  # The heatmap and pass field kernels run the SSL_HD headers of core/, model/, predict/, pass/ and compute/ on the
   # device (C++20, set at the top level): nvcc must let device code call the constexpr std::
   # functions they use (std::max, std::clamp, std::numeric_limits...), and must not contract a*b+c
   # into FMAs, so that device arithmetic rounds like the host's (g++ on x86-64 contracts nothing)
   # and the CUDA map matches the CPU one.
-  target_sources(ssl_compute PRIVATE compute/cuda_device.cu compute/cuda_heatmap.cu)
+  target_sources(ssl_compute PRIVATE compute/cuda_device.cu compute/cuda_heatmap.cu compute/cuda_pass.cu)
   target_compile_options(ssl_compute PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr --fmad=false>)
   target_compile_definitions(ssl_compute PRIVATE SSL_HAVE_CUDA=1)
   target_link_libraries(ssl_compute PRIVATE CUDA::cudart)

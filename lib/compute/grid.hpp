@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <functional>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "ssltool/core/host_device.hpp"
@@ -57,10 +58,12 @@ using ProgressFn = std::function<void(double fraction_done)>;
 /// `cell`, so a cell function may carry state from one cell to the next along a row (a warm start,
 /// compute/heatmap.hpp): each row starts from `cell` as given, whatever thread runs it, and the
 /// results do not depend on the backend or thread count. Copies on different threads run at once.
-template <class CellFn>
-std::vector<double> evaluateGrid(const GridSpec& grid, Backend backend, int threads, const CellFn& cell,
-                                 const ProgressFn& progress = {}) {
-  std::vector<double> values(grid.cells());
+/// The values are what `cell` returns: double for the heatmaps, a cell's score with its parts for the
+/// pass fields (compute/pass_field.hpp).
+template <class CellFn, class Value = std::invoke_result_t<CellFn&, const Vec2&>>
+std::vector<Value> evaluateGrid(const GridSpec& grid, Backend backend, int threads, const CellFn& cell,
+                                const ProgressFn& progress = {}) {
+  std::vector<Value> values(grid.cells());
   std::atomic<std::size_t> rows_done{0};
   auto row = [&](std::size_t j) {
     CellFn row_cell = cell;

@@ -28,6 +28,7 @@ void forEachSection(P& params, F&& f) {
   f(params.dribbler, dribblerParamsSection());
   f(params.trackline, tracklineParamsSection());
   f(params.possession, possessionParamsSection());
+  f(params.pass, passParamsSection());
   f(params.tracker, trackerParamsSection());
   f(params.sim, simParamsSection());
   f(params.referee, refereeParamsSection());

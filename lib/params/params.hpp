@@ -20,6 +20,7 @@
 #include "ssltool/core/param_section.hpp"
 #include "ssltool/dribbler/dribbler_params.hpp"
 #include "ssltool/imu/trackline_params.hpp"
+#include "ssltool/pass/pass_params.hpp"
 #include "ssltool/predict/possession_params.hpp"
 #include "ssltool/predict/predict_params.hpp"
 #include "ssltool/sim/sim_params.hpp"
@@ -34,6 +35,7 @@ struct Params : PredictParams {
   DribblerParams dribbler;
   TracklineParams trackline;
   PossessionParams possession;
+  PassParams pass;
   TrackerParams tracker;
   SimParams sim;
   RefereeParams referee;

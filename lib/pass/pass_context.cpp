@@ -1,0 +1,99 @@
+#include "ssltool/pass/pass_context.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "ssltool/core/error.hpp"
+#include "ssltool/core/parallel_for.hpp"
+#include "ssltool/pass/robot_bounds.hpp"
+
+namespace ssl {
+
+PassContext makePassContext(const PassSetup& setup, const WorldState& state, std::optional<int> carrier_id,
+                            std::string_view label) {
+  SSL_DEMAND(state.ours.has_value());
+  PassContext ctx;
+  ctx.pass = setup.pass;
+  ctx.ball = setup.ball;
+  ctx.ours = setup.ours;
+  ctx.theirs = setup.theirs;
+  ctx.field = setup.field;
+  ctx.attack_sign = setup.attack_sign < 0 ? -1.0 : 1.0;
+  for (const RobotState& robot : state.robots) {
+    const bool ours = robot.team == *state.ours;
+    PassRobot& slot = ours ? ctx.our[ctx.n_our++] : ctx.their[ctx.n_their++];
+    slot.pos = robot.pos;
+    slot.vel = robot.vel;
+    slot.id = robot.id;
+    slot.goalie = robot.goalie;
+  }
+  if (carrier_id) {
+    for (int k = 0; k < ctx.n_our; ++k) {
+      if (ctx.our[k].id == *carrier_id) ctx.carrier = k;
+    }
+    if (ctx.carrier < 0) {
+      throw InputError(fmt::format("{}--carrier {}: no robot of ours has that id in the state", label, *carrier_id));
+    }
+  }
+  if (state.ball) {
+    ctx.ball_pos = state.ball->pos;
+    if (ctx.carrier < 0) {  // our robot nearest to the ball
+      double best = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < ctx.n_our; ++k) {
+        const double d = (ctx.our[k].pos - ctx.ball_pos).norm();
+        if (!ctx.our[k].goalie && d < best) {
+          best = d;
+          ctx.carrier = k;
+        }
+      }
+    }
+  } else if (ctx.carrier >= 0) {
+    // No ball seen: the carrier's front, along its heading.
+    for (const RobotState& robot : state.robots) {
+      if (robot.team == *state.ours && robot.id == ctx.our[ctx.carrier].id) {
+        ctx.ball_pos = robot.pos + (setup.field.robot_radius + setup.field.ball_radius) *
+                                       Vec2(std::cos(robot.orientation), std::sin(robot.orientation));
+      }
+    }
+  } else {
+    throw InputError(fmt::format("{}the state has no ball and no --carrier: nothing to pass from", label));
+  }
+  return ctx;
+}
+
+PassFrame makePassFrame(const PassContext& context, int threads) {
+  PassFrame frame;
+  frame.context_ = context;
+  OpponentTimeField& f = frame.context_.opponent_time;
+  const FieldGeometry& field = context.field;
+  const double res = context.pass.opponent_field_res;
+  const double hx = 0.5 * field.length + field.boundary_width_goal, hy = 0.5 * field.width + field.boundary_width_touch;
+  f.res = res;
+  f.nx = static_cast<int>(std::ceil(2 * hx / res)) + 1;
+  f.ny = static_cast<int>(std::ceil(2 * hy / res)) + 1;
+  f.x_min = -0.5 * (f.nx - 1) * res;
+  f.y_min = -0.5 * (f.ny - 1) * res;
+  frame.values_.assign(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny),
+                       std::numeric_limits<double>::infinity());
+  // reach + the node's half diagonal + half a path step (pass_context.hpp's header comment).
+  const double shrink = field.robot_radius + field.ball_radius + res * std::sqrt(0.5) + 0.5 * context.pass.path_step;
+  double speeds[kMaxTeamRobots];
+  for (int k = 0; k < context.n_their; ++k) speeds[k] = context.their[k].vel.norm();
+  std::vector<double>& values = frame.values_;
+  parallelFor<1>(static_cast<std::size_t>(f.ny), threads, [&](std::size_t j) {
+    for (int i = 0; i < f.nx; ++i) {
+      const Vec2 g(f.x_min + i * res, f.y_min + static_cast<double>(j) * res);
+      double best = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < context.n_their; ++k) {
+        best = std::min(best, reachTimeLowerBound((g - context.their[k].pos).norm() - shrink, speeds[k], context.theirs));
+      }
+      values[j * static_cast<std::size_t>(f.nx) + static_cast<std::size_t>(i)] = best;
+    }
+  });
+  frame.repoint();
+  return frame;
+}
+
+}  // namespace ssl
