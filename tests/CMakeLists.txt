@@ -62,7 +62,9 @@ ssl_add_test(protocol_test protocol/wire_test.cpp protocol/league_packets_test.c
 target_link_libraries(protocol_test PRIVATE ssl_proto)
 ssl_add_test(logfile_test logfile/ssl_log_test.cpp logfile/log_summary_test.cpp)
 target_link_libraries(logfile_test PRIVATE ssl_proto ZLIB::ZLIB)  # the test gzips bytes of its own
-ssl_add_test(compute_test compute/heatmap_test.cpp compute/heatmap_files_test.cpp)
+ssl_add_test(compute_test compute/heatmap_test.cpp compute/heatmap_files_test.cpp compute/pass_field_test.cpp
+             compute/pass_best_points_test.cpp compute/pass_planner_test.cpp)
+ssl_add_test(pass_test pass/pass_params_test.cpp pass/robot_bounds_test.cpp pass/pass_cells_test.cpp pass/direct_kick_test.cpp)
 ssl_add_test(dribbler_test dribbler/dribbler_params_test.cpp dribbler/contact_model_test.cpp)
 ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
 ssl_add_test(trackline_test imu/trackline_params_test.cpp imu/trackline_sim_test.cpp)
