@@ -1,4 +1,5 @@
-// ssltool heatmap: pursuit-time maps over a grid (the paper's Fig. 6), on the serial, OpenMP or CUDA backend.
+// ssltool heatmap: pursuit-time maps over a grid (the paper's Fig. 6), and the pass, shot and dribble
+// point fields of a world state (the paper's CUDA module, issue #18), on the serial, OpenMP or CUDA backend.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -12,6 +13,11 @@
 #include "cli/progress.hpp"
 #include "ssltool/compute/backends.hpp"
 #include "ssltool/compute/heatmap.hpp"
+#include "ssltool/compute/pass_best_points.hpp"
+#include "ssltool/compute/pass_field.hpp"
+#include "ssltool/core/world_state_json.hpp"
+#include "ssltool/formats/text_input.hpp"
+#include "ssltool/predict/possession.hpp"
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/bounds.hpp"
 #include "ssltool/compute/heatmap_files.hpp"
@@ -36,6 +42,16 @@ struct Options {
   CLI::Option* threads_option = nullptr;
   std::string out = "out/heatmap";
   bool json = false;
+  // The pass fields (--function pass|shoot|dribble):
+  std::string function = "pursuit";
+  std::string state;        // --state FILE|-
+  int carrier = -1;         // --carrier ID; -1: our robot nearest to the ball
+  std::string attack = "+x";
+  std::string opponent = "default";
+  bool best_points = false;
+  CLI::Option* res_option = nullptr;
+  std::vector<CLI::Option*> pursuit_options;  // --ball-pos, --ball-vel, --robot-vel, --mode
+  CLI::Option* state_option = nullptr;
 };
 
 constexpr const char* kFooter = R"(Files per map, under --out: NAME.png, NAME.svg (the map), NAME.csv (x,y,time; time empty
@@ -53,6 +69,15 @@ JSON sidecar fields (and --json on stdout: {"maps": [ ... ]}):
   files             {png, svg, csv, json}
   params            the parameters used, in the --params schema
 Cells outside the field and its boundary, or overlapping the ball at the start, get no time.
+Pass fields (--function pass|shoot|dribble --state FILE.json, the world state of possession --state,
+with "ours"): one score a cell in [0, 1], higher is better, 0 where excluded or infeasible (empty in
+the figure where excluded), over the playing area at 10 cm unless --res, --grid or --full-field say
+otherwise. Files NAME = the function: NAME.csv is x,y,score then the parts (pass: margin, ball_time,
+receiver_time, interception_margin, shot_angle, kick_speed, chip, receiver; shoot: open_angle,
+goal_angle, direction, goal_distance, ball_time; dribble: margin, carrier_time, opponent_time,
+shot_angle, distance; s, m, rad, m/s); the figure marks the robots, the ball and the best points.
+--best-points prints the best cell per area (text, or with --json {"points": [{"area", "pos",
+"score", "parts"}]}). --attack: the goal we shoot at (+x: x = +length/2). --opponent: their limits.
 Backends: serial, omp (OpenMP threads) and, in builds with CUDA, cuda (one GPU thread per cell,
 running the same cell function compiled for the device). --backend auto takes cuda when a CUDA
 device answers (ssltool --version lists them), else omp.)";
@@ -63,16 +88,29 @@ constexpr double kMaxRes = 1.0;
 void setup(CLI::App& app, Options& o) {
   CLI::Option* grid =
       app.add_option("--grid", o.grid, "XMIN:XMAX:YMIN:YMAX of the cell centres [m] (default -2:2:-1.5:3)");
-  app.add_option("--res", o.res, "Cell size [m]")
+  o.res_option = app.add_option("--res", o.res, "Cell size [m] (pass fields: 0.1 unless given)")
       ->transform(numberIn<double>({0.0, kMaxRes, true, false, "m"}))
       ->capture_default_str();
   app.add_flag("--full-field", o.full_field, "The whole field with its boundary (instead of --grid)")->excludes(grid);
-  app.add_option("--ball-pos", o.ball_pos, "Ball start position X,Y [m]")->capture_default_str();
-  app.add_option("--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]; repeat for one map each (default 0,0.5 and 0,1.5)");
-  app.add_option("--robot-vel", o.robot_vel, "Robot start velocity VX,VY in every cell [m/s]")->capture_default_str();
-  app.add_option("--mode", o.mode, "pursuit | intercept | best")
-      ->check(oneOf({"pursuit", "intercept", "best"}))
+  o.pursuit_options.push_back(
+      app.add_option("--ball-pos", o.ball_pos, "Ball start position X,Y [m]")->capture_default_str());
+  o.pursuit_options.push_back(app.add_option(
+      "--ball-vel", o.ball_vel, "Ball velocity VX,VY [m/s]; repeat for one map each (default 0,0.5 and 0,1.5)"));
+  o.pursuit_options.push_back(
+      app.add_option("--robot-vel", o.robot_vel, "Robot start velocity VX,VY in every cell [m/s]")->capture_default_str());
+  o.pursuit_options.push_back(app.add_option("--mode", o.mode, "pursuit | intercept | best")
+                                  ->check(oneOf({"pursuit", "intercept", "best"}))
+                                  ->capture_default_str());
+  app.add_option("--function", o.function, "pursuit (the time maps) | pass | shoot | dribble (the point fields)")
+      ->check(oneOf({"pursuit", "pass", "shoot", "dribble"}))
       ->capture_default_str();
+  o.state_option = app.add_option("--state", o.state, "The world state of a pass field (JSON with \"ours\"), a file or -");
+  app.add_option("--carrier", o.carrier, "Our robot with the ball (its id); default: our robot nearest to the ball")
+      ->transform(numberIn<int>({0.0, static_cast<double>(kMaxRobotId)}));
+  app.add_option("--attack", o.attack, "+x | -x: the goal our team shoots at")->check(oneOf({"+x", "-x"}))->capture_default_str();
+  app.add_option("--opponent", o.opponent, "Opponent profile (their limits): a built-in name or a profile JSON file")
+      ->capture_default_str();
+  app.add_flag("--best-points", o.best_points, "Print the best point of each area (with --json: as JSON)");
   app.add_option("--backend", o.backend, "auto | serial | omp | cuda (auto: cuda when a device answers, else omp)")
       ->check(oneOf({"auto", "serial", "omp", "cuda"}))
       ->capture_default_str();
@@ -120,7 +158,150 @@ std::string mapName(const std::string& mode, const Vec2& ball_vel) {
   return fmt::format("{}_vx{:.2f}_vy{:.2f}", mode, ball_vel.x(), ball_vel.y());
 }
 
+json partsJson(PassFunction function, const PassCellResult& cell) {
+  json parts = json::object();
+  const auto names = passPartNames(function);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const double v = cell.parts[k];
+    parts[std::string(names[k])] = std::isfinite(v) ? json(v) : json(nullptr);
+  }
+  return parts;
+}
+
+void runPassField(const Options& o, const Context& ctx) {
+  const PassFunction function = passFunctionFromString(o.function, "--function");
+  for (const CLI::Option* option : o.pursuit_options) {
+    if (given(option)) {
+      throw InputError(fmt::format("{}: only with --function pursuit (a pass field reads the ball from --state)",
+                                   option->get_name()));
+    }
+  }
+  if (o.state.empty()) throw InputError(fmt::format("--function {}: needs --state FILE.json (a world state)", o.function));
+  const std::string label = fmt::format("--state {}: ", o.state);
+  WorldState state = parseWorldState(readTextInput("--state", o.state), label);
+  markGoalies(state, GoalieIds{});
+  validatePossessionState(state, ctx.params.field, label);
+  const OpponentProfile opponent = loadOpponentProfile(o.opponent);
+  GridSpec grid;
+  const double res = given(o.res_option) ? o.res : 0.1;
+  if (o.full_field || !o.grid.empty()) {
+    Options with_res = o;
+    with_res.res = res;
+    grid = parseGrid(with_res, ctx.params);
+  } else {  // the playing area: cell centres half a cell inside the field lines
+    const double hx = 0.5 * ctx.params.field.length - 0.5 * res, hy = 0.5 * ctx.params.field.width - 0.5 * res;
+    grid = makeGrid(-hx, hx, -hy, hy, res, "--res");
+  }
+  const Backend backend = chooseBackend(o.backend, given(o.threads_option));
+  std::filesystem::create_directories(o.out);
+  const std::string base = (std::filesystem::path(o.out) / o.function).string();
+  HeatmapFiles files(base);
+
+  const PassSetup setup{ctx.params.pass, ctx.params.ball,   ctx.params.robot,           opponent.robot,
+                        opponent.reaction_delay, ctx.params.field, o.attack == "-x" ? -1.0 : 1.0};
+  const auto frame_start = std::chrono::steady_clock::now();
+  const PassFrame frame = makePassFrame(
+      makePassContext(setup, state, o.carrier >= 0 ? std::optional<int>(o.carrier) : std::nullopt, label), o.threads);
+  const double frame_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start).count();
+  const PassFieldResult result = computePassField(frame, function, grid, backend, o.threads);
+  const PassContext& pc = frame.context();
+  const std::vector<BestPoint> points =
+      bestPoints(grid, result.cells, passAreas(pc.pass, pc.field, pc.attack_sign), pc.pass.exclusion_size);
+
+  // The figure: scores, empty where excluded; robots, ball and best points on top.
+  HeatmapFigure fig;
+  fig.title = fmt::format("{} score, {} attacking {}, carrier {}", o.function, toString(*state.ours), o.attack,
+                          pc.carrier >= 0 ? std::to_string(pc.our[pc.carrier].id) : "none");
+  fig.colorbar_label = o.function + " score";
+  fig.nx = grid.nx;
+  fig.ny = grid.ny;
+  fig.x_min = grid.x_min;
+  fig.y_min = grid.y_min;
+  fig.res = grid.res;
+  fig.field = ctx.params.field;
+  const std::vector<double> scores = passScores(result.cells);
+  fig.values = scores;
+  for (std::size_t k = 0; k < result.cells.size(); ++k) {
+    if (std::isnan(result.cells[k].parts[0])) fig.values[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+  for (const RobotState& r : state.robots) {
+    fig.markers.push_back({r.team == *state.ours ? HeatmapMarker::Kind::kOurRobot : HeatmapMarker::Kind::kTheirRobot,
+                           r.pos, ctx.params.field.robot_radius, ""});
+  }
+  fig.markers.push_back({HeatmapMarker::Kind::kBall, pc.ball_pos, 0.0, ""});
+  for (const BestPoint& p : points) fig.markers.push_back({HeatmapMarker::Kind::kPoint, p.pos, 0.0, p.area});
+
+  // The CSV: x,y,score, then the parts.
+  const auto names = passPartNames(function);
+  std::vector<std::vector<double>> part_values(names.size(), std::vector<double>(result.cells.size()));
+  for (std::size_t k = 0; k < result.cells.size(); ++k) {
+    for (std::size_t p = 0; p < names.size(); ++p) part_values[p][k] = result.cells[k].parts[p];
+  }
+  std::vector<HeatmapColumn> columns = {{"score", "{:.6f}", &scores}};
+  for (std::size_t p = 0; p < names.size(); ++p) columns.push_back({names[p], "{:.6f}", &part_values[p]});
+
+  json points_json = json::array();
+  for (const BestPoint& p : points) {
+    points_json.push_back({{"area", p.area}, {"pos", {p.pos.x(), p.pos.y()}}, {"score", p.cell.score},
+                           {"parts", partsJson(function, p.cell)}});
+  }
+  std::size_t feasible = 0;
+  double score_max = 0;
+  for (double v : scores) {
+    feasible += v > 0 ? 1 : 0;
+    score_max = std::max(score_max, v);
+  }
+  json sidecar = {
+      {"grid",
+       {{"x_min", grid.x_min}, {"x_max", grid.x_max()}, {"y_min", grid.y_min}, {"y_max", grid.y_max()},
+        {"res", grid.res}, {"nx", grid.nx}, {"ny", grid.ny}}},
+      {"function", o.function},
+      {"ours", toString(*state.ours)},
+      {"attack", o.attack},
+      {"carrier", pc.carrier >= 0 ? json(pc.our[pc.carrier].id) : json(nullptr)},
+      {"opponent", opponent.name},
+      {"backend", toString(result.backend)},
+      {"threads", result.threads},
+      {"frame_seconds", frame_seconds},
+      {"compute_seconds", result.compute_seconds},
+      {"cells", grid.cells()},
+      {"cells_feasible", feasible},
+      {"score_max", score_max},
+      {"points", points_json},
+      {"files", {{"png", base + ".png"}, {"svg", base + ".svg"}, {"csv", base + ".csv"}, {"json", base + ".json"}}},
+      {"params", toJson(ctx.params)}};
+  files.write(fig, grid, columns, sidecar.dump(2) + "\n", o.threads);
+  if (o.best_points) {
+    if (o.json) {
+      fmt::print("{}\n", json{{"points", points_json}}.dump());
+    } else {
+      for (const BestPoint& p : points) {
+        fmt::print("{:<14} ({:6.2f}, {:6.2f}) m  score {:.3f}", p.area, p.pos.x(), p.pos.y(), p.cell.score);
+        for (std::size_t k = 0; k < names.size(); ++k) fmt::print("  {} {:.3f}", names[k], p.cell.parts[k]);
+        fmt::print("\n");
+      }
+    }
+    return;
+  }
+  if (o.json) {
+    fmt::print("{}\n", json{{"maps", json::array({sidecar})}}.dump());
+  } else {
+    fmt::print("{}: {} x {} cells, {:.4f} s on {} ({} thread{}) + {:.4f} s frame, {} feasible, best {:.3f} -> "
+               "{}.{{png,svg,csv,json}}\n",
+               o.function, grid.nx, grid.ny, result.compute_seconds, toString(result.backend), result.threads,
+               result.threads == 1 ? "" : "s", frame_seconds, feasible, score_max, base);
+  }
+}
+
 void run(const Options& o, const Context& ctx) {
+  if (o.function != "pursuit") {
+    runPassField(o, ctx);
+    return;
+  }
+  if (!o.state.empty() || o.best_points) {
+    throw InputError("--state and --best-points: only with --function pass, shoot or dribble");
+  }
   HeatmapRequest request;
   request.grid = parseGrid(o, ctx.params);
   request.ball_pos = parseVec2("--ball-pos", o.ball_pos);

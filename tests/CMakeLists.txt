@@ -73,7 +73,7 @@ ssl_add_test(sim_test sim/camera_model_test.cpp sim/physics_test.cpp sim/referee
   sim/sim_script_json_test.cpp)
 ssl_add_test(params_test params/params_test.cpp)
 ssl_add_test(synth_test synth/scripted_scene_test.cpp)
-ssl_add_test(cli_test cli/ssltool_test.cpp cli/bounds_cli_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp cli/options_cli_test.cpp support/run_ssltool.cpp)
+ssl_add_test(cli_test cli/ssltool_test.cpp cli/bounds_cli_test.cpp cli/predict_cli_test.cpp cli/heatmap_cli_test.cpp cli/heatmap_pass_cli_test.cpp cli/dribbler_cli_test.cpp cli/imu_calib_cli_test.cpp cli/options_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(cli_test ssltool)
 ssl_add_test(log_cli_test cli/log_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(log_cli_test ssltool)

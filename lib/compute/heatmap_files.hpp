@@ -14,6 +14,7 @@
 // thread count.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,13 @@
 #include "ssltool/plot/figure.hpp"
 
 namespace ssl {
+
+/// One CSV column of values a cell (NaN: an empty cell), after x,y.
+struct HeatmapColumn {
+  std::string_view name;
+  std::string_view format;            ///< CsvColumn's format, e.g. "{:.6f}"
+  const std::vector<double>* values;  ///< values[j·nx + i]
+};
 
 class HeatmapFiles {
  public:
@@ -36,6 +44,11 @@ class HeatmapFiles {
   /// @throws InputError / std::runtime_error as writeHeatmapFigure, std::runtime_error when a file
   ///         cannot be written; none of the four appears then.
   void write(const HeatmapFigure& figure, const GridSpec& grid, const std::vector<double>& time,
+             std::string_view sidecar, int threads);
+
+  /// The same with the CSV's columns x,y then `columns` (a pass field's score and parts).
+  /// @pre called once; each column's values.size() = grid.cells().
+  void write(const HeatmapFigure& figure, const GridSpec& grid, std::span<const HeatmapColumn> columns,
              std::string_view sidecar, int threads);
 
  private:

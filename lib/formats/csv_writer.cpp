@@ -5,7 +5,10 @@ namespace ssl {
 bool CsvWriter::isPlain(std::string_view text) { return text.find_first_of(",\"\r\n") == std::string_view::npos; }
 
 CsvWriter::CsvWriter(TextOutput out, std::initializer_list<CsvColumn> columns, Header header)
-    : out_(std::move(out)), columns_(columns) {
+    : CsvWriter(std::move(out), std::span<const CsvColumn>(columns.begin(), columns.size()), header) {}
+
+CsvWriter::CsvWriter(TextOutput out, std::span<const CsvColumn> columns, Header header)
+    : out_(std::move(out)), columns_(columns.begin(), columns.end()) {
   SSL_DEMAND(!columns_.empty());
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     SSL_DEMAND(isPlain(columns_[k].name));

@@ -18,6 +18,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -45,6 +46,8 @@ class CsvWriter {
   /// Writes the header line to `out` (unless kNoHeader). @pre at least one column; names as the
   /// file comment says. @throws std::runtime_error on a write error.
   CsvWriter(TextOutput out, std::initializer_list<CsvColumn> columns, Header header = Header::kWrite);
+  /// The same with columns known at run time (a pass field's parts, compute/heatmap_files.hpp).
+  CsvWriter(TextOutput out, std::span<const CsvColumn> columns, Header header = Header::kWrite);
 
   /// Appends one row, cell k formatted by column k (an empty cell for std::nullopt).
   /// @pre one cell a column; each value formattable by its column's format (fmt::format_error
@@ -55,6 +58,15 @@ class CsvWriter {
     line_.clear();
     std::size_t k = 0;
     (appendCell(k++, cells), ...);
+    endRow();
+  }
+
+  /// Appends one row of numbers, one a column (an empty cell for std::nullopt). @pre
+  /// cells.size() = the columns'. @throws std::runtime_error on a write error.
+  void rowOf(std::span<const std::optional<double>> cells) {
+    SSL_DEMAND(cells.size() == columns_.size());
+    line_.clear();
+    for (std::size_t k = 0; k < cells.size(); ++k) appendCell(k, cells[k]);
     endRow();
   }
 

@@ -56,8 +56,8 @@ struct PassCellResult {
 };
 
 /// Pass parts: the margin min(interception, receive) [s], the ball's time to the point [s], our best
-/// receiver's time [s], the interception margin [s], the shot angle there [rad], the kick speed [m/s],
-/// chip (1) or flat (0), the receiver's id.
+/// receiver's time [s], the interception margin [s], the shot angle there [rad] (NaN where the pass is
+/// infeasible: not evaluated), the kick speed [m/s], chip (1) or flat (0), the receiver's id.
 namespace pass_part {
 inline constexpr int kMargin = 0, kBallTime = 1, kReceiverTime = 2, kInterceptionMargin = 3, kShotAngle = 4,
                      kKickSpeed = 5, kChip = 6, kReceiver = 7;
@@ -96,9 +96,10 @@ SSL_HD inline bool inGrownDefenseArea(const FieldGeometry& field, const Vec2& p_
 
 SSL_HD inline bool isExcluded(const PassContext& ctx, const Vec2& p_F, double ball_clearance) {
   if (!isInsideField(ctx.field, p_F) || inGrownDefenseArea(ctx.field, p_F, ctx.pass.defense_margin)) return true;
-  if ((p_F - ctx.ball_pos).norm() < ball_clearance) return true;
+  if ((p_F - ctx.ball_pos).squaredNorm() < ball_clearance * ball_clearance) return true;
+  const double c2 = ctx.pass.opponent_clearance * ctx.pass.opponent_clearance;
   for (int k = 0; k < ctx.n_their; ++k) {
-    if ((p_F - ctx.their[k].pos).norm() < ctx.pass.opponent_clearance) return true;
+    if ((p_F - ctx.their[k].pos).squaredNorm() < c2) return true;
   }
   return false;
 }
@@ -167,11 +168,9 @@ SSL_HD inline PassCellResult shootValue(const PassContext& ctx, const Vec2& p_F)
   const double dist = to_centre.norm();
   r.parts[shoot_part::kGoalDistance] = dist;
   const double base = std::atan2(to_centre.y(), to_centre.x());
-  // Angles relative to the direction to the goal's centre, in (−π, π].
-  auto rel = [&](const Vec2& v) {
-    const double a = std::atan2(v.y(), v.x()) - base;
-    return std::atan2(std::sin(a), std::cos(a));
-  };
+  // Angles relative to the direction to the goal's centre, in (−π, π]: atan2(e × v, e · v).
+  const Vec2 e = to_centre / dist;
+  auto rel = [&](const Vec2& v) { return std::atan2(e.x() * v.y() - e.y() * v.x(), e.dot(v)); };
   const double a_post1 = rel(Vec2(gx, -hw) - p_F), a_post2 = rel(Vec2(gx, hw) - p_F);
   const double lo = std::min(a_post1, a_post2), hi = std::max(a_post1, a_post2);
   r.parts[shoot_part::kGoalAngle] = hi - lo;
@@ -277,9 +276,9 @@ SSL_HD inline PassCellResult passCell(const PassContext& ctx, const Vec2& p_F) {
   const double t_flat = ballTimeToTravel(phases, ctx.ball, d);
   if (std::isfinite(t_flat)) flat = option(t_flat, flatInterceptionMargin(ctx, ctx.ball_pos, u, d, phases), v_flat);
   // Chip: d = v²·sin(2θ)/g at the first touchdown, after T = d / (v·cos θ).
-  const double v_chip = std::sqrt(d * kGravity_mps2 / std::sin(2.0 * pp.chip_angle));
+  const double v_chip = std::sqrt(d * kGravity_mps2 / ctx.chip_sin2);
   if (v_chip <= pp.max_chip_speed) {
-    const double v_z = v_chip * std::sin(pp.chip_angle), v_xy = v_chip * std::cos(pp.chip_angle);
+    const double v_z = v_chip * ctx.chip_sin, v_xy = v_chip * ctx.chip_cos;
     chip = option(d / v_xy, chipInterceptionMargin(ctx, u, d, v_xy, v_z), v_chip);
   }
   const bool flat_ok = flat.exists && flat.margin >= pp.margin_threshold;
@@ -300,9 +299,9 @@ SSL_HD inline PassCellResult passCell(const PassContext& ctx, const Vec2& p_F) {
   const double best_value = (flat_ok || chip_ok) ? taken.value : -1.0;
   r.parts[pass_part::kReceiverTime] = t_recv;
   r.parts[pass_part::kReceiver] = ctx.our[receiver].id;
+  if (best_value < 0) return r;  // infeasible: score 0, the shot not evaluated (its part NaN)
   const PassCellResult shot = shootValue(ctx, p_F);
   r.parts[pass_part::kShotAngle] = shot.parts[shoot_part::kOpenAngle];
-  if (best_value < 0) return r;  // infeasible: score 0
   r.score = clamp01((best_value + pp.weight_shot * shot.score) / w_sum);
   return r;
 }

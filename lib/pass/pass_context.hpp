@@ -4,7 +4,9 @@
 // the field and its boundary (OpponentTimeField).
 //
 // The field's value at a node g is min over opponents of reachTimeLowerBound(|g − q| − reach −
-// slack) (pass/robot_bounds.hpp), reach = field.robot_radius + field.ball_radius (an opponent touches
+// slack) (pass/robot_bounds.hpp), after the opponent profile's reaction delay d: for d seconds an
+// opponent keeps its velocity (the time it passes within reach + slack of g on that line, if it does),
+// then d + the bound from q + v·d; reach = field.robot_radius + field.ball_radius (an opponent touches
 // the ball when its centre is that close) and slack = res·√2/2 + path_step/2: so the value at the
 // node nearest a point p bounds from below every opponent's time to any point within path_step/2 of
 // p. The cells look up a ball path's samples there instead of predicting every opponent. Units: m, s,
@@ -37,13 +39,14 @@ inline constexpr int kMaxTeamRobots = kMaxRobotId + 1;
 struct OpponentTimeField {
   double x_min = 0, y_min = 0;  ///< the first node [m]
   double res = 0;               ///< node spacing [m]
+  double inv_res = 0;           ///< 1 / res [1/m]
   int nx = 0, ny = 0;
   const double* values = nullptr;  ///< nx·ny values [s], values[j·nx + i]; +∞ without opponents
 
   /// The value at the node nearest `p_F` (clamped to the grid).
   SSL_HD double at(const Vec2& p_F) const {
-    int i = static_cast<int>(std::floor((p_F.x() - x_min) / res + 0.5));
-    int j = static_cast<int>(std::floor((p_F.y() - y_min) / res + 0.5));
+    int i = static_cast<int>(std::floor((p_F.x() - x_min) * inv_res + 0.5));
+    int j = static_cast<int>(std::floor((p_F.y() - y_min) * inv_res + 0.5));
     i = i < 0 ? 0 : (i >= nx ? nx - 1 : i);
     j = j < 0 ? 0 : (j >= ny ? ny - 1 : j);
     return values[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)];
@@ -63,10 +66,12 @@ struct PassContext {
   BallParams ball;
   RobotParams ours;    ///< our robots' limits
   RobotParams theirs;  ///< the opponents' limits (their profile)
+  double their_reaction_delay = 0;  ///< [s]: for so long an opponent keeps its velocity (their profile)
   FieldGeometry field;
   Vec2 ball_pos = Vec2::Zero();  ///< where passes and dribbles start [m]
   double attack_sign = 1;        ///< +1: we shoot at the goal on x = +length/2; −1: on x = −length/2
   int carrier = -1;              ///< index into `our` of the robot with the ball; −1: none
+  double chip_sin = 0, chip_cos = 0, chip_sin2 = 0;  ///< sin, cos of pass.chip_angle and sin of twice it
   int n_our = 0;
   PassRobot our[kMaxTeamRobots];
   int n_their = 0;
@@ -102,6 +107,7 @@ struct PassSetup {
   BallParams ball;
   RobotParams ours;
   RobotParams theirs;
+  double their_reaction_delay = 0;  ///< [s], ≥ 0 (predict/possession.hpp's OpponentProfile)
   FieldGeometry field;
   double attack_sign = 1;  ///< ±1, see PassContext
 };

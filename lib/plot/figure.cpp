@@ -591,6 +591,54 @@ void drawField(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
   if (f.field) drawFieldMarkings(cr, *f.field, l, FieldInk{Rgb{0.15, 0.15, 0.15}, 0.9, hexRgb(0x1a1a1a)});
 }
 
+void drawMarkers(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
+  for (const HeatmapMarker& m : f.markers) {
+    if (!allFinite(m.pos)) continue;
+    const double x = l.px(m.pos.x()), y = l.py(m.pos.y());
+    cairo_save(cr);
+    cairo_new_path(cr);  // nothing joins the marker to what was drawn before
+    switch (m.kind) {
+      case HeatmapMarker::Kind::kOurRobot:
+      case HeatmapMarker::Kind::kTheirRobot: {
+        const double r = std::max(3.0, m.radius * l.scale);
+        cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi);
+        setColor(cr, m.kind == HeatmapMarker::Kind::kOurRobot ? hexRgb(0x1f4e9c) : hexRgb(0xf2c200));
+        cairo_fill_preserve(cr);
+        setColor(cr, kBlack);
+        cairo_set_line_width(cr, 1.0);
+        cairo_stroke(cr);
+        break;
+      }
+      case HeatmapMarker::Kind::kBall:
+        cairo_arc(cr, x, y, 3.5, 0, 2 * std::numbers::pi);
+        setColor(cr, hexRgb(0xff7f0e));
+        cairo_fill_preserve(cr);
+        setColor(cr, kBlack);
+        cairo_set_line_width(cr, 0.8);
+        cairo_stroke(cr);
+        break;
+      case HeatmapMarker::Kind::kPoint: {
+        constexpr double kArm = 6.0;
+        for (const auto& [width, color] : {std::pair{4.5, hexRgb(0xffffff)}, std::pair{2.0, kBlack}}) {
+          setColor(cr, color);
+          cairo_set_line_width(cr, width);
+          cairo_move_to(cr, x - kArm, y - kArm);
+          cairo_line_to(cr, x + kArm, y + kArm);
+          cairo_move_to(cr, x - kArm, y + kArm);
+          cairo_line_to(cr, x + kArm, y - kArm);
+          cairo_stroke(cr);
+        }
+        break;
+      }
+    }
+    cairo_restore(cr);
+    if (!m.label.empty()) {
+      setColor(cr, kBlack);
+      drawText(cr, m.label, x + 8.0, y - 8.0, 10.0, 0.0, VAlign::kBottom);
+    }
+  }
+}
+
 void drawArrow(cairo_t* cr, const HeatmapFigure& f, const HeatmapLayout& l) {
   if (!f.has_arrow || !f.arrow_from.allFinite()) {
     return;
@@ -832,6 +880,7 @@ std::string renderHeatmapFigure(const HeatmapFigure& figure, const std::string& 
   const Ticks ty = niceTicks(l.y_lo, l.y_hi, std::max(2.0, l.height / 60.0));
   drawAxes(cr, l.left, l.top, l.left + l.width, l.top + l.height, mx, tx, my, ty, figure.x_label, figure.y_label,
            false);
+  drawMarkers(cr, figure, l);
   drawArrow(cr, figure, l);
   drawColorbar(cr, figure, l, c_lo, c_hi);
   drawTitle(cr, figure.title, std::max(36.0, l.top - 16.0));  // just above the plot when it is wide

@@ -33,6 +33,17 @@ enum class FigureFormat { kPng, kSvg };
 std::optional<FigureFormat> figureFormatOf(const std::string& path);
 
 /// A scalar field over a regular grid, drawn as a heatmap with a sequential colour map.
+/// A point drawn over a heatmap's cells: a robot (a circle of the robot radius in its team's
+/// colour), the ball (a small orange dot) or a chosen point (a black cross in a white halo), with an
+/// optional label beside it.
+struct HeatmapMarker {
+  enum class Kind { kOurRobot, kTheirRobot, kBall, kPoint };
+  Kind kind = Kind::kPoint;
+  Vec2 pos = Vec2::Zero();  ///< [m]
+  double radius = 0.09;     ///< a robot's radius [m]
+  std::string label;
+};
+
 struct HeatmapFigure {
   std::string title;  // drawn above the plot
   std::string x_label = "x [m]";
@@ -57,6 +68,8 @@ struct HeatmapFigure {
   /// The field drawn over the cells (as the field figure draws its markings, in dark lines), the
   /// view widened to hold it up to its goals; none: the cells alone.
   std::optional<FieldGeometry> field;
+  /// Robots, the ball and chosen points over the cells, drawn after the field (not widening the view).
+  std::vector<HeatmapMarker> markers;
 };
 
 /// Renders `figure` to `path` (.png or .svg).

@@ -9,7 +9,7 @@ function(ssl_add_benchmark name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endfunction()
 
-foreach(name model predict heatmap dribbler possession tracker log batch sim)
+foreach(name model predict heatmap dribbler possession tracker log batch sim pass)
   ssl_add_benchmark(${name}_bench)
 endforeach()
 # batch_bench runs the built binary, as a user does (the whole process, input to output).

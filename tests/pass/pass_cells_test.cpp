@@ -148,6 +148,12 @@ TEST_CASE("the dribble field: reachable with the ball before any opponent, withi
   // 0.1·√0.5 + 0.05 m; 9/7 m accelerating at 3.5 m/s² in 6/7 s, the rest at 3 m/s: 1.6178 s.
   const double r = 3.8 - (0.09 + 0.0215 + 0.1 * std::sqrt(0.5) + 0.05);
   CHECK(away.parts[dribble_part::kOpponentTime] == approx(6.0 / 7.0 + (r - 9.0 / 7.0) / 3.0, kClosedForm));
+  // With the profile's reaction delay (0.15 s, the opponent at rest stays put meanwhile): 0.15 s later.
+  PassSetup slow = setup;
+  slow.their_reaction_delay = 0.15;
+  const PassFrame delayed = frameOf(slow, passState(Vec2(0.0, 0.0), {}, {Vec2(0.0, -3.0)}));
+  CHECK(dribbleCell(delayed.context(), Vec2(0.0, 0.8)).parts[dribble_part::kOpponentTime] ==
+        approx(0.15 + 6.0 / 7.0 + (r - 9.0 / 7.0) / 3.0, kClosedForm));
   // Towards the opponent, it gets there first.
   const PassCellResult towards = dribbleCell(ctx, Vec2(0.0, -0.8));
   CHECK(towards.score == 0.0);

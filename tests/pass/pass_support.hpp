@@ -12,7 +12,7 @@ namespace ssl::test {
 /// The defaults (Division A), our limits for both teams, attacking +x.
 inline PassSetup defaultPassSetup() {
   const Params p = Params::defaults();
-  return PassSetup{p.pass, p.ball, p.robot, p.robot, p.field, 1.0};
+  return PassSetup{p.pass, p.ball, p.robot, p.robot, 0.0, p.field, 1.0};
 }
 
 inline RobotState robot(TeamColor team, int id, Vec2 pos, Vec2 vel = Vec2::Zero(), bool goalie = false) {
