@@ -240,8 +240,9 @@ SSL_HD inline PassCellResult passCell(const PassContext& ctx, const Vec2& p_F) {
   double t_recv = std::numeric_limits<double>::infinity();
   int receiver = -1;
   for (int k = 0; k < ctx.n_our; ++k) {
-    if (k == ctx.carrier || ctx.our[k].goalie) continue;
-    const double t = arrivalTimeUpperBound(ctx.our[k].pos, ctx.our[k].vel, p_F, ctx.ours);
+    if (k == ctx.carrier || ctx.our[k].goalie || ctx.our[k].brake_time >= t_recv) continue;
+    // arrivalTimeUpperBound with the braking of the frame (pass_context.hpp).
+    const double t = ctx.our[k].brake_time + restToRestTime((p_F - ctx.our[k].stop).norm(), ctx.ours);
     if (t < t_recv) {
       t_recv = t;
       receiver = k;

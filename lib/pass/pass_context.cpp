@@ -32,6 +32,10 @@ PassContext makePassContext(const PassSetup& setup, const WorldState& state, std
     slot.vel = robot.vel;
     slot.id = robot.id;
     slot.goalie = robot.goalie;
+    if (ours) {  // arrivalTimeUpperBound's braking, once a frame
+      slot.brake_time = robot.vel.norm() / setup.ours.a_max;
+      slot.stop = robot.pos + (0.5 * slot.brake_time) * robot.vel;
+    }
   }
   if (carrier_id) {
     for (int k = 0; k < ctx.n_our; ++k) {

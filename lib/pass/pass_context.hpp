@@ -55,8 +55,10 @@ struct OpponentTimeField {
 
 /// One robot of a context.
 struct PassRobot {
-  Vec2 pos = Vec2::Zero();  ///< [m]
-  Vec2 vel = Vec2::Zero();  ///< [m/s]
+  Vec2 pos = Vec2::Zero();   ///< [m]
+  Vec2 vel = Vec2::Zero();   ///< [m/s]
+  Vec2 stop = Vec2::Zero();  ///< where it comes to rest braking at its team's a_max [m] (ours)
+  double brake_time = 0;     ///< how long that takes [s] (ours)
   int id = 0;
   bool goalie = false;
 };
