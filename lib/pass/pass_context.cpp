@@ -47,6 +47,11 @@ PassContext makePassContext(const PassSetup& setup, const WorldState& state, std
   }
   if (state.ball) {
     ctx.ball_pos = state.ball->pos;
+    // The opponent time field covers the field and its boundary, where every path then lies.
+    if (!isInsideBoundary(setup.field, ctx.ball_pos)) {
+      throw InputError(fmt::format("{}ball.pos: {},{} m is outside the field and its boundary: nothing to pass from",
+                                   label, ctx.ball_pos.x(), ctx.ball_pos.y()));
+    }
     if (ctx.carrier < 0) {  // our robot nearest to the ball
       double best = std::numeric_limits<double>::infinity();
       for (int k = 0; k < ctx.n_our; ++k) {

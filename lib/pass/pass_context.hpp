@@ -117,8 +117,8 @@ struct PassSetup {
 /// The context of `state` (ours = state.ours): the ball (or, without one, the carrier's front),
 /// both teams' robots, the carrier (`carrier_id` of ours; none given: our robot that is nearest to
 /// the ball). @pre state validated with `ours` set (predict/possession.hpp validatePossessionState).
-/// @throws InputError starting with `label` when the state has no ball and no carrier, or names a
-///         carrier that is not in it.
+/// @throws InputError starting with `label` when the state has no ball and no carrier, its ball is
+///         outside the field and its boundary, or it names a carrier that is not in it.
 PassContext makePassContext(const PassSetup& setup, const WorldState& state, std::optional<int> carrier_id,
                             std::string_view label);
 

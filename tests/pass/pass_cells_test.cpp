@@ -135,6 +135,14 @@ TEST_CASE("cells outside the field, in a defense area, near the ball or an oppon
   }
 }
 
+TEST_CASE("a context needs a ball within the field and its boundary, and a carrier that exists") {
+  const PassSetup setup = defaultPassSetup();
+  CHECK_THROWS_WITH(makePassContext(setup, passState(Vec2(7.0, 0.0), {}, {}), 0, "s.json: "),
+                    "s.json: ball.pos: 7,0 m is outside the field and its boundary: nothing to pass from");
+  CHECK_THROWS_WITH(makePassContext(setup, passState(Vec2(0.0, 0.0), {}, {}), 9, "s.json: "),
+                    "s.json: --carrier 9: no robot of ours has that id in the state");
+}
+
 TEST_CASE("the dribble field: reachable with the ball before any opponent, within the dribbling distance") {
   const PassSetup setup = defaultPassSetup();
   const PassFrame frame = frameOf(setup, passState(Vec2(0.0, 0.0), {}, {Vec2(0.0, -3.0)}));
