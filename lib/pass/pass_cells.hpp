@@ -171,8 +171,12 @@ SSL_HD inline PassCellResult shootValue(const PassContext& ctx, const Vec2& p_F)
   // Angles relative to the direction to the goal's centre, in (−π, π]: atan2(e × v, e · v).
   const Vec2 e = to_centre / dist;
   auto rel = [&](const Vec2& v) { return std::atan2(e.x() * v.y() - e.y() * v.x(), e.dot(v)); };
-  const double a_post1 = rel(Vec2(gx, -hw) - p_F), a_post2 = rel(Vec2(gx, hw) - p_F);
+  const Vec2 post1 = Vec2(gx, -hw) - p_F, post2 = Vec2(gx, hw) - p_F;
+  const double a_post1 = rel(post1), a_post2 = rel(post2);
   const double lo = std::min(a_post1, a_post2), hi = std::max(a_post1, a_post2);
+  // The cone's edges as unit vectors, e_lo at the smaller relative angle.
+  const Vec2 e_lo = (a_post1 <= a_post2 ? post1 : post2).normalized();
+  const Vec2 e_hi = (a_post1 <= a_post2 ? post2 : post1).normalized();
   r.parts[shoot_part::kGoalAngle] = hi - lo;
   const BallPhases phases = ballPhases(ctx.ball, ctx.pass.max_flat_speed);
   const double t_goal = ballTimeToTravel(phases, ctx.ball, std::abs(gx - p_F.x()));
@@ -194,6 +198,13 @@ SSL_HD inline PassCellResult shootValue(const PassContext& ctx, const Vec2& p_F)
                                                           ctx.their[k].vel.norm(), ctx.theirs);
     double a_lo = -4.0, a_hi = 4.0;  // the whole circle when the shooter is within its reach
     if (radius < d) {
+      // A shadow misses the cone when q lies outside it and more than asin(radius/d) from both
+      // edges: for an edge e, dot(e, q) ≤ 0 or |e × q| > radius. Skips the trigonometry.
+      const double c_lo = e_lo.x() * q.y() - e_lo.y() * q.x(), c_hi = e_hi.x() * q.y() - e_hi.y() * q.x();
+      const bool inside = c_lo >= 0 && c_hi <= 0;
+      if (!inside && !(e_lo.dot(q) > 0 && std::abs(c_lo) <= radius) && !(e_hi.dot(q) > 0 && std::abs(c_hi) <= radius)) {
+        continue;
+      }
       const double c = rel(q), w = std::asin(radius / d);
       a_lo = c - w;
       a_hi = c + w;
