@@ -52,6 +52,7 @@ struct Options {
   CLI::Option* res_option = nullptr;
   std::vector<CLI::Option*> pursuit_options;  // --ball-pos, --ball-vel, --robot-vel, --mode
   CLI::Option* state_option = nullptr;
+  std::vector<CLI::Option*> pass_options;  // --state, --carrier, --attack, --opponent, --best-points
 };
 
 constexpr const char* kFooter = R"(Files per map, under --out: NAME.png, NAME.svg (the map), NAME.csv (x,y,time; time empty
@@ -105,12 +106,18 @@ void setup(CLI::App& app, Options& o) {
       ->check(oneOf({"pursuit", "pass", "shoot", "dribble"}))
       ->capture_default_str();
   o.state_option = app.add_option("--state", o.state, "The world state of a pass field (JSON with \"ours\"), a file or -");
-  app.add_option("--carrier", o.carrier, "Our robot with the ball (its id); default: our robot nearest to the ball")
-      ->transform(numberIn<int>({0.0, static_cast<double>(kMaxRobotId)}));
-  app.add_option("--attack", o.attack, "+x | -x: the goal our team shoots at")->check(oneOf({"+x", "-x"}))->capture_default_str();
-  app.add_option("--opponent", o.opponent, "Opponent profile (their limits): a built-in name or a profile JSON file")
-      ->capture_default_str();
-  app.add_flag("--best-points", o.best_points, "Print the best point of each area (with --json: as JSON)");
+  o.pass_options.push_back(o.state_option);
+  o.pass_options.push_back(
+      app.add_option("--carrier", o.carrier, "Our robot with the ball (its id); default: our robot nearest to the ball")
+          ->transform(numberIn<int>({0.0, static_cast<double>(kMaxRobotId)})));
+  o.pass_options.push_back(app.add_option("--attack", o.attack, "+x | -x: the goal our team shoots at")
+                               ->check(oneOf({"+x", "-x"}))
+                               ->capture_default_str());
+  o.pass_options.push_back(
+      app.add_option("--opponent", o.opponent, "Opponent profile (their limits): a built-in name or a profile JSON file")
+          ->capture_default_str());
+  o.pass_options.push_back(
+      app.add_flag("--best-points", o.best_points, "Print the best point of each area (with --json: as JSON)"));
   app.add_option("--backend", o.backend, "auto | serial | omp | cuda (auto: cuda when a device answers, else omp)")
       ->check(oneOf({"auto", "serial", "omp", "cuda"}))
       ->capture_default_str();
@@ -299,8 +306,10 @@ void run(const Options& o, const Context& ctx) {
     runPassField(o, ctx);
     return;
   }
-  if (!o.state.empty() || o.best_points) {
-    throw InputError("--state and --best-points: only with --function pass, shoot or dribble");
+  for (const CLI::Option* option : o.pass_options) {
+    if (given(option)) {
+      throw InputError(fmt::format("{}: only with --function pass, shoot or dribble", option->get_name()));
+    }
   }
   HeatmapRequest request;
   request.grid = parseGrid(o, ctx.params);

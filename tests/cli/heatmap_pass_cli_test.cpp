@@ -88,7 +88,10 @@ TEST_CASE("heatmap pass fields refuse bad input with exit 2", "[cli][heatmap][pa
   CHECK(pursuit_option.exit_code == 2);
   CHECK(pursuit_option.err.find("--ball-vel: only with --function pursuit") != std::string::npos);
   CHECK(runSsltool("heatmap --function lob --state " + kState + " --out " + dir).exit_code == 2);
-  CHECK(runSsltool("heatmap --state " + kState + " --out " + dir).exit_code == 2);  // pursuit maps take no state
+  const RunResult pursuit_state = runSsltool("heatmap --state " + kState + " --out " + dir);  // pursuit maps take none
+  CHECK(pursuit_state.exit_code == 2);
+  CHECK(pursuit_state.err.find("--state: only with --function pass, shoot or dribble") != std::string::npos);
+  CHECK(runSsltool("heatmap --attack -x --out " + dir).exit_code == 2);
   std::ofstream(dir + "/no_ours.json") << R"({"ball": {"pos": [0, 0], "vel": [0, 0]}, "robots": []})";
   const RunResult no_ours = runSsltool("heatmap --function pass --state " + dir + "/no_ours.json --out " + dir);
   CHECK(no_ours.exit_code == 2);

@@ -170,30 +170,35 @@ TEST_CASE("the dribble field: reachable with the ball before any opponent, withi
   CHECK(std::isnan(dribbleCell(ctx, Vec2(1.2, 0.0)).parts[0]));
 }
 
-// Mirror a state: x → −x (the attack turns with it) and y → −y.
-WorldState mirrored(const WorldState& s) {
+// Mirror a state by (sx, sy) = (±1, ±1): x → sx·x (the attack turns with it), y → sy·y.
+WorldState mirrored(const WorldState& s, double sx, double sy) {
   WorldState m = s;
-  m.ball->pos = -s.ball->pos;
-  m.ball->vel = -s.ball->vel;
+  const auto flip = [&](const Vec2& v) { return Vec2(sx * v.x(), sy * v.y()); };
+  m.ball->pos = flip(s.ball->pos);
+  m.ball->vel = flip(s.ball->vel);
   for (RobotState& r : m.robots) {
-    r.pos = -r.pos;
-    r.vel = -r.vel;
+    r.pos = flip(r.pos);
+    r.vel = flip(r.vel);
   }
   return m;
 }
 
 TEST_CASE("mirroring the state mirrors the fields") {
+  const double sx = GENERATE(1.0, -1.0);
+  const double sy = GENERATE(-1.0, 1.0);
+  if (sx == 1.0 && sy == 1.0) return;  // the identity
   PassSetup setup = defaultPassSetup();
   const WorldState state = test::elevenVersusEleven();
   const PassFrame frame = makePassFrame(makePassContext(setup, state, 6, "test: "), 1);
-  setup.attack_sign = -1;
-  const PassFrame mirror = makePassFrame(makePassContext(setup, mirrored(state), 6, "test: "), 1);
+  setup.attack_sign = sx;
+  const PassFrame mirror = makePassFrame(makePassContext(setup, mirrored(state, sx, sy), 6, "test: "), 1);
+  CAPTURE(sx, sy);
   int compared = 0, feasible = 0;
   for (double x = -5.93; x < 6.0; x += 0.37) {
     for (double y = -4.41; y < 4.5; y += 0.31) {
       for (PassFunction f : {PassFunction::kPass, PassFunction::kShoot, PassFunction::kDribble}) {
         const PassCellResult a = passFieldCell(f, frame.context(), Vec2(x, y));
-        const PassCellResult b = passFieldCell(f, mirror.context(), Vec2(-x, -y));
+        const PassCellResult b = passFieldCell(f, mirror.context(), Vec2(sx * x, sy * y));
         CAPTURE(static_cast<int>(f), x, y);
         CHECK(b.score == approx(a.score, 1e-9));
         ++compared;
