@@ -16,6 +16,7 @@
 #include "ssltool/core/atomic_file.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/match/match.hpp"
+#include "ssltool/match/match_series.hpp"
 #include "ssltool/strategy/baseline_ai.hpp"
 
 namespace ssl::cli {
@@ -29,6 +30,8 @@ struct Options {
   std::string record;
   std::string report;
   bool json = false;
+  int matches = 1;
+  int jobs = 0;
 };
 
 constexpr const char* kFooter = R"(Teams (--blue, --yellow): chaser (every robot drives at the ball and kicks it at the
@@ -43,7 +46,10 @@ JSON fields: score {blue, yellow}, winner (blue, yellow or draw), teams {blue, y
   duration_s, seed, fouls {blue, yellow} (each {stop_speed, stop_ball_distance, free_kick_distance,
   defender_in_defense_area, ball_speed, crash, total}), frame_ms {blue, yellow} (each AI's time per
   vision frame: {p50, p99, max, frames}), stage and command (the referee's at the end), wall_s.
-  Not yet: possession, passes and shots (issue #19).)";
+  Not yet: possession, passes and shots (issue #19).
+Series (--matches N --jobs J): N matches of seeds seed .. seed+N-1, J at once (0: a job a core); the
+  report then holds each match's report under "matches" and "summary" {wins, draws, losses,
+  goals_for, goals_against, win_rate, win_rate_ci95} (blue's; the interval Wilson's at 95 %).)";
 
 std::unique_ptr<TeamAi> makeTeam(const std::string& name, const TeamSide& side, const Params& params, const char* option) {
   if (name == "chaser") return makeChaserAi(side, params.field, params.robot);
@@ -82,10 +88,28 @@ nlohmann::json reportJson(const MatchReport& r, std::uint64_t seed) {
           {"wall_s", r.wall_s}};
 }
 
+nlohmann::json summaryJson(const SeriesSummary& s) {
+  return {{"wins", s.wins},
+          {"draws", s.draws},
+          {"losses", s.losses},
+          {"goals_for", s.goals_for},
+          {"goals_against", s.goals_against},
+          {"win_rate", s.win_rate},
+          {"win_rate_ci95", {s.win_rate_ci95[0], s.win_rate_ci95[1]}}};
+}
+
+void writeReport(const std::string& path, const nlohmann::json& j) {
+  if (path.empty()) return;
+  AtomicFile file(path);
+  file.write(j.dump(2) + "\n");
+  file.commit();
+}
+
 void run(const Options& o, const Context& ctx) {
   const Params& params = ctx.params;
   auto blue = makeTeam(o.blue, TeamSide{TeamColor::kBlue, 1}, params, "--blue");
   auto yellow = makeTeam(o.yellow, TeamSide{TeamColor::kYellow, -1}, params, "--yellow");
+  if (o.matches > 1 && !o.record.empty()) throw InputError("--record: one match only (not with --matches)");
   MatchConfig config;
   config.simulation.sim = params.sim;
   config.simulation.robot = params.robot;
@@ -97,22 +121,40 @@ void run(const Options& o, const Context& ctx) {
   config.simulation.referee_setup.yellow_name = std::string(yellow->name());
   config.simulation.duration = o.duration;
   config.tracker = params.tracker;
-  std::optional<AtomicFile> report_file;
-  if (!o.report.empty()) report_file.emplace(o.report);
+  const SimPlacement placement = kickoffPlacement(params.field, robotsPerTeam(params.field));
+  if (o.matches > 1) {
+    const std::vector<MatchReport> reports = playSeries(
+        config, placement, o.seed, o.matches, o.jobs,
+        [&] { return makeTeam(o.blue, TeamSide{TeamColor::kBlue, 1}, params, "--blue"); },
+        [&] { return makeTeam(o.yellow, TeamSide{TeamColor::kYellow, -1}, params, "--yellow"); });
+    const SeriesSummary summary = summariseSeries(reports);
+    nlohmann::json j;
+    j["matches"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < reports.size(); ++k) j["matches"].push_back(reportJson(reports[k], o.seed + k));
+    j["summary"] = summaryJson(summary);
+    writeReport(o.report, j);
+    if (o.json) {
+      fmt::print("{}\n", j.dump());
+    } else {
+      fmt::print("{} (blue) against {} (yellow), {} matches of {:.0f} s: {} wins, {} draws, {} losses; goals {} : {}; "
+                 "win rate {:.2f} [{:.2f}, {:.2f}]\n",
+                 blue->name(), yellow->name(), reports.size(), o.duration, summary.wins, summary.draws, summary.losses,
+                 summary.goals_for, summary.goals_against, summary.win_rate, summary.win_rate_ci95[0],
+                 summary.win_rate_ci95[1]);
+    }
+    return;
+  }
   SimFileSink record(o.record, "", false, 0);
   ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::milliseconds(500), std::chrono::milliseconds(100)});
   const MatchReport report =
-      playMatch(config, kickoffPlacement(params.field, robotsPerTeam(params.field)), *blue, *yellow,
+      playMatch(config, placement, *blue, *yellow,
                 o.record.empty() ? nullptr : &record, [&](double t) {
                   if (progress.due()) progress.draw(fmt::format("run-ai: {:.1f} / {:.1f} s", t, o.duration));
                 });
   progress.finish();
   record.commit();
   const nlohmann::json j = reportJson(report, o.seed);
-  if (report_file) {
-    report_file->write(j.dump(2) + "\n");
-    report_file->commit();
-  }
+  writeReport(o.report, j);
   if (o.json) {
     fmt::print("{}\n", j.dump());
     return;
@@ -142,6 +184,12 @@ Runner attachRunAi(CLI::App& app) {
   app.add_option("--record", o->record, "The SSL log to write (gzip when it ends in .gz)");
   app.add_option("--report", o->report, "The match report to write (JSON)");
   app.add_flag("--json", o->json, "Print the match report as JSON");
+  app.add_option("--matches", o->matches, "Matches to play, seeds --seed and on")
+      ->transform(numberIn<int>(NumberRange{1, kMaxMatches}))
+      ->capture_default_str();
+  app.add_option("--jobs", o->jobs, "Matches played at once (0: one a core)")
+      ->transform(numberIn<int>({0, kMaxThreads}))
+      ->capture_default_str();
   app.footer(kFooter);
   return [o](const Context& ctx) { run(*o, ctx); };
 }

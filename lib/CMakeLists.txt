@@ -93,7 +93,7 @@ ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim pr
 # The strategy (issue #19): so far the role matching of the execution layer.
 ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp baseline_ai.cpp USES model)
 # A match on the built-in simulator: the simulation, a tracker a team, the teams' AIs.
-ssl_module(match SOURCES match.cpp USES sim world strategy protocol)
+ssl_module(match SOURCES match.cpp match_series.cpp USES sim world strategy protocol)
 # The composition root of the parameters: Params, made of the sections the modules declare.
 ssl_module(params SOURCES params.cpp USES model predict pass dribbler imu world sim)
 

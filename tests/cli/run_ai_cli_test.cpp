@@ -36,6 +36,36 @@ TEST_CASE("run-ai: the chaser beats a team standing still; the report, its file 
   CHECK(info["messages"].get<int>() > 30 * 4 * 70);
 }
 
+TEST_CASE("run-ai --matches: a report a match, seeds counted up, the summary of blue's results", "[cli][run-ai]") {
+  const TempDir tmp("run_ai_series");
+  const std::string dir = tmp.string();
+  const RunResult r = runSsltool("run-ai --blue chaser --yellow idle --duration 15 --division B --seed 7 --matches 3 "
+                                 "--jobs 2 --json --report " + dir + "/series.json");
+  REQUIRE(r.exit_code == 0);
+  const json j = json::parse(r.out);
+  REQUIRE(j["matches"].size() == 3);
+  int wins = 0, draws = 0, goals = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(j["matches"][k]["seed"] == 7 + k);
+    const int b = j["matches"][k]["score"]["blue"], y = j["matches"][k]["score"]["yellow"];
+    goals += b;
+    wins += b > y ? 1 : 0;
+    draws += b == y ? 1 : 0;
+  }
+  CHECK(j["summary"]["wins"] == wins);
+  CHECK(j["summary"]["draws"] == draws);
+  CHECK(j["summary"]["goals_for"] == goals);
+  CHECK(j["summary"]["win_rate"].get<double>() == Approx(wins / 3.0));
+  CHECK(j["summary"]["win_rate_ci95"].size() == 2);
+  CHECK(json::parse(readFile(dir + "/series.json"))["summary"] == j["summary"]);
+  // The same series on one job: the same matches.
+  const json one = json::parse(
+      runSsltool("run-ai --blue chaser --yellow idle --duration 15 --division B --seed 7 --matches 3 --jobs 1 --json").out);
+  for (std::size_t k = 0; k < 3; ++k) CHECK(one["matches"][k]["score"] == j["matches"][k]["score"]);
+  const RunResult record = runSsltool("run-ai --blue chaser --matches 2 --record " + dir + "/x.log");
+  CHECK(record.exit_code == 2);
+}
+
 TEST_CASE("run-ai refuses bad teams and durations with exit 2; the ssltool strategy has not landed", "[cli][run-ai]") {
   const RunResult nosuch = runSsltool("run-ai --blue nosuch");
   CHECK(nosuch.exit_code == 2);

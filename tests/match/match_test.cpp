@@ -1,8 +1,11 @@
 // One match on the built-in simulator (match/match.hpp): the chaser baseline scores against a team
 // that stands still, the match is deterministic, the report adds up.
 #include "ssltool/match/match.hpp"
+#include "ssltool/match/match_series.hpp"
 
 #include <catch2/catch.hpp>
+#include <array>
+#include <vector>
 
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
@@ -67,6 +70,49 @@ TEST_CASE("a match needs the referee and a sane AI rate", "[match]") {
   config.ai_rate = 75;
   config.simulation.referee.reset();
   CHECK_THROWS_AS(playMatch(config, placement, *blue, *yellow), InputError);
+}
+
+TEST_CASE("the Wilson interval of 45 wins in 50 is [0.7864, 0.9565]; none without matches", "[match]") {
+  // By hand: p = 0.9, z² = 3.8416, z²/n = 0.076832; centre (0.9 + 0.038416) / 1.076832 = 0.871453,
+  // half 1.96 · sqrt(0.0018 + 0.00038416) / 1.076832 = 0.085065.
+  const auto ci = wilsonInterval(45, 50);
+  CHECK(ci[0] == Approx(0.786388).margin(1e-5));
+  CHECK(ci[1] == Approx(0.956518).margin(1e-5));
+  CHECK(wilsonInterval(0, 0) == std::array<double, 2>{0, 1});
+  const auto none = wilsonInterval(0, 10);
+  CHECK(none[0] == 0);
+  CHECK(none[1] == Approx(0.2775).margin(1e-4));  // 3.8416 / 13.8416
+}
+
+TEST_CASE("a series: match k plays seed first + k, the reports do not depend on the jobs, the summary adds up", "[match]") {
+  Params p = Params::defaults();
+  const MatchConfig config = matchConfig(p, 8, 1);
+  const SimPlacement placement = kickoffPlacement(p.field, 3);
+  const TeamFactory chaser = [&] { return makeChaserAi(kBlue, p.field, p.robot); };
+  const TeamFactory chaser_yellow = [&] { return makeChaserAi(kYellow, p.field, p.robot); };
+  const std::vector<MatchReport> one = playSeries(config, placement, 5, 4, 1, chaser, chaser_yellow);
+  const std::vector<MatchReport> two = playSeries(config, placement, 5, 4, 2, chaser, chaser_yellow);
+  REQUIRE(one.size() == 4);
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    CHECK(one[k].blue.score == two[k].blue.score);
+    CHECK(one[k].yellow.score == two[k].yellow.score);
+    CHECK(one[k].blue.fouls_total == two[k].blue.fouls_total);
+  }
+  // Match 1 of the series is the match of seed 6 alone.
+  MatchConfig single = config;
+  single.simulation.cameras.seed = 6;
+  auto b = chaser();
+  auto y = chaser_yellow();
+  const MatchReport alone = playMatch(single, placement, *b, *y);
+  CHECK(alone.blue.fouls_total == one[1].blue.fouls_total);
+  CHECK(alone.yellow.fouls_total == one[1].yellow.fouls_total);
+  const SeriesSummary s = summariseSeries(one);
+  CHECK(s.wins + s.draws + s.losses == 4);
+  int goals_for = 0;
+  for (const MatchReport& m : one) goals_for += m.blue.score;
+  CHECK(s.goals_for == goals_for);
+  CHECK(s.win_rate == Approx(s.wins / 4.0));
+  CHECK_THROWS_AS(playSeries(config, placement, 1, 0, 1, chaser, chaser_yellow), InputError);
 }
 
 }  // namespace
