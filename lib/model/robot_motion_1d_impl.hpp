@@ -126,17 +126,18 @@ struct TimedDistanceRange {
   double lo = 0, hi = 0;        // [m]
 };
 
-// Distance covered with cruise velocity vc: ramps v0 → vc and vc → v_target at a, cruise between.
-SSL_HD inline double timedDistance(double v0, double v_target, double a, double duration, double vc, double& t1,
+// Distance covered with cruise velocity vc: ramps v0 → vc and vc → v_target at a (given as its
+// inverse, inv_a = 1/a), cruise between.
+SSL_HD inline double timedDistance(double v0, double v_target, double inv_a, double duration, double vc, double& t1,
                                    double& tc, double& t3) {
-  t1 = std::abs(vc - v0) / a;
-  t3 = std::abs(v_target - vc) / a;
+  t1 = std::abs(vc - v0) * inv_a;
+  t3 = std::abs(v_target - vc) * inv_a;
   tc = std::max(0.0, duration - t1 - t3);
   return 0.5 * (v0 + vc) * t1 + vc * tc + 0.5 * (vc + v_target) * t3;
 }
 
-SSL_HD inline TimedDistanceRange timedDistanceRange(double v0, double v_target, double a, double v_max,
-                                                    double duration) {
+SSL_HD inline TimedDistanceRange timedDistanceRange(double v0, double v_target, double a, double inv_a,
+                                                    double v_max, double duration) {
   TimedDistanceRange r;
   r.vc_lo = std::max(-v_max, 0.5 * (v0 + v_target - a * duration));
   r.vc_hi = std::min(v_max, 0.5 * (v0 + v_target + a * duration));
@@ -147,8 +148,8 @@ SSL_HD inline TimedDistanceRange timedDistanceRange(double v0, double v_target, 
     return r;
   }
   double t1, tc, t3;
-  r.lo = timedDistance(v0, v_target, a, duration, r.vc_lo, t1, tc, t3);
-  r.hi = timedDistance(v0, v_target, a, duration, r.vc_hi, t1, tc, t3);
+  r.lo = timedDistance(v0, v_target, inv_a, duration, r.vc_lo, t1, tc, t3);
+  r.hi = timedDistance(v0, v_target, inv_a, duration, r.vc_hi, t1, tc, t3);
   return r;
 }
 
@@ -156,14 +157,15 @@ SSL_HD inline TimedDistanceRange timedDistanceRange(double v0, double v_target, 
 // (d > hi at `duration`): hi(D) is convex in D (its slope is vc_hi(D), which grows), so the
 // durations short of d form one interval and this is its right end, in closed form: on the
 // triangle branch hi = (2vc² − v0² − vt²)/(2a) with vc = (v0 + vt + aD)/2; past vc = v_max, hi
-// grows at v_max. ∞ when v_max = 0.
-SSL_HD inline double endOfShortfall(double v0, double v_target, double a, double v_max, double d) {
+// grows at v_max. ∞ when v_max = 0. `limits` carries the inverses 1/a and 1/v_max.
+SSL_HD inline double endOfShortfall(double v0, double v_target, const SolveLimits& limits, double d) {
+  const double a = limits.a_max, v_max = limits.v_max;
   const double q = 0.5 * (v0 * v0 + v_target * v_target + 2.0 * a * d);
   const double vc = std::sqrt(std::max(0.0, q));
-  if (vc <= v_max) return (2.0 * vc - v0 - v_target) / a;
+  if (vc <= v_max) return (2.0 * vc - v0 - v_target) * limits.inv_a;
   if (v_max <= 0) return std::numeric_limits<double>::infinity();
-  const double d_cap = (2.0 * v_max * v_max - v0 * v0 - v_target * v_target) / (2.0 * a);
-  return (2.0 * v_max - v0 - v_target) / a + (d - d_cap) / v_max;
+  const double d_cap = (2.0 * v_max * v_max - v0 * v0 - v_target * v_target) * (0.5 * limits.inv_a);
+  return (2.0 * v_max - v0 - v_target) * limits.inv_a + (d - d_cap) * limits.inv_v;
 }
 
 // planMotion1D on limits whose inverses the caller has (the 2D search's splits).
@@ -197,6 +199,39 @@ SSL_HD inline Profile1D planWith(double p0, double v0, double p_target, double v
   SSL_DEMAND(std::abs(p - p_target) <= kEndPositionTolerance_m_per_m * scale_p);
   SSL_DEMAND(std::abs(v - v_target) <= kEndVelocityTolerance_mps_per_mps * scale_v);
   return prof;
+}
+
+// firstTimedArrival1D on limits whose inverses the caller has (the 2D search's splits, which it
+// calls many times): no division but the brake's.
+SSL_HD inline double firstTimedArrivalWith(double p0, double v0, double p_target, double v_target,
+                                           const SolveLimits& limits, double not_before) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const double a = limits.a_max;
+  const double v_max = limits.v_max;
+  if (p0 == p_target && v0 == 0 && v_target == 0) return not_before;  // holds the target
+  if (a <= 0 || std::abs(v_target) > v_max) return kNever;
+  // Case: over-speed start. The brake to ±v_max comes first, as in planMotion1DTimed.
+  // (Divided, not multiplied by inv_a: the 2D search compares brake + (not_before − brake) with
+  // not_before, and its answers keep the rounding they had.)
+  double brake = 0;
+  if (std::abs(v0) > v_max) {
+    brake = (std::abs(v0) - v_max) / a;
+    p0 += 0.5 * (v0 + sign(v0) * v_max) * brake;
+    v0 = sign(v0) * v_max;
+  }
+  const double d = p_target - p0;
+  // The velocity change alone takes |v_target − v0|/a.
+  const double duration = std::max(not_before - brake, std::abs(v_target - v0) * limits.inv_a);
+  const TimedDistanceRange range = timedDistanceRange(v0, v_target, a, limits.inv_a, v_max, duration);
+  const double tol = kEndPositionTolerance_m_per_m * (1.0 + std::abs(d));
+  double fits = duration;
+  if (d > range.hi + tol) {
+    fits = std::max(duration, endOfShortfall(v0, v_target, limits, d));
+  } else if (d < range.lo - tol) {
+    // The mirror image: too far along already, the axis must turn and come back.
+    fits = std::max(duration, endOfShortfall(-v0, -v_target, limits, -d));
+  }
+  return brake + fits;
 }
 
 }  // namespace detail::motion_1d
@@ -247,7 +282,8 @@ SSL_HD inline Profile1D planMotion1DTimed(double p0, double v0, double p_target,
     v0 = v;
   }
   const double d = p_target - p0;
-  const TimedDistanceRange range = timedDistanceRange(v0, v_target, a, v_max, duration);
+  const double inv_a = 1.0 / a;
+  const TimedDistanceRange range = timedDistanceRange(v0, v_target, a, inv_a, v_max, duration);
   const double tol = kEndPositionTolerance_m_per_m * (1.0 + std::abs(d));
   if (d < range.lo - tol || d > range.hi + tol) {
     prof.count = 0;
@@ -256,7 +292,7 @@ SSL_HD inline Profile1D planMotion1DTimed(double p0, double v0, double p_target,
   const double vc_lo = range.vc_lo, vc_hi = range.vc_hi;
   double t1, tc, t3;
   auto distance = [&](double vc, double& t1_, double& tc_, double& t3_) {
-    return timedDistance(v0, v_target, a, duration, vc, t1_, tc_, t3_);
+    return timedDistance(v0, v_target, inv_a, duration, vc, t1_, tc_, t3_);
   };
   // D(vc) is continuous and non-decreasing: quadratic below min(v0, v_target) (both ramps come up
   // to the cruise... down to it), linear between, quadratic above. Solve the piece that holds d.
@@ -304,34 +340,10 @@ SSL_HD inline Profile1D planMotion1DTimed(double p0, double v0, double p_target,
 
 SSL_HD inline double firstTimedArrival1D(double p0, double v0, double p_target, double v_target,
                                         const MotionLimits1D& limits, double not_before) {
-  using namespace detail::motion_1d;
   SSL_DEMAND(std::isfinite(p0) && std::isfinite(v0) && std::isfinite(p_target) && std::isfinite(v_target));
   SSL_DEMAND(limits.v_max >= 0 && limits.a_max >= 0 && not_before >= 0);
-  constexpr double kNever = std::numeric_limits<double>::infinity();
-  const double a = limits.a_max;
-  const double v_max = limits.v_max;
-  if (p0 == p_target && v0 == 0 && v_target == 0) return not_before;  // holds the target
-  if (a <= 0 || std::abs(v_target) > v_max) return kNever;
-  // Case: over-speed start. The brake to ±v_max comes first, as in planMotion1DTimed.
-  double brake = 0;
-  if (std::abs(v0) > v_max) {
-    brake = (std::abs(v0) - v_max) / a;
-    p0 += 0.5 * (v0 + sign(v0) * v_max) * brake;
-    v0 = sign(v0) * v_max;
-  }
-  const double d = p_target - p0;
-  // The velocity change alone takes |v_target − v0|/a.
-  const double duration = std::max(not_before - brake, std::abs(v_target - v0) / a);
-  const TimedDistanceRange range = timedDistanceRange(v0, v_target, a, v_max, duration);
-  const double tol = kEndPositionTolerance_m_per_m * (1.0 + std::abs(d));
-  double fits = duration;
-  if (d > range.hi + tol) {
-    fits = std::max(duration, endOfShortfall(v0, v_target, a, v_max, d));
-  } else if (d < range.lo - tol) {
-    // The mirror image: too far along already, the axis must turn and come back.
-    fits = std::max(duration, endOfShortfall(-v0, -v_target, a, v_max, -d));
-  }
-  return brake + fits;
+  return detail::motion_1d::firstTimedArrivalWith(p0, v0, p_target, v_target, detail::motion_1d::solveLimits(limits),
+                                                  not_before);
 }
 
 SSL_HD inline double positionAt(const Profile1D& prof, double t) {

@@ -123,11 +123,24 @@ SSL_HD inline bool keepsSpeedLimit(const Query2D& q, const SplitLimits& limits, 
   return true;
 }
 
+// One split solved: its limits and its axes' bang-bang solutions.
+struct SolvedSplit {
+  double u = 0;  ///< tan(α/2)
+  SplitLimits limits;
+  SplitSolution solution;
+};
+
+SSL_HD inline SolvedSplit solvedSplit(const Query2D& q, double u) {
+  const SplitLimits limits = splitLimits(q, u);
+  return {u, limits, solveSplit(q, limits)};
+}
+
 struct AlphaSearch {
   bool reachable = true;
   double u = 0;  ///< the split found, tan(α/2)
   AxisTimes times;
   double range_lo = 0, range_hi = 0;  ///< the u range where each axis can reach its target velocity
+  SolvedSplit split;  ///< the split found, solved (chooseSplit uses it as it is)
 };
 
 // The first time [s] at which both axes of split u can arrive together, given their time-optimal
@@ -137,11 +150,11 @@ struct AlphaSearch {
 SSL_HD inline double commonArrivalTime(const Query2D& q, const SplitLimits& limits, const AxisTimes& times) {
   double t_fit = times.slower();
   if (std::abs(times.x - times.y) <= kSyncTolerance_s) return t_fit;  // they meet: nothing to stretch
-  const MotionLimits1D limits_x = motionLimits(limits.x), limits_y = motionLimits(limits.y);
+  using detail::motion_1d::firstTimedArrivalWith;
   const Vec2 &p0 = q.p0, &v0 = q.v0, &pt = q.pt, &vt = q.vt;
   for (int round = 0; round < 4 && std::isfinite(t_fit); ++round) {  // one gap an axis: two rounds suffice
-    const double tx = times.x == t_fit ? t_fit : firstTimedArrival1D(p0.x(), v0.x(), pt.x(), vt.x(), limits_x, t_fit);
-    const double ty = times.y == t_fit ? t_fit : firstTimedArrival1D(p0.y(), v0.y(), pt.y(), vt.y(), limits_y, t_fit);
+    const double tx = times.x == t_fit ? t_fit : firstTimedArrivalWith(p0.x(), v0.x(), pt.x(), vt.x(), limits.x, t_fit);
+    const double ty = times.y == t_fit ? t_fit : firstTimedArrivalWith(p0.y(), v0.y(), pt.y(), vt.y(), limits.y, t_fit);
     const double next = std::max(tx, ty);
     if (!(next > t_fit)) break;
     t_fit = next;
@@ -205,12 +218,14 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
   //   before issue #16: the same steps, and so the same answers.
   constexpr double kInf = std::numeric_limits<double>::infinity();
   AxisTimes best{kInf, kInf};
-  double best_u = lo;
+  SolvedSplit best_split;
+  best_split.u = lo;
   auto evaluate = [&](double u) {
-    const AxisTimes t = axisTimes(q, u);
+    const SolvedSplit split = solvedSplit(q, u);
+    const AxisTimes t = split.solution.times();
     if (t.slower() < best.slower()) {
       best = t;
-      best_u = u;
+      best_split = split;
     }
     return t.x - t.y;
   };
@@ -218,13 +233,26 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
   // the splits where neither axis brakes, if f changes sign there (whatever its sign at the ends
   // of the range: the crossing there is the best split); else the range, as before issue #16.
   double a = 1, b = 0, fa = 0, fb = 0;
+  // The ends' solutions, kept where the fallback below needs the same split again.
+  SolvedSplit split_a, split_b;
+  bool ends_solved = false;
   if (q.v0.norm() <= robot.v_max) {
     const UncappedSplits uncapped = uncappedSplits(q);
     a = std::max(lo, uncapped.y_capped);
     b = std::min(hi, uncapped.x_capped);
     if (a < b) {
-      fa = evaluate(a);
-      fb = evaluate(b);
+      split_a = solvedSplit(q, a);
+      split_b = solvedSplit(q, b);
+      ends_solved = true;
+      for (const SolvedSplit* end : {&split_a, &split_b}) {
+        const AxisTimes t = end->solution.times();
+        if (t.slower() < best.slower()) {
+          best = t;
+          best_split = *end;
+        }
+      }
+      fa = split_a.solution.x.time - split_a.solution.y.time;
+      fb = split_b.solution.x.time - split_b.solution.y.time;
     }
   }
   double tolerance = kSearchTolerance_s;
@@ -233,10 +261,11 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
   // before issue #16 otherwise.
   int max_steps = 2 * kMaxBisectionSteps;
   if (!(a < b && fa < 0 && fb > 0)) {
-    const AxisTimes t_lo = axisTimes(q, lo);
-    const AxisTimes t_hi = axisTimes(q, hi);
+    const SolvedSplit split_lo = ends_solved && a == lo ? split_a : solvedSplit(q, lo);
+    const SolvedSplit split_hi = ends_solved && b == hi ? split_b : solvedSplit(q, hi);
+    const AxisTimes t_lo = split_lo.solution.times(), t_hi = split_hi.solution.times();
     best = t_lo.slower() <= t_hi.slower() ? t_lo : t_hi;
-    best_u = t_lo.slower() <= t_hi.slower() ? lo : hi;
+    best_split = t_lo.slower() <= t_hi.slower() ? split_lo : split_hi;
     a = lo;
     b = hi;
     fa = t_lo.x - t_lo.y;
@@ -329,8 +358,10 @@ SSL_HD inline AlphaSearch searchAlpha(const Query2D& q) {
       }
     }
   }
-  result.u = best_u;
+  if (!(best.slower() < kInf)) best_split = solvedSplit(q, best_split.u);  // no finite split: lo as it is
+  result.u = best_split.u;
   result.times = best;
+  result.split = best_split;
   return result;
 }
 
@@ -351,18 +382,23 @@ SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found
     if (check_speed && !keepsSpeedLimit(q, limits, sol)) return std::numeric_limits<double>::infinity();
     return commonArrivalTime(q, limits, sol.times());
   };
-  const SplitLimits found_limits = splitLimits(q, found.u);
-  SplitChoice best{found.u, found.times, commonOf(found_limits, solveSplit(q, found_limits))};
+  SplitChoice best{found.u, found.times, commonOf(found.split.limits, found.split.solution)};
   if (best.t_common <= found.times.slower()) return best;
   // The split found cannot be used as it is: the early axis cannot wait for the slower one
   // without turning back, or the split leaves the circle. Another split, slower in its slower
   // axis, may let both arrive together sooner: take the best of kScanSplits + 1 splits evenly
   // spaced in u, then narrow the best one's neighbourhood by golden-section steps.
-  auto consider = [&](double u) {
-    const SplitLimits limits = splitLimits(q, u);
-    const SplitSolution sol = solveSplit(q, limits);
-    const double common = commonOf(limits, sol);
-    if (common < best.t_common) best = {u, sol.times(), common};
+  // The common time of split u, for the golden-section steps below, where it is compared with
+  // `kept`, the other point's: a split whose slower axis is already later than `kept` is the
+  // worse of the two whatever its common time (which is no sooner), cannot be the best, and is
+  // dropped by the next step, so its slower axis's time stands in for its common time (its axes
+  // are not stretched).
+  auto consider = [&](double u, double kept) {
+    const SolvedSplit split = solvedSplit(q, u);
+    const double slower = split.solution.times().slower();
+    if (slower > kept) return slower;
+    const double common = commonOf(split.limits, split.solution);
+    if (common < best.t_common) best = {u, split.solution.times(), common};
     return common;
   };
   const double lo = found.range_lo, hi = found.range_hi;
@@ -382,20 +418,21 @@ SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found
     constexpr double kGolden = 0.6180339887498949;
     double left = std::max(lo, best.u - width), right = std::min(hi, best.u + width);
     double m1 = right - kGolden * (right - left), m2 = left + kGolden * (right - left);
-    double c1 = consider(m1), c2 = consider(m2);
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double c1 = consider(m1, kInf), c2 = consider(m2, kInf);
     for (int step = 0; step < kGoldenSteps; ++step) {
       if (c1 <= c2) {
         right = m2;
         m2 = m1;
         c2 = c1;
         m1 = right - kGolden * (right - left);
-        c1 = consider(m1);
+        c1 = consider(m1, c2);
       } else {
         left = m1;
         m1 = m2;
         c1 = c2;
         m2 = left + kGolden * (right - left);
-        c2 = consider(m2);
+        c2 = consider(m2, c1);
       }
     }
   }
