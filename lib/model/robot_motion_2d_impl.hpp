@@ -84,18 +84,18 @@ SSL_HD inline SplitSolution solveSplit(const Query2D& q, const SplitLimits& limi
           solveBangBang(q.p0.y(), q.v0.y(), q.pt.y(), q.vt.y(), limits.y)};
 }
 
-SSL_HD inline AxisTimes axisTimes(const Query2D& q, double u) { return solveSplit(q, splitLimits(q, u)).times(); }
-
-// An axis's velocity at time t [s] on its bang-bang solution from v0 to v_target: piecewise linear
-// through the ends of the brake, the ramp up, the cruise and the ramp down; v_target after.
-SSL_HD inline double velocityOn(const detail::motion_1d::BangBang1D& b, double v0, double v_target, double t) {
+// An axis's velocity at time t [s] on its bang-bang solution from v0 to v_target under
+// acceleration limit a [m/s²]: piecewise linear through the ends of the brake, the ramp up, the
+// cruise and the ramp down, each ramp at ±a (no division); v_target after.
+SSL_HD inline double velocityOn(const detail::motion_1d::BangBang1D& b, double v0, double v_target, double a, double t) {
+  using detail::motion_1d::sign;
   if (b.shape == Profile1DShape::kAtTarget) return v0;
   const double t1 = b.brake, t2 = t1 + b.ramp_up, t3 = t2 + b.cruise, t4 = t3 + b.ramp_down;
   if (t >= t4) return v_target;
-  if (t >= t3) return b.vp + (v_target - b.vp) * ((t - t3) / b.ramp_down);
+  if (t >= t3) return b.vp + sign(v_target - b.vp) * a * (t - t3);
   if (t >= t2) return b.vp;
-  if (t >= t1) return b.v_start + (b.vp - b.v_start) * ((t - t1) / b.ramp_up);
-  return v0 + (b.v_start - v0) * (t / b.brake);
+  if (t >= t1) return b.v_start + sign(b.vp - b.v_start) * a * (t - t1);
+  return v0 - sign(v0) * a * t;
 }
 
 // Whether split u keeps the combined speed within v_max (+1e-9) until the slower axis arrives.
@@ -108,7 +108,8 @@ SSL_HD inline bool keepsSpeedLimit(const Query2D& q, const SplitLimits& limits, 
   if (!std::isfinite(t_end)) return false;
   const double bound = (q.robot.v_max + 1e-9) * (q.robot.v_max + 1e-9);
   auto within = [&](double t) {
-    const double vx = velocityOn(sol.x, q.v0.x(), q.vt.x(), t), vy = velocityOn(sol.y, q.v0.y(), q.vt.y(), t);
+    const double vx = velocityOn(sol.x, q.v0.x(), q.vt.x(), limits.x.a_max, t);
+    const double vy = velocityOn(sol.y, q.v0.y(), q.vt.y(), limits.y.a_max, t);
     return vx * vx + vy * vy <= bound;
   };
   if (!within(0.0)) return false;
