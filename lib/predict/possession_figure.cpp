@@ -8,11 +8,6 @@
 namespace ssl {
 namespace {
 
-// The path lines of the teams: the robots' fill, a shade darker for yellow so it reads as a line.
-unsigned teamLine(TeamColor team) { return team == TeamColor::kBlue ? 0x1f5fbf : 0xffd400; }
-
-constexpr unsigned kBallColor = 0xff7f0e;
-
 std::string bestText(const char* side, const std::optional<RobotCatch>& c) {
   if (!c) return fmt::format("{}: no robot", side);
   return fmt::format("{}: {} {} in {:.2f} s ({})", side, toString(c->team), c->id, c->time, toString(c->result.mode));
@@ -36,7 +31,6 @@ FieldPath catchPath(const PredictParams& params, const RobotCatch& c, const Vec2
 
 }  // namespace
 
-unsigned teamFill(TeamColor team) { return team == TeamColor::kBlue ? 0x1f5fbf : 0xf2c500; }
 
 unsigned verdictColor(PossessionVerdict verdict) {
   switch (verdict) {
@@ -87,7 +81,7 @@ FieldFigure possessionFrameFigure(const PredictParams& params, const OpponentPro
       const detail::pursuit::BallPath path = detail::pursuit::makeBallPath(params, sc);
       FieldPath ball_path;
       ball_path.points = {path.positionAt(0), path.positionAt(path.t_end)};
-      ball_path.color = kBallColor;
+      ball_path.color = kBallPathColour;
       ball_path.width = 2.0;
       ball_path.dashed = true;
       ball_path.arrow = true;

@@ -14,13 +14,11 @@
 #include <string>
 
 #include "ssltool/plot/figure.hpp"
+#include "ssltool/plot/palette.hpp"
 #include "ssltool/predict/possession_timeline.hpp"
 #include "ssltool/predict/possession.hpp"
 
 namespace ssl {
-
-/// The colour of a team's robots: blue 0x1f5fbf, yellow 0xf2c500.
-unsigned teamFill(TeamColor team);
 
 /// The strip colour of a verdict (the same whichever team is ours).
 unsigned verdictColor(PossessionVerdict verdict);

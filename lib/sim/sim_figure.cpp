@@ -6,13 +6,11 @@
 #include <fmt/format.h>
 
 #include "ssltool/core/error.hpp"
+#include "ssltool/plot/palette.hpp"
 
 namespace ssl {
 namespace {
 
-unsigned teamFill(TeamColor team) { return team == TeamColor::kBlue ? 0x1f5fbf : 0xf2c500; }
-unsigned teamLine(TeamColor team) { return team == TeamColor::kBlue ? 0x1f5fbf : 0xc79a00; }
-constexpr unsigned kBallColour = 0xe05a00;
 /// A ball moving further than this between two states was teleported (the referee's placement):
 /// the path breaks there [m].
 constexpr double kTeleportJump_m = 0.5;
@@ -28,7 +26,7 @@ FieldFigure simPathsFigure(const FieldGeometry& field, const std::vector<WorldSt
                              states.front().t, states.back().t);
   // The ball's path, in pieces between teleports.
   FieldPath ball;
-  ball.color = kBallColour;
+  ball.color = kBallPathColour;
   ball.width = 2.5;
   bool named = false;
   const auto flushBall = [&] {
