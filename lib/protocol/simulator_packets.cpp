@@ -375,4 +375,215 @@ std::string encodeSimulatorResponse(const std::vector<SimulatorErrorInfo>& error
   return wire.SerializeAsString();
 }
 
+// -- the client's side --
+
+namespace {
+
+void refuseIf(const ItemCheck& check) {
+  if (!check.ok()) throw InputError(check.failure());
+}
+
+std::vector<SimulatorErrorInfo> errorsOf(const google::protobuf::RepeatedPtrField<SimulatorError>& wire) {
+  std::vector<SimulatorErrorInfo> out;
+  for (const SimulatorError& e : wire) {
+    SimulatorErrorInfo info{e.code(), e.message(), std::nullopt};
+    if (e.has_unsupported_capability()) {
+      switch (e.unsupported_capability()) {
+        case SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY:
+          info.unsupported_capability = SimulatorCapability::kMoveWheelVelocity;
+          break;
+        case SIMULATOR_CAPABILITY_MOVE_LOCAL_VELOCITY:
+          info.unsupported_capability = SimulatorCapability::kMoveLocalVelocity;
+          break;
+        case SIMULATOR_CAPABILITY_MOVE_GLOBAL_VELOCITY:
+          info.unsupported_capability = SimulatorCapability::kMoveGlobalVelocity;
+          break;
+        default:
+          info.unsupported_capability = SimulatorCapability::kUnknown;
+          break;
+      }
+    }
+    out.push_back(std::move(info));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string encodeGrSimCommands(const GrSimCommands& commands) {
+  grSim_Packet packet;
+  grSim_Commands& wire = *packet.mutable_commands();
+  const double timestamp = commands.timestamp.value_or(0.0);
+  ItemCheck stamp("grSim_Commands");
+  stamp.range(timestamp, kTimestampRange_s, "s", "timestamp");
+  refuseIf(stamp);
+  wire.set_timestamp(timestamp);
+  wire.set_isteamyellow(commands.team == TeamColor::kYellow);
+  for (std::size_t i = 0; i < commands.robots.size(); ++i) {
+    const GrSimRobotCommand& c = commands.robots[i];
+    ItemCheck check(fmt::format("robot_commands[{}]", i));
+    check.robotId(c.id < 0 ? std::uint64_t{kMaxRobotId} + 1 : static_cast<std::uint64_t>(c.id));
+    check.speed(c.v_R.x(), c.v_R.y(), 0.0, "veltangent,velnormal");
+    check.range(c.omega, kAngularSpeedRange_radps, "rad/s", "velangular");
+    check.range(c.kick_flat, kKickSpeedRange_mps, "m/s", "kickspeedx");
+    check.range(c.kick_chip, kKickSpeedRange_mps, "m/s", "kickspeedz");
+    if (c.wheel_speeds) {
+      for (double w : *c.wheel_speeds) check.range(w, kAngularSpeedRange_radps, "rad/s", "wheel");
+    }
+    refuseIf(check);
+    grSim_Robot_Command& r = *wire.add_robot_commands();
+    r.set_id(static_cast<std::uint32_t>(c.id));
+    r.set_kickspeedx(static_cast<float>(c.kick_flat));
+    r.set_kickspeedz(static_cast<float>(c.kick_chip));
+    r.set_veltangent(static_cast<float>(c.v_R.x()));
+    r.set_velnormal(static_cast<float>(c.v_R.y()));
+    r.set_velangular(static_cast<float>(c.omega));
+    r.set_spinner(c.dribbler);
+    r.set_wheelsspeed(c.wheel_speeds.has_value());
+    if (c.wheel_speeds) {
+      r.set_wheel1(static_cast<float>((*c.wheel_speeds)[0]));
+      r.set_wheel2(static_cast<float>((*c.wheel_speeds)[1]));
+      r.set_wheel3(static_cast<float>((*c.wheel_speeds)[2]));
+      r.set_wheel4(static_cast<float>((*c.wheel_speeds)[3]));
+    }
+  }
+  return packet.SerializeAsString();
+}
+
+std::string encodeRobotControl(const std::vector<SimRobotCommand>& commands) {
+  RobotControl wire;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const SimRobotCommand& c = commands[i];
+    ItemCheck check(fmt::format("robot_commands[{}]", i));
+    check.robotId(c.id < 0 ? std::uint64_t{kMaxRobotId} + 1 : static_cast<std::uint64_t>(c.id));
+    RobotCommand& r = *wire.add_robot_commands();
+    if (c.move) {
+      RobotMoveCommand& m = *r.mutable_move_command();
+      if (const auto* local = std::get_if<SimLocalVelocity>(&*c.move)) {
+        check.speed(local->forward, local->left, 0.0, "local_velocity forward,left");
+        check.range(local->angular, kAngularSpeedRange_radps, "rad/s", "local_velocity angular");
+        m.mutable_local_velocity()->set_forward(static_cast<float>(local->forward));
+        m.mutable_local_velocity()->set_left(static_cast<float>(local->left));
+        m.mutable_local_velocity()->set_angular(static_cast<float>(local->angular));
+      } else if (const auto* global = std::get_if<SimGlobalVelocity>(&*c.move)) {
+        check.speed(global->v_F.x(), global->v_F.y(), 0.0, "global_velocity vel_x,vel_y");
+        check.range(global->angular, kAngularSpeedRange_radps, "rad/s", "global_velocity vel_angular");
+        m.mutable_global_velocity()->set_vel_x(static_cast<float>(global->v_F.x()));
+        m.mutable_global_velocity()->set_vel_y(static_cast<float>(global->v_F.y()));
+        m.mutable_global_velocity()->set_vel_angular(static_cast<float>(global->angular));
+      } else {
+        const auto& w = std::get<SimWheelVelocity>(*c.move);
+        for (double v : {w.front_right, w.back_right, w.back_left, w.front_left}) {
+          check.range(v, kVelocityRange_mps, "m/s", "wheel_velocity");
+        }
+        MoveWheelVelocity& wv = *m.mutable_wheel_velocity();
+        wv.set_front_right(static_cast<float>(w.front_right));
+        wv.set_back_right(static_cast<float>(w.back_right));
+        wv.set_back_left(static_cast<float>(w.back_left));
+        wv.set_front_left(static_cast<float>(w.front_left));
+      }
+    }
+    if (c.kick_speed) {
+      check.range(*c.kick_speed, kKickSpeedRange_mps, "m/s", "kick_speed");
+      r.set_kick_speed(static_cast<float>(*c.kick_speed));
+    }
+    check.range(c.kick_angle / kDeg, kKickAngleRange_deg, "deg", "kick_angle");
+    if (c.kick_angle != 0) r.set_kick_angle(static_cast<float>(c.kick_angle / kDeg));
+    if (c.dribbler_speed) {
+      check.range(*c.dribbler_speed, kDribblerSpeedRange_radps, "rad/s", "dribbler_speed");
+      r.set_dribbler_speed(static_cast<float>(*c.dribbler_speed / kRadpsPerRpm));
+    }
+    refuseIf(check);
+    r.set_id(static_cast<std::uint32_t>(c.id));
+  }
+  return wire.SerializeAsString();
+}
+
+std::string encodeSimulatorCommand(const SimulatorCommandPacket& command) {
+  SimulatorCommand wire;
+  SimulatorControl& control = *wire.mutable_control();
+  if (command.teleport_ball) {
+    const SimTeleportBall& b = *command.teleport_ball;
+    ItemCheck check("teleport_ball");
+    for (const auto& v : {b.x, b.y, b.z}) {
+      if (v) check.range(*v, kPositionRange_m, "m", "position");
+    }
+    check.speed(orZero(b.vx), orZero(b.vy), orZero(b.vz), "vx,vy,vz");
+    refuseIf(check);
+    TeleportBall& w = *control.mutable_teleport_ball();
+    if (b.x) w.set_x(static_cast<float>(*b.x));
+    if (b.y) w.set_y(static_cast<float>(*b.y));
+    if (b.z) w.set_z(static_cast<float>(*b.z));
+    if (b.vx) w.set_vx(static_cast<float>(*b.vx));
+    if (b.vy) w.set_vy(static_cast<float>(*b.vy));
+    if (b.vz) w.set_vz(static_cast<float>(*b.vz));
+    w.set_teleport_safely(b.teleport_safely);
+    w.set_roll(b.roll);
+    w.set_by_force(b.by_force);
+  }
+  for (std::size_t i = 0; i < command.teleport_robots.size(); ++i) {
+    const SimTeleportRobot& t = command.teleport_robots[i];
+    ItemCheck check(fmt::format("teleport_robot[{}]", i));
+    check.robotId(t.id < 0 ? std::uint64_t{kMaxRobotId} + 1 : static_cast<std::uint64_t>(t.id));
+    for (const auto& v : {t.x, t.y}) {
+      if (v) check.range(*v, kPositionRange_m, "m", "position");
+    }
+    if (t.orientation) check.range(*t.orientation, kAngleRange_rad, "rad", "orientation");
+    check.speed(orZero(t.v_x), orZero(t.v_y), 0.0, "v_x,v_y");
+    if (t.v_angular) check.range(*t.v_angular, kAngularSpeedRange_radps, "rad/s", "v_angular");
+    refuseIf(check);
+    TeleportRobot& w = *control.add_teleport_robot();
+    w.mutable_id()->set_id(static_cast<std::uint32_t>(t.id));
+    w.mutable_id()->set_team(t.team == TeamColor::kYellow ? Team::YELLOW : Team::BLUE);
+    if (t.x) w.set_x(static_cast<float>(*t.x));
+    if (t.y) w.set_y(static_cast<float>(*t.y));
+    if (t.orientation) w.set_orientation(static_cast<float>(*t.orientation));
+    if (t.v_x) w.set_v_x(static_cast<float>(*t.v_x));
+    if (t.v_y) w.set_v_y(static_cast<float>(*t.v_y));
+    if (t.v_angular) w.set_v_angular(static_cast<float>(*t.v_angular));
+    if (t.present) w.set_present(*t.present);
+    w.set_by_force(t.by_force);
+  }
+  if (command.simulation_speed) {
+    ItemCheck check("simulation_speed");
+    check.range(*command.simulation_speed, kSimulationSpeedRange, "", "simulation_speed");
+    refuseIf(check);
+    control.set_simulation_speed(static_cast<float>(*command.simulation_speed));
+  }
+  return wire.SerializeAsString();
+}
+
+std::optional<std::vector<GrSimRobotStatus>> decodeRobotsStatus(std::string_view payload) {
+  Robots_Status wire;
+  if (!parseWhole(wire, payload)) return std::nullopt;
+  std::vector<GrSimRobotStatus> out;
+  for (const Robot_Status& s : wire.robots_status()) {
+    if (s.robot_id() < 0 || s.robot_id() > kMaxRobotId) return std::nullopt;
+    out.push_back({s.robot_id(), s.infrared(), s.flat_kick(), s.chip_kick()});
+  }
+  return out;
+}
+
+std::optional<SimRobotControlResponse> decodeRobotControlResponse(std::string_view payload) {
+  RobotControlResponse wire;
+  if (!parseWhole(wire, payload)) return std::nullopt;
+  SimRobotControlResponse out;
+  out.errors = errorsOf(wire.errors());
+  for (const RobotFeedback& f : wire.feedback()) {
+    if (f.id().id() > static_cast<std::uint32_t>(kMaxRobotId)) return std::nullopt;
+    SimRobotFeedback feedback;
+    feedback.team = f.id().team() == Team::YELLOW ? TeamColor::kYellow : TeamColor::kBlue;
+    feedback.id = static_cast<int>(f.id().id());
+    if (f.has_dribbler_ball_contact()) feedback.dribbler_ball_contact = f.dribbler_ball_contact();
+    out.feedback.push_back(feedback);
+  }
+  return out;
+}
+
+std::optional<std::vector<SimulatorErrorInfo>> decodeSimulatorResponse(std::string_view payload) {
+  SimulatorResponse wire;
+  if (!parseWhole(wire, payload)) return std::nullopt;
+  return errorsOf(wire.errors());
+}
+
 }  // namespace ssl

@@ -244,4 +244,35 @@ std::optional<SimulatorCommandPacket> decodeSimulatorCommand(std::string_view pa
 /// A SimulatorResponse carrying `errors`.
 std::string encodeSimulatorResponse(const std::vector<SimulatorErrorInfo>& errors);
 
+// ---------------------------------------------------------------------------------------------
+// The client's side (what a team's software sends a simulator and reads back: run-ai on the
+// network, issue #20; tools and tests): the same types, the other way. An encoder refuses what no
+// decoder above would take (an id outside 0..kMaxRobotId, a value not finite or out of its bounds):
+// InputError naming the item, e.g. "robot_commands[2]: kick_speed: ...".
+
+/// A grSim_Packet carrying `commands` (timestamp 0 when none).
+std::string encodeGrSimCommands(const GrSimCommands& commands);
+
+/// A RobotControl carrying `commands` (the team is the port's it is sent to).
+std::string encodeRobotControl(const std::vector<SimRobotCommand>& commands);
+
+/// A SimulatorCommand with the teleports and the simulation speed of `command` (has_config and
+/// refused are ignored).
+std::string encodeSimulatorCommand(const SimulatorCommandPacket& command);
+
+/// grSim's Robots_Status; nullopt when the payload is not one or an id is outside 0..kMaxRobotId.
+std::optional<std::vector<GrSimRobotStatus>> decodeRobotsStatus(std::string_view payload);
+
+/// A RobotControlResponse as read back.
+struct SimRobotControlResponse {
+  std::vector<SimRobotFeedback> feedback;
+  std::vector<SimulatorErrorInfo> errors;
+};
+
+/// nullopt when the payload is not a RobotControlResponse or a feedback's id is outside 0..kMaxRobotId.
+std::optional<SimRobotControlResponse> decodeRobotControlResponse(std::string_view payload);
+
+/// The errors of a SimulatorResponse; nullopt when the payload is not one.
+std::optional<std::vector<SimulatorErrorInfo>> decodeSimulatorResponse(std::string_view payload);
+
 }  // namespace ssl

@@ -547,3 +547,103 @@ TEST_CASE("a SimulatorResponse carries the errors and parses back") {
 
 }  // namespace
 }  // namespace ssl
+
+// The client's side: what the encoders write, the server's decoders read back as it was (values a
+// float holds exactly), and what the server answers, the client's decoders read.
+namespace ssl {
+namespace {
+
+TEST_CASE("grSim commands and robot control round-trip through the client's encoders and the server's decoders") {
+  GrSimCommands g;
+  g.team = TeamColor::kYellow;
+  g.timestamp = 2.5;
+  g.robots.push_back({3, Vec2(1.25, -0.5), 2.0, std::nullopt, 4.5, 0.0, true});
+  g.robots.push_back({7, Vec2::Zero(), 0.0, std::array<double, 4>{1, -2, 3.5, -4}, 0.0, 2.0, false});
+  const std::optional<GrSimPacket> back = decodeGrSimPacket(encodeGrSimCommands(g));
+  REQUIRE(back);
+  REQUIRE(back->commands);
+  CHECK(back->commands->team == TeamColor::kYellow);
+  CHECK(back->commands->timestamp == 2.5);
+  REQUIRE(back->commands->robots.size() == 2);
+  CHECK(back->commands->robots[0] == g.robots[0]);
+  CHECK(back->commands->robots[1] == g.robots[1]);
+  CHECK(back->refused.empty());
+
+  std::vector<SimRobotCommand> rc(3);
+  rc[0].id = 0;
+  rc[0].move = SimLocalVelocity{1.5, 0.25, -1.0};
+  rc[0].kick_speed = 4.0;
+  rc[1].id = 1;
+  rc[1].move = SimGlobalVelocity{Vec2(-0.5, 0.75), 0.5};
+  rc[1].dribbler_speed = 60 * 2 * kPi / 60;  // 60 rpm
+  rc[2].id = 15;
+  rc[2].move = SimWheelVelocity{0.5, -0.5, 0.25, -0.25};
+  rc[2].kick_speed = 3.0;
+  rc[2].kick_angle = 45 * kDeg;
+  const std::optional<SimRobotControl> control = decodeRobotControl(encodeRobotControl(rc));
+  REQUIRE(control);
+  REQUIRE(control->commands.size() == 3);
+  CHECK(control->refused.empty());
+  CHECK(control->commands[0] == rc[0]);
+  CHECK(std::get<SimGlobalVelocity>(*control->commands[1].move) == std::get<SimGlobalVelocity>(*rc[1].move));
+  CHECK(*control->commands[1].dribbler_speed == Approx(*rc[1].dribbler_speed).epsilon(kFloatRel));
+  CHECK(std::get<SimWheelVelocity>(*control->commands[2].move) == std::get<SimWheelVelocity>(*rc[2].move));
+  CHECK(control->commands[2].kick_angle == Approx(45 * kDeg).epsilon(kFloatRel));
+}
+
+TEST_CASE("the client's encoders refuse what no simulator would take, naming the item") {
+  GrSimCommands g;
+  g.robots.push_back({16, Vec2::Zero(), 0, std::nullopt, 0, 0, false});
+  CHECK_THROWS_WITH(encodeGrSimCommands(g), Catch::Contains("robot_commands[0]: id"));
+  g.robots[0].id = 1;
+  g.robots[0].omega = kNaN;
+  CHECK_THROWS_WITH(encodeGrSimCommands(g), Catch::Contains("velangular"));
+  std::vector<SimRobotCommand> rc(1);
+  rc[0].kick_speed = -1;
+  CHECK_THROWS_WITH(encodeRobotControl(rc), Catch::Contains("kick_speed"));
+  SimulatorCommandPacket c;
+  c.simulation_speed = 1e9;
+  CHECK_THROWS_AS(encodeSimulatorCommand(c), InputError);
+}
+
+TEST_CASE("a teleport and a speed round-trip; the server's answers read back on the client's side") {
+  SimulatorCommandPacket c;
+  SimTeleportBall b;
+  b.x = 0.5;
+  b.y = -1.25;
+  b.vx = 1.0;
+  b.teleport_safely = true;
+  c.teleport_ball = b;
+  SimTeleportRobot t;
+  t.team = TeamColor::kYellow;
+  t.id = 4;
+  t.x = 2.0;
+  t.y = 1.0;
+  t.orientation = 0.5;
+  t.present = true;
+  c.teleport_robots.push_back(t);
+  c.simulation_speed = 2.0;
+  const std::optional<SimulatorCommandPacket> back = decodeSimulatorCommand(encodeSimulatorCommand(c));
+  REQUIRE(back);
+  CHECK(*back->teleport_ball == b);
+  REQUIRE(back->teleport_robots.size() == 1);
+  CHECK(back->teleport_robots[0] == t);
+  CHECK(back->simulation_speed == 2.0);
+
+  const std::vector<GrSimRobotStatus> status{{0, true, false, true}, {5, false, true, false}};
+  CHECK(decodeRobotsStatus(encodeRobotsStatus(status)) == status);
+  const std::vector<SimRobotFeedback> feedback{{TeamColor::kBlue, 2, true}, {TeamColor::kBlue, 3, std::nullopt}};
+  const std::vector<SimulatorErrorInfo> errors{
+      {std::string(kSimErrorUnsupportedVelocity), "no wheels here", SimulatorCapability::kMoveWheelVelocity}};
+  const std::optional<SimRobotControlResponse> response =
+      decodeRobotControlResponse(encodeRobotControlResponse(feedback, errors));
+  REQUIRE(response);
+  CHECK(response->feedback == feedback);
+  CHECK(response->errors == errors);
+  CHECK(decodeSimulatorResponse(encodeSimulatorResponse(errors)) == errors);
+  CHECK_FALSE(decodeRobotsStatus("\xff\xff"));
+  CHECK_FALSE(decodeRobotControlResponse("\xff\xff"));
+}
+
+}  // namespace
+}  // namespace ssl
