@@ -94,7 +94,7 @@ ssl_add_test(signal_cli_test cli/signal_cli_test.cpp support/run_ssltool.cpp)
 add_dependencies(signal_cli_test ssltool)
 
 add_executable(firmware_test firmware/yaw_correction_test.cpp firmware/angle_planner_test.cpp firmware/velocity_pid_test.cpp
-  firmware/sha2_test.cpp)
+  firmware/sha2_test.cpp firmware/ed25519_test.cpp)
 target_link_libraries(firmware_test PRIVATE ssl::firmware ssl_test_main ssl_warnings)
 ssl_test_needs_tmpdir(firmware_test)
 catch_discover_tests(firmware_test TEST_PREFIX "firmware_test:" WORKING_DIRECTORY ${SSL_TEST_TMPDIR}
