@@ -33,6 +33,7 @@ find_package(simdjson 3 REQUIRED)  # the JSON Lines batches' parser (lib/core, l
 find_package(box2d 2.4 REQUIRED)  # the simulator's rigid-body contacts (lib/sim/physics; privately)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)  # flash's keys and signatures (lib/flash; privately)
 if(NOT Protobuf_PROTOC_EXECUTABLE)
   message(FATAL_ERROR "protoc not found: install Debian's protobuf-compiler")
 endif()

@@ -94,6 +94,8 @@ ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim pr
 ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp baseline_ai.cpp USES model)
 # A match on the built-in simulator: the simulation, a tracker a team, the teams' AIs.
 ssl_module(match SOURCES match.cpp match_series.cpp USES sim world strategy protocol)
+# The host side of flashing (issue #21): so far the keys and signatures, on libsodium.
+ssl_module(flash SOURCES signing.cpp USES core PRIVATE_LINK PkgConfig::SODIUM)
 # The composition root of the parameters: Params, made of the sections the modules declare.
 ssl_module(params SOURCES params.cpp USES model predict pass dribbler imu world sim)
 
