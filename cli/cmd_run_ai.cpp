@@ -18,6 +18,7 @@
 #include "ssltool/match/match.hpp"
 #include "ssltool/match/match_series.hpp"
 #include "ssltool/strategy/baseline_ai.hpp"
+#include "ssltool/strategy/ssltool_ai.hpp"
 
 namespace ssl::cli {
 namespace {
@@ -54,9 +55,10 @@ Series (--matches N --jobs J): N matches of seeds seed .. seed+N-1, J at once (0
 std::unique_ptr<TeamAi> makeTeam(const std::string& name, const TeamSide& side, const Params& params, const char* option) {
   if (name == "chaser") return makeChaserAi(side, params.field, params.robot);
   if (name == "idle") return makeIdleAi(side);
-  if (name == "ssltool" || (name.size() > 4 && name.ends_with(".lua"))) {
+  if (name == "ssltool") return makeSsltoolAi(side, params.field, params.robot, params.strategy);
+  if (name.size() > 4 && name.ends_with(".lua")) {
     throw NotLandedError(fmt::format("'run-ai' has not landed yet (issue #19) for {} {}: the teams that play now are "
-                                     "chaser and idle; nothing was computed",
+                                     "ssltool, chaser and idle; nothing was computed",
                                      option, name));
   }
   throw InputError(fmt::format("{}: expected ssltool, chaser, idle or a FILE.lua, got '{}'", option, name));

@@ -90,12 +90,14 @@ ssl_module(sim SOURCES camera_model.cpp sim_params.cpp physics.cpp referee_param
 ssl_embed_params(sim kSimParamsJson=data/params/sim.json kRefereeParamsJson=data/params/referee.json)
 ssl_module(pipeline SOURCES log_world.cpp capture_steps.cpp capture_time_check.cpp USES logfile net protocol world sim)
 ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim protocol logfile)
-# The strategy (issue #19): so far the role matching of the execution layer.
-ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp baseline_ai.cpp USES model)
+# The strategy (issue #19): the ssltool AI in the paper's layers, the baselines, the role matching.
+ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp baseline_ai.cpp strategy_params.cpp game_state.cpp
+  motion.cpp roles.cpp skills.cpp ssltool_ai.cpp USES model)
+ssl_embed_params(strategy kStrategyParamsJson=data/params/strategy.json)
 # A match on the built-in simulator: the simulation, a tracker a team, the teams' AIs.
 ssl_module(match SOURCES match.cpp match_series.cpp USES sim world strategy protocol)
 # The composition root of the parameters: Params, made of the sections the modules declare.
-ssl_module(params SOURCES params.cpp USES model predict pass dribbler imu world sim)
+ssl_module(params SOURCES params.cpp USES model predict pass dribbler imu world sim strategy)
 
 if(SSL_HAVE_CUDA)
   # The heatmap and pass field kernels run the SSL_HD headers of core/, model/, predict/, pass/ and compute/ on the

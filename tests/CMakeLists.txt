@@ -69,7 +69,7 @@ ssl_add_test(dribbler_test dribbler/dribbler_params_test.cpp dribbler/contact_mo
 ssl_add_test(imu_test imu/yaw_calibration_test.cpp imu/imu_csv_test.cpp)
 ssl_add_test(trackline_test imu/trackline_params_test.cpp imu/trackline_sim_test.cpp)
 ssl_add_test(world_test world/tracker_params_test.cpp world/tracker_test.cpp world/ball_filter_test.cpp world/robot_filter_test.cpp world/cv_covariance_test.cpp)
-ssl_add_test(strategy_test strategy/assignment_test.cpp)
+ssl_add_test(strategy_test strategy/assignment_test.cpp strategy/ssltool_ai_test.cpp)
 ssl_add_test(match_test match/match_test.cpp)
 ssl_add_test(sim_test sim/camera_model_test.cpp sim/physics_test.cpp sim/referee_test.cpp sim/simulation_test.cpp
   sim/sim_script_json_test.cpp sim/wheel_kinematics_test.cpp)

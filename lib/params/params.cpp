@@ -32,6 +32,7 @@ void forEachSection(P& params, F&& f) {
   f(params.tracker, trackerParamsSection());
   f(params.sim, simParamsSection());
   f(params.referee, refereeParamsSection());
+  f(params.strategy, strategyParamsSection());
 }
 
 std::vector<std::string_view> sectionNames() {

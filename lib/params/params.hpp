@@ -25,6 +25,7 @@
 #include "ssltool/predict/predict_params.hpp"
 #include "ssltool/sim/sim_params.hpp"
 #include "ssltool/sim/referee_params.hpp"
+#include "ssltool/strategy/strategy_params.hpp"
 #include "ssltool/world/tracker_params.hpp"
 
 namespace ssl {
@@ -39,6 +40,7 @@ struct Params : PredictParams {
   TrackerParams tracker;
   SimParams sim;
   RefereeParams referee;
+  StrategyParams strategy;
 
   /// The compiled-in defaults with Division A's field.
   static Params defaults();

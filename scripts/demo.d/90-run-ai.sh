@@ -1,15 +1,15 @@
-# Sourced by scripts/demo: one match on the built-in simulator with its referee (issue #19, so far
-# the baselines: chaser against chaser, 60 s, Division A) -> out/run-ai/. Prints the report's
+# Sourced by scripts/demo: one match on the built-in simulator with its referee (issue #19): the
+# ssltool AI (blue) against chaser (yellow), 60 s, Division B -> out/run-ai/. Prints the report's
 # section. Expects $tool.
 mkdir -p out/run-ai
 echo
 echo "## run-ai: a match on the built-in simulator"
 echo
-echo "chaser (blue) against chaser (yellow), 60 s, seed 1, Division A, the built-in referee; each team"
+echo "ssltool (blue) against chaser (yellow), 60 s, seed 1, Division B, the built-in referee; each team"
 echo "sees the match through its own tracker fed by the simulated vision."
 echo
 echo '```'
-"$tool" run-ai --blue chaser --yellow chaser --duration 60 --seed 1 \
+"$tool" run-ai --blue ssltool --yellow chaser --duration 60 --seed 1 --division B \
   --record out/run-ai/match.log.gz --report out/run-ai/report.json
 echo '```'
 echo

@@ -66,16 +66,23 @@ TEST_CASE("run-ai --matches: a report a match, seeds counted up, the summary of 
   CHECK(record.exit_code == 2);
 }
 
-TEST_CASE("run-ai refuses bad teams and durations with exit 2; the ssltool strategy has not landed", "[cli][run-ai]") {
+TEST_CASE("run-ai refuses bad teams and durations with exit 2; Lua teams have not landed", "[cli][run-ai]") {
   const RunResult nosuch = runSsltool("run-ai --blue nosuch");
   CHECK(nosuch.exit_code == 2);
   CHECK(nosuch.err == "ssltool run-ai: error: --blue: expected ssltool, chaser, idle or a FILE.lua, got 'nosuch'\n");
   const RunResult zero = runSsltool("run-ai --blue chaser --duration 0");
   CHECK(zero.exit_code == 2);
   CHECK(zero.err.find("--duration") != std::string::npos);
-  const RunResult ours = runSsltool("run-ai --yellow idle");
-  CHECK(ours.exit_code == 1);
-  CHECK(ours.err.find("has not landed yet (issue #19)") != std::string::npos);
+  const RunResult lua = runSsltool("run-ai --blue team.lua");
+  CHECK(lua.exit_code == 1);
+  CHECK(lua.err.find("has not landed yet (issue #19)") != std::string::npos);
+}
+
+TEST_CASE("run-ai plays the ssltool AI by default (blue, against chaser)", "[cli][run-ai]") {
+  const RunResult r = runSsltool("run-ai --duration 10 --division B --json");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("\"ssltool\"") != std::string::npos);
+  CHECK(r.out.find("\"chaser\"") != std::string::npos);
 }
 
 }  // namespace

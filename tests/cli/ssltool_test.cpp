@@ -91,7 +91,7 @@ TEST_CASE("a bad --params file is refused the same way by every subcommand", "[c
 
 TEST_CASE("a subcommand that has not landed says so and exits 1", "[cli]") {
   // Only the subcommands whose issues are still open; a landed one produces real output instead.
-  for (const char* name : {"run-ai", "flash"}) {
+  for (const char* name : {"flash"}) {
     CAPTURE(name);
     const RunResult r = runSsltool(name);
     CHECK(r.exit_code == 1);

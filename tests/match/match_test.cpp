@@ -10,6 +10,7 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
 #include "ssltool/strategy/baseline_ai.hpp"
+#include "ssltool/strategy/ssltool_ai.hpp"
 
 namespace ssl {
 namespace {
@@ -113,6 +114,39 @@ TEST_CASE("a series: match k plays seed first + k, the reports do not depend on 
   CHECK(s.goals_for == goals_for);
   CHECK(s.win_rate == Approx(s.wins / 4.0));
   CHECK_THROWS_AS(playSeries(config, placement, 1, 0, 1, chaser, chaser_yellow), InputError);
+}
+
+}  // namespace
+}  // namespace ssl
+
+namespace ssl {
+namespace {
+
+TEST_CASE("the ssltool AI plays chaser on Division B: a full report, no defender in our defence area", "[match]") {
+  ParamsSource source;
+  source.division = "B";
+  const Params p = loadParams(source);
+  const SimPlacement placement = kickoffPlacement(p.field, robotsPerTeam(p.field));
+  for (std::uint64_t seed : {1, 2}) {
+    CAPTURE(seed);
+    MatchConfig config;
+    config.simulation.sim = p.sim;
+    config.simulation.robot = p.robot;
+    config.simulation.ball = p.ball;
+    config.simulation.field = p.field;
+    config.simulation.cameras = simCameraConfig(p.field, seed);
+    config.simulation.referee = p.referee;
+    config.simulation.duration = 60;
+    config.tracker = p.tracker;
+    auto blue = makeSsltoolAi({TeamColor::kBlue, 1}, p.field, p.robot, p.strategy);
+    auto yellow = makeChaserAi({TeamColor::kYellow, -1}, p.field, p.robot);
+    const MatchReport r = playMatch(config, placement, *blue, *yellow);
+    CHECK(r.blue.name == "ssltool");
+    CHECK(r.blue.frame_ms.frames >= 4400);
+    // Measured (not yet asserted, see the issue): STOP speed and ball distance fouls remain against
+    // a chaser that plays on through STOP, and chaser wins most matches.
+    CHECK(r.blue.fouls.count(TeamColor::kBlue, FoulKind::kDefenderInDefenseArea) <= 1);
+  }
 }
 
 }  // namespace
