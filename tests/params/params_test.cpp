@@ -84,7 +84,7 @@ TEST_CASE("bad overlays are refused naming the file, the key and the value", "[p
   CHECK(overlayError(json::parse(R"({"robot": {"vmax": 3}})")) ==
         "--params p.json: robot.vmax: unknown key (robot has: v_max, a_max)");
   CHECK(overlayError(json::parse(R"({"robots": {}})")) ==
-        "--params p.json: robots: unknown section (expected ball, robot, pursuit, field, dribbler, trackline, possession, pass, tracker, sim or referee)");
+        "--params p.json: robots: unknown section (expected ball, robot, pursuit, field, dribbler, trackline, possession, pass, tracker, sim, referee or strategy)");
   CHECK(overlayError(json::parse(R"({"robot": 3})")) == "--params p.json: robot: expected an object, got 3");
   CHECK(overlayError(json::parse(R"({"robot": {"v_max": true}})")) ==
         "--params p.json: robot.v_max: expected a positive number, got true");
@@ -169,7 +169,7 @@ TEST_CASE("every key is documented with a unit and a rule", "[params]") {
   }
   // In the order of --help: every section's numbers, then the lists.
   CHECK(paramSpecs().front().key == "ball.acc_slide");
-  CHECK(paramSpecs()[paramSpecs().size() - 2].key == "referee.max_robots");
+  CHECK(paramSpecs()[paramSpecs().size() - 2].key == "strategy.push_speed");
   CHECK(paramSpecs().back().key == "dribbler.M");
 }
 
@@ -223,7 +223,7 @@ TEST_CASE("a Params is the prediction's parameters with the other sections", "[p
   const PredictParams& prediction = p;
   CHECK(&prediction.ball == &p.ball);
   CHECK(prediction.field.length == 12.0);
-  CHECK(toJson(p).size() == 11);  // ball, robot, pursuit, field, dribbler, trackline, possession, pass, tracker, sim, referee
+  CHECK(toJson(p).size() == 12);  // ball, robot, pursuit, field, dribbler, trackline, possession, pass, tracker, sim, referee, strategy
   CHECK(p.referee.half_duration == 300.0);  // data/params/referee.json: the game controller's 5 min
 }
 
