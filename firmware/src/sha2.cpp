@@ -49,6 +49,30 @@ void store64(std::uint8_t* p, std::uint64_t v) {
   for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (56 - 8 * i));
 }
 
+/// Feeds `data` to `block` in whole blocks of N bytes: straight from `data` where a block lies whole
+/// in it, else through `buffer`, which holds `buffered` bytes of the next block between calls.
+template <std::size_t N, class Block>
+void feedBlocks(std::uint8_t (&buffer)[N], std::size_t& buffered, const std::uint8_t* data, std::size_t size,
+                Block&& block) {
+  while (size > 0) {
+    if (buffered == 0 && size >= N) {
+      block(data);
+      data += N;
+      size -= N;
+      continue;
+    }
+    const std::size_t take = size < N - buffered ? size : N - buffered;
+    for (std::size_t i = 0; i < take; ++i) buffer[buffered + i] = data[i];
+    buffered += take;
+    data += take;
+    size -= take;
+    if (buffered == N) {
+      block(buffer);
+      buffered = 0;
+    }
+  }
+}
+
 }  // namespace
 
 Sha256::Sha256() { reset(); }
@@ -95,23 +119,7 @@ void Sha256::block(const std::uint8_t* p) {
 
 void Sha256::update(const std::uint8_t* data, std::size_t size) {
   length_ += size;
-  while (size > 0) {
-    if (buffered_ == 0 && size >= 64) {
-      block(data);
-      data += 64;
-      size -= 64;
-      continue;
-    }
-    const std::size_t take = size < 64 - buffered_ ? size : 64 - buffered_;
-    for (std::size_t i = 0; i < take; ++i) buffer_[buffered_ + i] = data[i];
-    buffered_ += take;
-    data += take;
-    size -= take;
-    if (buffered_ == 64) {
-      block(buffer_);
-      buffered_ = 0;
-    }
-  }
+  feedBlocks(buffer_, buffered_, data, size, [this](const std::uint8_t* p) { block(p); });
 }
 
 void Sha256::finish(std::uint8_t (&digest)[kSha256DigestBytes]) {
@@ -170,23 +178,7 @@ void Sha512::block(const std::uint8_t* p) {
 
 void Sha512::update(const std::uint8_t* data, std::size_t size) {
   length_ += size;
-  while (size > 0) {
-    if (buffered_ == 0 && size >= 128) {
-      block(data);
-      data += 128;
-      size -= 128;
-      continue;
-    }
-    const std::size_t take = size < 128 - buffered_ ? size : 128 - buffered_;
-    for (std::size_t i = 0; i < take; ++i) buffer_[buffered_ + i] = data[i];
-    buffered_ += take;
-    data += take;
-    size -= take;
-    if (buffered_ == 128) {
-      block(buffer_);
-      buffered_ = 0;
-    }
-  }
+  feedBlocks(buffer_, buffered_, data, size, [this](const std::uint8_t* p) { block(p); });
 }
 
 void Sha512::finish(std::uint8_t (&digest)[kSha512DigestBytes]) {

@@ -9,17 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "ssltool/compute/backends.hpp"
+#include "support/files.hpp"
 #include "support/run_ssltool.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ssl::test {
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 }  // namespace
 
 TEST_CASE("heatmap writes PNG and SVG and CSV and a JSON sidecar per map", "[cli][heatmap]") {
@@ -33,14 +28,14 @@ TEST_CASE("heatmap writes PNG and SVG and CSV and a JSON sidecar per map", "[cli
     for (const char* ext : {".png", ".svg", ".csv", ".json"}) {
       CHECK(std::filesystem::exists(dir + "/" + name + ext));
     }
-    const nlohmann::json side = nlohmann::json::parse(slurp(dir + "/" + name + ".json"));
+    const nlohmann::json side = nlohmann::json::parse(readFile(dir + "/" + name + ".json"));
     CHECK(side["grid"]["nx"] == 21);
     CHECK(side["grid"]["ny"] == 21);
     CHECK(side["backend"] == (backendInfo().cuda_devices > 0 ? "cuda" : "omp"));  // --backend auto
     CHECK(side["compute_seconds"].get<double>() >= 0.0);
     CHECK(side["threads"].get<int>() >= 1);
     CHECK(side["mode"] == "pursuit");
-    const std::string csv = slurp(dir + "/" + name + ".csv");
+    const std::string csv = readFile(dir + "/" + name + ".csv");
     CHECK(csv.rfind("x,y,time\n", 0) == 0);
     std::size_t lines = 0, empty = 0;
     std::istringstream in(csv);

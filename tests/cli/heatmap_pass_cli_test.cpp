@@ -9,18 +9,12 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/files.hpp"
 #include "support/run_ssltool.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ssl::test {
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kState = std::string(SSL_SOURCE_DIR) + "/data/states/pass_state.json";
 
@@ -36,14 +30,14 @@ TEST_CASE("heatmap --function pass writes the field's four files with its parts"
     REQUIRE(r.exit_code == 0);
     CHECK(r.err.empty());
     for (const char* ext : {".png", ".svg", ".csv", ".json"}) CHECK(std::filesystem::exists(dir + "/" + function + ext));
-    const nlohmann::json side = nlohmann::json::parse(slurp(dir + "/" + function + ".json"));
+    const nlohmann::json side = nlohmann::json::parse(readFile(dir + "/" + function + ".json"));
     // The playing area at 10 cm: 120 x 90 cells in Division A.
     CHECK(side["grid"]["nx"] == 120);
     CHECK(side["grid"]["ny"] == 90);
     CHECK(side["function"] == function);
     CHECK(side["backend"] == "omp");
     CHECK(side["carrier"] == 6);  // our robot nearest to the ball
-    const std::string csv = slurp(dir + "/" + function + ".csv");
+    const std::string csv = readFile(dir + "/" + function + ".csv");
     const std::string header = csv.substr(0, csv.find('\n'));
     if (function == "pass") {
       CHECK(header == "x,y,score,margin,ball_time,receiver_time,interception_margin,shot_angle,kick_speed,chip,receiver");

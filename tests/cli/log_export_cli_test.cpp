@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/files.hpp"
 #include "support/run_ssltool.hpp"
 #include "support/temp_dir.hpp"
 
@@ -34,10 +35,6 @@ std::vector<std::string> linesOf(const std::string& text) {
   return lines;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // The full tracked export of the sample log, run once.
 const std::vector<std::string>& sampleLines() {
@@ -102,7 +99,7 @@ TEST_CASE("log export output feeds possession --input line for line") {
   const test::TempDir tmp("log_export_possession");
   const std::string& dir = tmp.string();
   REQUIRE(test::runSsltool("log export '" + kSample + "' --jsonl --from 4 --to 4.5 --output " + dir + "/w.jsonl").exit_code == 0);
-  const std::vector<std::string> states = linesOf(slurp(dir + "/w.jsonl"));
+  const std::vector<std::string> states = linesOf(test::readFile(dir + "/w.jsonl"));
   REQUIRE(states.size() > 100);
   // --precision full: each verdict's t is its state's, every digit (rounded, it would be to 1 µs).
   const test::RunResult r = test::runSsltool("possession --input " + dir + "/w.jsonl --team blue --precision full");
@@ -203,7 +200,7 @@ TEST_CASE("log export --output writes the file atomically and exits 2 for a file
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.empty());
   CHECK(r.err.find("states written") != std::string::npos);
-  const std::vector<std::string> lines = linesOf(slurp(dir + "/states.jsonl"));
+  const std::vector<std::string> lines = linesOf(test::readFile(dir + "/states.jsonl"));
   REQUIRE(lines.size() == (sampleLines().size() + 49) / 50);
   CHECK(lines[1] == sampleLines()[50]);
 
@@ -220,7 +217,7 @@ TEST_CASE("log export of a cut log writes the states before the damage and exits
   const std::string& dir = tmp.string();
   const std::string whole = dir + "/whole.log";
   REQUIRE(test::runSsltool("log generate '" + whole + "' --duration 3").exit_code == 0);
-  const std::string bytes = slurp(whole);
+  const std::string bytes = test::readFile(whole);
   std::ofstream(dir + "/cut.log", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 6 / 10));
 
   const test::RunResult full = test::runSsltool("log export '" + whole + "' --jsonl");
@@ -229,7 +226,7 @@ TEST_CASE("log export of a cut log writes the states before the damage and exits
   const test::RunResult cut = test::runSsltool("log export '" + dir + "/cut.log' --jsonl --output '" + dir + "/cut.jsonl'");
   CHECK(cut.exit_code == 1);
   CHECK(cut.err.find("cut short") != std::string::npos);
-  const std::vector<std::string> before = linesOf(slurp(dir + "/cut.jsonl"));
+  const std::vector<std::string> before = linesOf(test::readFile(dir + "/cut.jsonl"));
   REQUIRE(before.size() > all.size() / 2);
   REQUIRE(before.size() < all.size());
   for (std::size_t i = 0; i < before.size(); ++i) REQUIRE(before[i] == all[i]);
@@ -245,8 +242,8 @@ TEST_CASE("log generate is deterministic and makes the committed sample log") {
   REQUIRE(test::runSsltool("log generate '" + dir + "/a.log.gz' --duration 2 --seed 7").exit_code == 0);
   REQUIRE(test::runSsltool("log generate '" + dir + "/b.log.gz' --duration 2 --seed 7").exit_code == 0);
   REQUIRE(test::runSsltool("log generate '" + dir + "/c.log.gz' --duration 2 --seed 8").exit_code == 0);
-  CHECK(slurp(dir + "/a.log.gz") == slurp(dir + "/b.log.gz"));
-  CHECK(slurp(dir + "/a.log.gz") != slurp(dir + "/c.log.gz"));
+  CHECK(test::readFile(dir + "/a.log.gz") == test::readFile(dir + "/b.log.gz"));
+  CHECK(test::readFile(dir + "/a.log.gz") != test::readFile(dir + "/c.log.gz"));
   CHECK(test::runSsltool("log generate '" + dir + "/d.log' --duration 0").exit_code == 2);
   CHECK_FALSE(std::filesystem::exists(dir + "/d.log"));
 
@@ -289,7 +286,7 @@ TEST_CASE("log export shows a progress line on a terminal only") {
   const std::string command = std::string("script -qec \"'") + SSLTOOL_BINARY + "' " + args + "\" " + log +
                               " >/dev/null 2>&1 </dev/null";
   REQUIRE(std::system(command.c_str()) == 0);
-  const std::string shown = slurp(log);
+  const std::string shown = test::readFile(log);
   CHECK(shown.find("\rlog export: 512 states, t ") != std::string::npos);
   // Not a terminal: the summary line alone.
   const test::RunResult piped = test::runSsltool(args);
