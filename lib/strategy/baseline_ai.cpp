@@ -65,6 +65,23 @@ class ChaserAi final : public TeamAi {
     std::vector<RobotOrder> orders;
     if (!state.ball) return orders;
     const Vec2 ball = state.ball->pos;
+    // The referee's stoppages bind even a baseline: in HALT it stands (no orders), in STOP and ball
+    // placement it backs off to tuning_.stop_distance_m from the ball at tuning_.stop_speed_mps.
+    const std::string_view command = state.referee ? std::string_view(state.referee->command) : std::string_view();
+    if (command == "HALT" || command.starts_with("TIMEOUT")) return orders;
+    if (command == "STOP" || command.starts_with("BALL_PLACEMENT")) {
+      for (const RobotState& r : state.robots) {
+        if (r.team != side_.us) continue;
+        RobotOrder o;
+        o.id = r.id;
+        const Vec2 away = r.pos - ball;
+        if (away.norm() < tuning_.stop_distance_m) {
+          o.v_F = tuning_.stop_speed_mps * (away.norm() > 0 ? Vec2(away.normalized()) : Vec2(-side_.attack_sign, 0));
+        }
+        orders.push_back(o);
+      }
+      return orders;
+    }
     const Vec2 goal = aimPoint(state, ball);
     const Vec2 to_goal = goal - ball;
     const Vec2 dir = to_goal.norm() > 0 ? Vec2(to_goal.normalized()) : Vec2(side_.attack_sign, 0);

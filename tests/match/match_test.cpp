@@ -122,7 +122,7 @@ TEST_CASE("a series: match k plays seed first + k, the reports do not depend on 
 namespace ssl {
 namespace {
 
-TEST_CASE("the ssltool AI plays chaser on Division B: a full report, no defender in our defence area", "[match]") {
+TEST_CASE("the ssltool AI plays chaser on Division B: no foul of ours in STOP, at their free kicks or in our defence area", "[match]") {
   ParamsSource source;
   source.division = "B";
   const Params p = loadParams(source);
@@ -143,9 +143,13 @@ TEST_CASE("the ssltool AI plays chaser on Division B: a full report, no defender
     const MatchReport r = playMatch(config, placement, *blue, *yellow);
     CHECK(r.blue.name == "ssltool");
     CHECK(r.blue.frame_ms.frames >= 4400);
-    // Measured (not yet asserted, see the issue): STOP speed and ball distance fouls remain against
-    // a chaser that plays on through STOP, and chaser wins most matches.
-    CHECK(r.blue.fouls.count(TeamColor::kBlue, FoulKind::kDefenderInDefenseArea) <= 1);
+    // The rules of issue #19's point 3 that the referee counts: none broken over a whole match.
+    // (Not asserted, see the issue's note: the ball-speed fouls, 0 to 3 a match, where a kick
+    // at 6 m/s leaves faster with the robot's own speed, and who wins: chaser, most matches.)
+    CHECK(r.blue.fouls.count(TeamColor::kBlue, FoulKind::kStopSpeed) == 0);
+    CHECK(r.blue.fouls.count(TeamColor::kBlue, FoulKind::kStopBallDistance) == 0);
+    CHECK(r.blue.fouls.count(TeamColor::kBlue, FoulKind::kFreeKickDistance) == 0);
+    CHECK(r.blue.fouls.count(TeamColor::kBlue, FoulKind::kDefenderInDefenseArea) == 0);
   }
 }
 
