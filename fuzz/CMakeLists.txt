@@ -17,7 +17,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/lib ${PROJECT_BINARY_DIR}/lib EXCLUDE_FRO
 # The modules the targets read with, in one archive: each target links only the objects it uses.
 add_library(ssl_fuzz_lib STATIC)
 target_link_libraries(ssl_fuzz_lib PUBLIC ssl_core ssl_formats ssl_model ssl_plot ssl_predict ssl_dribbler ssl_imu
-                      ssl_world ssl_sim ssl_params ssl_protocol ssl_net ssl_logfile)
+                      ssl_world ssl_sim ssl_pass ssl_strategy ssl_params ssl_protocol ssl_net ssl_logfile)
 set_target_properties(ssl_fuzz_lib PROPERTIES LINKER_LANGUAGE CXX)
 
 function(ssl_add_fuzzer name)
