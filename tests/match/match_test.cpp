@@ -129,15 +129,7 @@ TEST_CASE("the ssltool AI plays chaser on Division B: no foul of ours in STOP, a
   const SimPlacement placement = kickoffPlacement(p.field, robotsPerTeam(p.field));
   for (std::uint64_t seed : {1, 2}) {
     CAPTURE(seed);
-    MatchConfig config;
-    config.simulation.sim = p.sim;
-    config.simulation.robot = p.robot;
-    config.simulation.ball = p.ball;
-    config.simulation.field = p.field;
-    config.simulation.cameras = simCameraConfig(p.field, seed);
-    config.simulation.referee = p.referee;
-    config.simulation.duration = 60;
-    config.tracker = p.tracker;
+    const MatchConfig config = matchConfig(p, 60, seed);
     auto blue = makeSsltoolAi({TeamColor::kBlue, 1}, p.field, p.robot, p.strategy);
     auto yellow = makeChaserAi({TeamColor::kYellow, -1}, p.field, p.robot);
     const MatchReport r = playMatch(config, placement, *blue, *yellow);
