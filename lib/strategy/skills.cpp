@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ssltool/core/angles.hpp"
+
 #include "ssltool/strategy/motion.hpp"
 
 namespace ssl {
@@ -18,7 +20,56 @@ constexpr double kGoalieInset_m = 0.02;
 /// Supporters' clearance from opponents and line clearance count up to this [m].
 constexpr double kClearanceCap_m = 1.5;
 
+double headingOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+
 }  // namespace
+
+RobotOrder kickThrough(const SkillContext& context, const WorldState& state, const RobotState& self, const Vec2& aim,
+                       double kick_speed, MotionLimits limits) {
+  const StrategyParams& params = context.params;
+  const Vec2 ball = state.ball ? state.ball->pos : self.pos;
+  const Vec2 to_aim = aim - ball;
+  const Vec2 dir = to_aim.norm() > 1e-6 ? Vec2(to_aim.normalized()) : Vec2(context.side.attack_sign, 0);
+  const Vec2 normal(-dir.y(), dir.x());
+  const Vec2 from_ball = self.pos - ball;
+  const double along = from_ball.dot(dir), across = from_ball.dot(normal);
+  RobotOrder o;
+  if (along < 0 && std::abs(across) < kAligned_m && along > -2 * params.behind_ball) {
+    o.id = self.id;
+    o.v_F = params.push_speed * dir + params.position_gain * (-across) * normal;
+    o.omega = std::clamp(params.heading_gain * wrapAngle(headingOf(dir) - self.orientation), -params.max_omega,
+                         params.max_omega);
+    o.kick_speed = kick_speed;
+    return o;
+  }
+  Vec2 target = ball - params.behind_ball * dir;
+  if (along > -0.5 * params.behind_ball) {
+    // In front of the ball or beside it: round it on its side.
+    const Vec2 side_dir = across >= 0 ? normal : Vec2(-normal);
+    target = ball + 2 * context.field.robot_radius * side_dir - params.behind_ball * dir;
+  }
+  limits.avoid_opponent_area = false;
+  return moveTo(state, self, target, headingOf(dir), context.field, context.side, context.robot, params, limits);
+}
+
+RobotOrder receiveBall(const SkillContext& context, const WorldState& state, const RobotState& self, const Vec2& wait,
+                       const MotionLimits& limits) {
+  Vec2 target = wait;
+  Vec2 face = wait + Vec2(context.side.attack_sign, 0);
+  if (state.ball) {
+    const Vec2 ball = state.ball->pos, v = state.ball->vel;
+    face = ball;
+    const double speed = v.norm();
+    if (speed > kReceiveMinSpeed_mps && v.dot(self.pos - ball) > 0) {
+      const Vec2 dir = v / speed;
+      target = ball + std::max(0.0, (self.pos - ball).dot(dir)) * dir;
+    }
+  }
+  RobotOrder o = moveTo(state, self, target, headingOf(face - self.pos), context.field, context.side, context.robot,
+                        context.params, limits);
+  o.dribbler = true;
+  return o;
+}
 
 std::pair<Vec2, double> bestShot(const WorldState& state, TeamColor us, const Vec2& ball, const FieldGeometry& field,
                                  const TeamSide& side) {

@@ -15,10 +15,39 @@
 
 #include "ssltool/core/field.hpp"
 #include "ssltool/core/world_state.hpp"
+#include "ssltool/model/robot_params.hpp"
+#include "ssltool/strategy/motion.hpp"
 #include "ssltool/strategy/strategy_params.hpp"
 #include "ssltool/strategy/team_ai.hpp"
 
 namespace ssl {
+
+/// What every skill of a team reads besides the state: the field, the team's side, its robots' limits
+/// and the strategy section.
+struct SkillContext {
+  FieldGeometry field;
+  TeamSide side;
+  RobotParams robot;
+  StrategyParams params;
+};
+
+/// The attacker pushes on once this near its kick line behind the ball [m].
+inline constexpr double kAligned_m = 0.08;
+
+/// The kick skill: behind the ball on the line from `aim` through it (rounding the ball on its side
+/// when in front of it), then through it with the kick armed at `kick_speed` (0: a push). Its order
+/// may enter the opponents' defence area (the ball may lie at its edge).
+RobotOrder kickThrough(const SkillContext& context, const WorldState& state, const RobotState& self, const Vec2& aim,
+                       double kick_speed, MotionLimits limits);
+
+/// A ball slower than this is not coming: the receiver waits at its spot [m/s].
+inline constexpr double kReceiveMinSpeed_mps = 0.3;
+
+/// The receive skill: with the ball rolling towards `self` (faster than kReceiveMinSpeed_mps, closing),
+/// onto the ball's path at the point nearest `self`, facing the ball, the dribbler on; else at `wait`
+/// facing the ball, the dribbler on.
+RobotOrder receiveBall(const SkillContext& context, const WorldState& state, const RobotState& self, const Vec2& wait,
+                       const MotionLimits& limits);
 
 enum class AttackBranch { kShoot, kPass, kDribble };
 

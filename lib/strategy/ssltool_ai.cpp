@@ -13,8 +13,6 @@
 namespace ssl {
 namespace {
 
-/// The attacker pushes on once this near its kick line behind the ball [m].
-constexpr double kAligned_m = 0.08;
 /// A ball slower than this in our defence area is the goalie's to clear [m/s].
 constexpr double kClearSpeed_mps = 0.5;
 
@@ -24,7 +22,7 @@ class SsltoolAi final : public TeamAi {
  public:
   SsltoolAi(const TeamSide& side, const FieldGeometry& field, const RobotParams& robot, const StrategyParams& params)
       : side_(side), field_(field), robot_(robot), params_(params), phase_(side.us),
-        roles_(side, field, robot, params.role_keep_margin) {}
+        roles_(side, field, robot, params.role_keep_margin), context_{field, side, robot, params} {}
   std::string_view name() const override { return "ssltool"; }
 
   std::vector<RobotOrder> decide(const WorldState& state) override {
@@ -92,7 +90,7 @@ class SsltoolAi final : public TeamAi {
         inDefenseArea(ball, field_, side_, true, 0.0)) {
       // Clear the ball upfield, away from the goal.
       const Vec2 aim = side_.opponentGoal(field_);
-      return kickThrough(state, r, ball, aim, params_.max_kick_speed, limits);
+      return kickThrough(context_, state, r, aim, params_.max_kick_speed, limits);
     }
     const Vec2 spot = goalieSpot(state.ball, field_, side_);
     return moveTo(state, r, spot, headingOf(ball - r.pos), field_, side_, robot_, params_, limits);
@@ -118,37 +116,9 @@ class SsltoolAi final : public TeamAi {
       }
       return moveTo(state, r, target, headingOf(dir), field_, side_, robot_, params_, limits);
     }
-    RobotOrder o = kickThrough(state, r, ball, choice.aim, choice.kick_speed, limits);
+    RobotOrder o = kickThrough(context_, state, r, choice.aim, choice.kick_speed, limits);
     o.dribbler = choice.branch == AttackBranch::kDribble;
     return o;
-  }
-
-  /// Behind the ball on the line from `aim` through it, then through it with the kick armed
-  /// (`kick_speed` 0: a push).
-  RobotOrder kickThrough(const WorldState& state, const RobotState& r, const Vec2& ball, const Vec2& aim,
-                         double kick_speed, MotionLimits limits) {
-    const Vec2 to_aim = aim - ball;
-    const Vec2 dir = to_aim.norm() > 1e-6 ? Vec2(to_aim.normalized()) : Vec2(side_.attack_sign, 0);
-    const Vec2 normal(-dir.y(), dir.x());
-    const Vec2 from_ball = r.pos - ball;
-    const double along = from_ball.dot(dir), across = from_ball.dot(normal);
-    RobotOrder o;
-    if (along < 0 && std::abs(across) < kAligned_m && along > -2 * params_.behind_ball) {
-      o.id = r.id;
-      o.v_F = params_.push_speed * dir + params_.position_gain * (-across) * normal;
-      o.omega = std::clamp(params_.heading_gain * wrapAngle(headingOf(dir) - r.orientation), -params_.max_omega,
-                           params_.max_omega);
-      o.kick_speed = kick_speed;
-      return o;
-    }
-    Vec2 target = ball - params_.behind_ball * dir;
-    if (along > -0.5 * params_.behind_ball) {
-      // In front of the ball or beside it: round it on its side.
-      const Vec2 side_dir = across >= 0 ? normal : Vec2(-normal);
-      target = ball + 2 * field_.robot_radius * side_dir - params_.behind_ball * dir;
-    }
-    limits.avoid_opponent_area = false;
-    return moveTo(state, r, target, headingOf(dir), field_, side_, robot_, params_, limits);
   }
 
   TeamSide side_;
@@ -159,6 +129,7 @@ class SsltoolAi final : public TeamAi {
   PossessionTracker possession_;
   RoleLayer roles_;
   AttackerSkill attack_;
+  SkillContext context_;
 };
 
 }  // namespace

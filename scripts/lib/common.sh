@@ -6,7 +6,7 @@ SSL_PACKAGES=(
   cmake ninja-build g++ make pkg-config
   libcli11-dev libeigen3-dev libfmt-dev nlohmann-json3-dev
   libprotobuf-dev protobuf-compiler
-  catch2 libbenchmark-dev libcairo2-dev zlib1g-dev libsimdjson-dev libbox2d-dev libsodium-dev
+  catch2 libbenchmark-dev libcairo2-dev zlib1g-dev libsimdjson-dev libbox2d-dev libsodium-dev liblua5.4-dev
   clang libclang-rt-14-dev
 )
 
