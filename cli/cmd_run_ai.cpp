@@ -46,8 +46,11 @@ Outputs (written whole or not at all):
 JSON fields: score {blue, yellow}, winner (blue, yellow or draw), teams {blue, yellow} (their names),
   duration_s, seed, fouls {blue, yellow} (each {stop_speed, stop_ball_distance, free_kick_distance,
   defender_in_defense_area, ball_speed, crash, total}), frame_ms {blue, yellow} (each AI's time per
-  vision frame: {p50, p99, max, frames}), stage and command (the referee's at the end), wall_s.
-  Not yet: possession, passes and shots (issue #19).
+  vision frame: {p50, p99, max, frames}), stage and command (the referee's at the end), wall_s,
+  possession {blue, yellow} (the share of 10 Hz samples of blue's tracked world that the possession
+  prediction gives each team; the rest contested or nobody's), passes and shots {blue, yellow} (each
+  {attempted, completed}, as the kicker's AI named its kicks: a pass completes when a team-mate is the
+  next to touch the ball, a shot when it gives a goal before anyone else touches it).
 Series (--matches N --jobs J): N matches of seeds seed .. seed+N-1, J at once (0: a job a core); the
   report then holds each match's report under "matches" and "summary" {wins, draws, losses,
   goals_for, goals_against, win_rate, win_rate_ci95} (blue's; the interval Wilson's at 95 %).)";
@@ -55,7 +58,7 @@ Series (--matches N --jobs J): N matches of seeds seed .. seed+N-1, J at once (0
 std::unique_ptr<TeamAi> makeTeam(const std::string& name, const TeamSide& side, const Params& params, const char* option) {
   if (name == "chaser") return makeChaserAi(side, params.field, params.robot);
   if (name == "idle") return makeIdleAi(side);
-  if (name == "ssltool") return makeSsltoolAi(side, params.field, params.robot, params.strategy);
+  if (name == "ssltool") return makeSsltoolAi(side, params.field, params.robot, params.strategy, params.pass);
   if (name.size() > 4 && name.ends_with(".lua")) {
     throw NotLandedError(fmt::format("'run-ai' has not landed yet (issue #19) for {} {}: the teams that play now are "
                                      "ssltool, chaser and idle; nothing was computed",
@@ -74,20 +77,47 @@ nlohmann::json foulsJson(const TeamReport& t, TeamColor team) {
   return j;
 }
 
+std::string_view toString(KickIntent intent) {
+  switch (intent) {
+    case KickIntent::kShot: return "shot";
+    case KickIntent::kPass: return "pass";
+    case KickIntent::kClear: return "clear";
+  }
+  return "shot";
+}
+
+nlohmann::json kickList(const std::vector<MatchKick>& kicks) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const MatchKick& k : kicks) {
+    list.push_back({{"team", k.team == TeamColor::kBlue ? "blue" : "yellow"},
+                    {"id", k.id},
+                    {"t", k.t},
+                    {"from", {k.from.x(), k.from.y()}},
+                    {"intent", toString(k.intent)},
+                    {"completed", k.completed}});
+  }
+  return list;
+}
+
 nlohmann::json reportJson(const MatchReport& r, std::uint64_t seed) {
   auto frames = [](const FrameTimes& f) {
     return nlohmann::json{{"p50", f.p50}, {"p99", f.p99}, {"max", f.max}, {"frames", f.frames}};
   };
+  auto kicks = [](const KickCount& k) { return nlohmann::json{{"attempted", k.attempted}, {"completed", k.completed}}; };
   return {{"score", {{"blue", r.blue.score}, {"yellow", r.yellow.score}}},
           {"winner", r.winner},
           {"teams", {{"blue", r.blue.name}, {"yellow", r.yellow.name}}},
           {"duration_s", r.duration_s},
           {"seed", seed},
+          {"possession", {{"blue", r.blue.possession}, {"yellow", r.yellow.possession}}},
+          {"passes", {{"blue", kicks(r.blue.passes)}, {"yellow", kicks(r.yellow.passes)}}},
+          {"shots", {{"blue", kicks(r.blue.shots)}, {"yellow", kicks(r.yellow.shots)}}},
           {"fouls", {{"blue", foulsJson(r.blue, TeamColor::kBlue)}, {"yellow", foulsJson(r.yellow, TeamColor::kYellow)}}},
           {"frame_ms", {{"blue", frames(r.blue.frame_ms)}, {"yellow", frames(r.yellow.frame_ms)}}},
           {"stage", r.stage},
           {"command", r.command},
-          {"wall_s", r.wall_s}};
+          {"wall_s", r.wall_s},
+          {"kicks", kickList(r.kicks)}};
 }
 
 nlohmann::json summaryJson(const SeriesSummary& s) {
@@ -123,6 +153,7 @@ void run(const Options& o, const Context& ctx) {
   config.simulation.referee_setup.yellow_name = std::string(yellow->name());
   config.simulation.duration = o.duration;
   config.tracker = params.tracker;
+  config.possession = MatchPossession{params, params.possession};
   const SimPlacement placement = kickoffPlacement(params.field, robotsPerTeam(params.field));
   if (o.matches > 1) {
     const std::vector<MatchReport> reports = playSeries(
@@ -164,6 +195,12 @@ void run(const Options& o, const Context& ctx) {
   fmt::print("{} (blue) {} : {} {} (yellow) after {:.0f} s: {}\n", report.blue.name, report.blue.score,
              report.yellow.score, report.yellow.name, report.duration_s,
              report.winner == "draw" ? std::string("a draw") : report.winner + " wins");
+  fmt::print("possession: blue {:.0f} %, yellow {:.0f} %; passes completed/attempted: blue {}/{}, yellow {}/{}; "
+             "shots scored/attempted: blue {}/{}, yellow {}/{}\n",
+             100 * report.blue.possession, 100 * report.yellow.possession, report.blue.passes.completed,
+             report.blue.passes.attempted, report.yellow.passes.completed, report.yellow.passes.attempted,
+             report.blue.shots.completed, report.blue.shots.attempted, report.yellow.shots.completed,
+             report.yellow.shots.attempted);
   fmt::print("fouls: blue {}, yellow {}; AI frame p50/p99/max: blue {:.3f}/{:.3f}/{:.3f} ms, yellow {:.3f}/{:.3f}/{:.3f} ms; "
              "{:.1f} s wall\n",
              report.blue.fouls_total, report.yellow.fouls_total, report.blue.frame_ms.p50, report.blue.frame_ms.p99,

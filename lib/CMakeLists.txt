@@ -92,10 +92,10 @@ ssl_module(pipeline SOURCES log_world.cpp capture_steps.cpp capture_time_check.c
 ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim protocol logfile)
 # The strategy (issue #19): the ssltool AI in the paper's layers, the baselines, the role matching.
 ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp baseline_ai.cpp strategy_params.cpp game_state.cpp
-  motion.cpp roles.cpp skills.cpp ssltool_ai.cpp USES model)
+  motion.cpp roles.cpp skills.cpp ssltool_ai.cpp USES model pass)
 ssl_embed_params(strategy kStrategyParamsJson=data/params/strategy.json)
 # A match on the built-in simulator: the simulation, a tracker a team, the teams' AIs.
-ssl_module(match SOURCES match.cpp match_series.cpp USES sim world strategy protocol)
+ssl_module(match SOURCES match.cpp match_series.cpp USES sim world strategy protocol predict)
 # The host side of flashing (issue #21): so far the keys and signatures, on libsodium.
 ssl_module(flash SOURCES signing.cpp USES core PRIVATE_LINK PkgConfig::SODIUM)
 # The composition root of the parameters: Params, made of the sections the modules declare.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -62,6 +63,95 @@ FrameTimes summarise(std::vector<double>& ms) {
   return out;
 }
 
+/// The ball moving this far between two observations was placed (the referee's teleport): a kick
+/// in flight fails [m].
+constexpr double kTeleportJump_m = 0.5;
+/// A kick not resolved within this is a failed one [s].
+constexpr double kKickResolveTimeout_s = 10;
+
+/// The kicks of a match, each resolved by what happens next (match.hpp's KickCount).
+class KickWatch {
+ public:
+  /// The orders a team gave this frame (the intent of a kick seen later is its order's).
+  void ordered(TeamColor team, const std::vector<RobotOrder>& orders) {
+    for (const RobotOrder& o : orders) intents_[key(team, o.id)] = o.intent;
+  }
+
+  /// After each step of the match: new kicks, touches, goals and stoppages.
+  void observe(const Simulation& sim, std::vector<MatchKick>& kicks) {
+    const PhysicsWorld& world = sim.world();
+    const BuiltInReferee& referee = *sim.referee();
+    const int blue = referee.score(TeamColor::kBlue), yellow = referee.score(TeamColor::kYellow);
+    const double t = world.time();
+    if (pending_) {
+      MatchKick& k = kicks[*pending_];
+      const int scored = k.team == TeamColor::kBlue ? blue - blue_score_ : yellow - yellow_score_;
+      const std::optional<Touch> touch = world.lastTouch();
+      // A stoppage that came after the kick (a kick in STOP is resolved by touches alone).
+      const bool stopped = referee.command() != pending_command_ &&
+                           (referee.command() == GameCommand::kStop || referee.command() == GameCommand::kHalt);
+      if (scored > 0) {
+        k.completed = k.intent == KickIntent::kShot;
+        pending_.reset();
+      } else if (touch && touch->t > pending_touch_t_ && !(touch->team == k.team && touch->id == k.id)) {
+        k.completed = k.intent == KickIntent::kPass && touch->team == k.team;
+        pending_.reset();
+      } else if (stopped || (world.ball().p_F - ball_).norm() > kTeleportJump_m || blue != blue_score_ || yellow != yellow_score_ || t - k.t > kKickResolveTimeout_s) {
+        pending_.reset();
+      }
+    }
+    blue_score_ = blue;
+    yellow_score_ = yellow;
+    const Vec2 ball = world.ball().p_F;
+    ball_ = ball;
+    for (const SimRobot& r : world.robots()) {
+      const std::uint64_t count = r.flat_kicks + r.chip_kicks;
+      std::uint64_t& seen = counts_[key(r.team, r.id)];
+      if (count > seen) {
+        const auto intent = intents_.find(key(r.team, r.id));
+        kicks.push_back({r.team, r.id, t, ball, intent == intents_.end() ? KickIntent::kShot : intent->second, false});
+        pending_ = kicks.size() - 1;
+        const std::optional<Touch> touch = world.lastTouch();
+        pending_touch_t_ = touch ? touch->t : t;
+        pending_command_ = referee.command();
+      }
+      seen = count;
+    }
+  }
+
+ private:
+  static int key(TeamColor team, int id) { return (team == TeamColor::kBlue ? 100 : 0) + id; }
+  std::map<int, KickIntent> intents_;
+  std::map<int, std::uint64_t> counts_;
+  std::optional<std::size_t> pending_;
+  double pending_touch_t_ = 0;
+  GameCommand pending_command_ = GameCommand::kHalt;
+  int blue_score_ = 0, yellow_score_ = 0;
+  Vec2 ball_ = Vec2::Zero();  ///< at the last observation
+};
+
+/// Which team the possession prediction gives the ball in blue's view `state`: +1 blue, −1 yellow, 0 neither
+/// (contested, nobody, or a state the prediction does not take).
+int possessionSide(const MatchPossession& config, const OpponentProfile& opponent, WorldState state,
+                   const FieldGeometry& field) {
+  if (!state.ball) return 0;
+  state.ours = TeamColor::kBlue;
+  markGoalies(state, GoalieIds{});
+  try {
+    validatePossessionState(state, field, "the match state");
+    const PossessionResult r = predictPossession(config.predict, config.possession, opponent, state);
+    switch (r.verdict) {
+      case PossessionVerdict::kOurs:
+      case PossessionVerdict::kOursControlled: return 1;
+      case PossessionVerdict::kTheirs:
+      case PossessionVerdict::kTheirsControlled: return -1;
+      default: return 0;
+    }
+  } catch (const InputError&) {
+    return 0;  // a ball beyond the field's bounds, a robot the prediction refuses: no sample
+  }
+}
+
 /// Gives `team`'s robots their orders (a robot without one stops).
 void command(Simulation& sim, TeamColor team, const std::vector<RobotOrder>& orders) {
   for (const SimRobot& r : sim.world().robots()) {
@@ -97,6 +187,18 @@ MatchReport playMatch(const MatchConfig& config, const SimPlacement& placement, 
   TeamView blue_view(config.tracker, config.simulation.ball), yellow_view(config.tracker, config.simulation.ball);
   MatchSink sink(blue_view, yellow_view, record);
   std::vector<double> blue_ms, yellow_ms;
+  KickWatch kick_watch;
+  std::vector<MatchKick> kicks;
+  OpponentProfile opponent;
+  opponent.name = "the simulation's robots";
+  opponent.robot = config.simulation.robot;
+  if (config.possession && !(std::isfinite(config.possession->rate) && config.possession->rate > 0 &&
+                             config.possession->rate <= config.ai_rate)) {
+    throw InputError(fmt::format("possession rate: expected (0, {}] Hz, got {}", config.ai_rate, config.possession->rate));
+  }
+  const long possession_every =
+      config.possession ? std::max(1L, std::lround(config.ai_rate / config.possession->rate)) : 0;
+  int possession_blue = 0, possession_yellow = 0, possession_samples = 0;
   auto decide = [&](TeamAi& ai, TeamView& view, TeamColor team, std::vector<double>& ms) {
     if (!view.tracker.newestCaptureTime()) return;  // nothing seen yet: the robots stand
     WorldState state = view.tracker.worldState();
@@ -106,12 +208,22 @@ MatchReport playMatch(const MatchConfig& config, const SimPlacement& placement, 
     const std::vector<RobotOrder> orders = ai.decide(state);
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     command(sim, team, orders);
+    kick_watch.ordered(team, orders);
   };
   const double period = 1.0 / config.ai_rate;
   for (long k = 1;; ++k) {
     const double t = std::min(duration, static_cast<double>(k) * period);
     sim.advanceTo(t, sink, progress);
+    kick_watch.observe(sim, kicks);
     if (t >= duration) break;
+    if (possession_every > 0 && k % possession_every == 0 && blue_view.tracker.newestCaptureTime()) {
+      WorldState state = blue_view.tracker.worldState();
+      state.referee = blue_view.referee;
+      const int side = possessionSide(*config.possession, opponent, std::move(state), config.simulation.field);
+      ++possession_samples;
+      possession_blue += side > 0;
+      possession_yellow += side < 0;
+    }
     decide(blue, blue_view, TeamColor::kBlue, blue_ms);
     decide(yellow, yellow_view, TeamColor::kYellow, yellow_ms);
   }
@@ -128,6 +240,15 @@ MatchReport playMatch(const MatchConfig& config, const SimPlacement& placement, 
     r.fouls.counts[static_cast<std::size_t>(row)] = referee.fouls().counts[static_cast<std::size_t>(row)];
     r.fouls_total = referee.fouls().total(color);
     r.frame_ms = summarise(ms);
+    for (const MatchKick& kick : kicks) {
+      if (kick.team != color) continue;
+      KickCount* count = kick.intent == KickIntent::kPass ? &r.passes : kick.intent == KickIntent::kShot ? &r.shots : nullptr;
+      if (count == nullptr) continue;
+      ++count->attempted;
+      count->completed += kick.completed;
+    }
+    const int held = color == TeamColor::kBlue ? possession_blue : possession_yellow;
+    r.possession = possession_samples > 0 ? static_cast<double>(held) / possession_samples : 0.0;
     return r;
   };
   report.blue = team(blue, TeamColor::kBlue, blue_ms);
@@ -137,6 +258,7 @@ MatchReport playMatch(const MatchConfig& config, const SimPlacement& placement, 
                                                             : "draw";
   report.stage = std::string(toString(referee.stage()));
   report.command = std::string(toString(referee.command()));
+  report.kicks = std::move(kicks);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return report;
 }

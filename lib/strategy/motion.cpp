@@ -92,6 +92,20 @@ Vec2 legalTarget(const Vec2& target, const FieldGeometry& field, const TeamSide&
   return {std::clamp(t.x(), -hx, hx), std::clamp(t.y(), -hy, hy)};
 }
 
+Vec2 crashSafeVelocity(const WorldState& state, const RobotState& self, const Vec2& v_F) {
+  Vec2 v = v_F;
+  for (const RobotState& r : state.robots) {
+    if (r.team == self.team) continue;
+    const Vec2 rel = r.pos - self.pos;
+    const double d = rel.norm();
+    if (d > kCrashGuardDistance_m || d < 1e-9) continue;
+    const Vec2 n = rel / d;
+    const double closing = (v - r.vel).dot(n);
+    if (closing > kCrashClosingSpeed_mps) v -= (closing - kCrashClosingSpeed_mps) * n;
+  }
+  return v;
+}
+
 RobotOrder moveTo(const WorldState& state, const RobotState& self, const Vec2& target_in, double heading,
                   const FieldGeometry& field, const TeamSide& side, const RobotParams& robot,
                   const StrategyParams& params, const MotionLimits& limits) {

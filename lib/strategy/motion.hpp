@@ -52,6 +52,16 @@ RobotOrder moveTo(const WorldState& state, const RobotState& self, const Vec2& t
                   const FieldGeometry& field, const TeamSide& side, const RobotParams& robot,
                   const StrategyParams& params, const MotionLimits& limits);
 
+/// Our closing speed on an opponent stays below this: the rules' crash is a contact faster than
+/// 1.5 m/s along the centre line, the faster robot's foul [m/s].
+inline constexpr double kCrashClosingSpeed_mps = 1.3;
+/// The crash guard looks at opponents whose centres are this near [m].
+inline constexpr double kCrashGuardDistance_m = 0.6;
+
+/// `v_F` with its closing speed on each opponent near `self` (their tracked velocity subtracted,
+/// along the centre line) cut to kCrashClosingSpeed_mps [m/s].
+Vec2 crashSafeVelocity(const WorldState& state, const RobotState& self, const Vec2& v_F);
+
 /// Distance from `p` to the segment a–b [m].
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b);
 

@@ -24,6 +24,12 @@ double headingOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 
 }  // namespace
 
+double kickSpeedWithin(const SkillContext& context, const RobotState& self, const RobotOrder& order, double wanted) {
+  const double front = std::max(order.v_F.norm(), self.vel.norm()) +
+                       std::max(std::abs(order.omega), std::abs(self.angular_velocity)) * context.field.robot_radius;
+  return std::clamp(std::min(wanted, context.params.max_kick_speed - front), 0.0, wanted);
+}
+
 RobotOrder kickThrough(const SkillContext& context, const WorldState& state, const RobotState& self, const Vec2& aim,
                        double kick_speed, MotionLimits limits) {
   const StrategyParams& params = context.params;

@@ -16,6 +16,7 @@
 #include "ssltool/core/field.hpp"
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/model/robot_params.hpp"
+#include "ssltool/pass/pass_params.hpp"
 #include "ssltool/strategy/motion.hpp"
 #include "ssltool/strategy/strategy_params.hpp"
 #include "ssltool/strategy/team_ai.hpp"
@@ -29,10 +30,17 @@ struct SkillContext {
   TeamSide side;
   RobotParams robot;
   StrategyParams params;
+  PassParams pass;  ///< the chip's angle and speed
 };
+
+/// The kick speed that keeps the ball within the strategy's max_kick_speed once the kicker's own
+/// motion is added (the ball leaves at the front's velocity plus the kick): `wanted` less the speed
+/// of the robot's front, from its tracked and its ordered velocity and its turn rate [m/s], ≥ 0.
+double kickSpeedWithin(const SkillContext& context, const RobotState& self, const RobotOrder& order, double wanted);
 
 /// The attacker pushes on once this near its kick line behind the ball [m].
 inline constexpr double kAligned_m = 0.08;
+
 
 /// The kick skill: behind the ball on the line from `aim` through it (rounding the ball on its side
 /// when in front of it), then through it with the kick armed at `kick_speed` (0: a push). Its order

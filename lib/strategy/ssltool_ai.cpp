@@ -13,6 +13,8 @@
 namespace ssl {
 namespace {
 
+/// The crash guard's velocity may not take a robot into our defence area within this [s].
+constexpr double kAreaLookahead_s = 0.15;
 /// A ball slower than this in our defence area is the goalie's to clear [m/s].
 constexpr double kClearSpeed_mps = 0.5;
 
@@ -20,9 +22,10 @@ double headingOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 
 class SsltoolAi final : public TeamAi {
  public:
-  SsltoolAi(const TeamSide& side, const FieldGeometry& field, const RobotParams& robot, const StrategyParams& params)
+  SsltoolAi(const TeamSide& side, const FieldGeometry& field, const RobotParams& robot, const StrategyParams& params,
+            const PassParams& pass)
       : side_(side), field_(field), robot_(robot), params_(params), phase_(side.us),
-        roles_(side, field, robot, params.role_keep_margin), context_{field, side, robot, params} {}
+        roles_(side, field, robot, params.role_keep_margin), context_{field, side, robot, params, pass} {}
   std::string_view name() const override { return "ssltool"; }
 
   std::vector<RobotOrder> decide(const WorldState& state) override {
@@ -74,7 +77,14 @@ class SsltoolAi final : public TeamAi {
           break;
         }
       }
-      o.kick_speed = std::min(o.kick_speed, params_.max_kick_speed);
+      if (!keep_away) {
+        // The crash guard's velocity, unless it would lead into our defence area (the rule that binds harder).
+        const Vec2 guarded = crashSafeVelocity(state, r, o.v_F);
+        const Vec2 ahead = r.pos + kAreaLookahead_s * guarded;
+        const double area_grow = field_.robot_radius + params_.defense_margin;
+        if (!limits.avoid_defense_area || !inDefenseArea(ahead, field_, side_, true, area_grow)) o.v_F = guarded;
+      }
+      if (o.kick_speed > 0) o.kick_speed = kickSpeedWithin(context_, r, o, o.kick_speed);
       orders.push_back(o);
     }
     return orders;
@@ -90,7 +100,9 @@ class SsltoolAi final : public TeamAi {
         inDefenseArea(ball, field_, side_, true, 0.0)) {
       // Clear the ball upfield, away from the goal.
       const Vec2 aim = side_.opponentGoal(field_);
-      return kickThrough(context_, state, r, aim, params_.max_kick_speed, limits);
+      RobotOrder o = kickThrough(context_, state, r, aim, params_.max_kick_speed, limits);
+      o.intent = KickIntent::kClear;
+      return o;
     }
     const Vec2 spot = goalieSpot(state.ball, field_, side_);
     return moveTo(state, r, spot, headingOf(ball - r.pos), field_, side_, robot_, params_, limits);
@@ -118,6 +130,7 @@ class SsltoolAi final : public TeamAi {
     }
     RobotOrder o = kickThrough(context_, state, r, choice.aim, choice.kick_speed, limits);
     o.dribbler = choice.branch == AttackBranch::kDribble;
+    o.intent = choice.branch == AttackBranch::kPass ? KickIntent::kPass : KickIntent::kShot;
     return o;
   }
 
@@ -135,8 +148,8 @@ class SsltoolAi final : public TeamAi {
 }  // namespace
 
 std::unique_ptr<TeamAi> makeSsltoolAi(const TeamSide& side, const FieldGeometry& field, const RobotParams& robot,
-                                      const StrategyParams& params) {
-  return std::make_unique<SsltoolAi>(side, field, robot, params);
+                                      const StrategyParams& params, const PassParams& pass) {
+  return std::make_unique<SsltoolAi>(side, field, robot, params, pass);
 }
 
 }  // namespace ssl

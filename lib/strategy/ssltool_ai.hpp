@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "ssltool/model/robot_params.hpp"
+#include "ssltool/pass/pass_params.hpp"
 #include "ssltool/strategy/game_state.hpp"
 #include "ssltool/strategy/strategy_params.hpp"
 #include "ssltool/strategy/team_ai.hpp"
@@ -21,6 +22,6 @@ namespace ssl {
 inline constexpr double kKickoffMargin_m = 0.1;
 
 std::unique_ptr<TeamAi> makeSsltoolAi(const TeamSide& side, const FieldGeometry& field, const RobotParams& robot,
-                                      const StrategyParams& params);
+                                      const StrategyParams& params, const PassParams& pass);
 
 }  // namespace ssl

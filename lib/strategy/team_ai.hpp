@@ -16,6 +16,9 @@
 
 namespace ssl {
 
+/// What a kick is for: the match report counts shots and passes (match/match.hpp).
+enum class KickIntent { kShot, kPass, kClear };
+
 /// What one robot is told for the next frame.
 struct RobotOrder {
   int id = 0;
@@ -24,6 +27,7 @@ struct RobotOrder {
   double kick_speed = 0;    ///< > 0: kick at this speed [m/s] once the ball is at the front
   bool chip = false;        ///< the kick is a chip
   bool dribbler = false;
+  KickIntent intent = KickIntent::kShot;  ///< what the kick is for
 };
 
 /// Which team an AI plays, and where.

@@ -7,9 +7,11 @@
 #include <array>
 #include <vector>
 
+#include "ssltool/core/angles.hpp"
 #include "ssltool/core/error.hpp"
 #include "ssltool/params/params.hpp"
 #include "ssltool/strategy/baseline_ai.hpp"
+#include "ssltool/strategy/skills.hpp"
 #include "ssltool/strategy/ssltool_ai.hpp"
 
 namespace ssl {
@@ -58,6 +60,95 @@ TEST_CASE("the chaser scores against a team standing still, and the match is det
   CHECK(b.blue.score == a.blue.score);
   CHECK(b.blue.fouls_total == a.blue.fouls_total);
   CHECK(b.yellow.fouls_total == a.yellow.fouls_total);
+}
+
+TEST_CASE("the report counts the shots that scored and gives the possession shares", "[match]") {
+  const Params p = Params::defaults();
+  MatchConfig config = matchConfig(p, 40, 3);
+  config.possession = MatchPossession{p, p.possession};
+  const SimPlacement placement = kickoffPlacement(p.field, robotsPerTeam(p.field));
+  auto blue = makeChaserAi(kBlue, p.field, p.robot);
+  auto yellow = makeIdleAi(kYellow);
+  const MatchReport r = playMatch(config, placement, *blue, *yellow);
+  REQUIRE(r.blue.score >= 1);
+  // Every goal of chaser's comes from one of its shots, each counted once.
+  CHECK(r.blue.shots.completed >= 1);
+  CHECK(r.blue.shots.completed <= r.blue.score);
+  CHECK(r.blue.shots.attempted > r.blue.shots.completed);
+  CHECK(r.blue.passes.attempted == 0);
+  CHECK(r.yellow.shots.attempted == 0);
+  CHECK(r.yellow.passes.attempted == 0);
+  int blue_kicks = 0;
+  for (std::size_t k = 0; k < r.kicks.size(); ++k) {
+    CHECK(r.kicks[k].team == TeamColor::kBlue);
+    if (k > 0) CHECK(r.kicks[k].t >= r.kicks[k - 1].t);
+    ++blue_kicks;
+  }
+  CHECK(blue_kicks == r.blue.shots.attempted);
+  // The chaser reaches the ball first against robots that stand.
+  CHECK(r.blue.possession > 0.5);
+  CHECK(r.yellow.possession < 0.5 * r.blue.possession);
+  CHECK(r.blue.possession + r.yellow.possession <= 1.0);
+  // Without the possession config, no shares.
+  config.possession.reset();
+  auto blue2 = makeChaserAi(kBlue, p.field, p.robot);
+  auto yellow2 = makeIdleAi(kYellow);
+  const MatchReport q = playMatch(config, placement, *blue2, *yellow2);
+  CHECK(q.blue.possession == 0);
+  CHECK(q.blue.shots.completed == r.blue.shots.completed);
+}
+
+/// Blue's robot 1 passes to robot 2 (which waits with its dribbler on); the rest stand.
+class PassOnceAi final : public TeamAi {
+ public:
+  explicit PassOnceAi(const Params& p) : context_{p.field, kBlue, p.robot, p.strategy, p.pass} {}
+  std::string_view name() const override { return "pass-once"; }
+  std::vector<RobotOrder> decide(const WorldState& state) override {
+    std::vector<RobotOrder> orders;
+    const RobotState* a = nullptr;
+    const RobotState* b = nullptr;
+    for (const RobotState& r : state.robots) {
+      if (r.team != TeamColor::kBlue) continue;
+      if (r.id == 1) a = &r;
+      if (r.id == 2) b = &r;
+    }
+    // After the referee's kick-off placement (the ball to the centre mark, about 1 s into the first STOP).
+    if (!a || !b || !state.ball || state.t < 1.5) return orders;
+    MotionLimits limits;
+    limits.v_max = 2;
+    limits.robot_clearance = context_.params.robot_clearance;
+    if (!kicked_) {
+      RobotOrder o = kickThrough(context_, state, *a, b->pos, 3.0, limits);
+      o.intent = KickIntent::kPass;
+      kicked_ = state.ball->vel.norm() > 1.0;
+      orders.push_back(o);
+    }
+    orders.push_back(receiveBall(context_, state, *b, b->pos, limits));
+    return orders;
+  }
+
+ private:
+  SkillContext context_;
+  bool kicked_ = false;
+};
+
+TEST_CASE("a pass completes when a team-mate is the next to touch the ball", "[match]") {
+  const Params p = Params::defaults();
+  MatchConfig config = matchConfig(p, 12, 5);
+  SimPlacement placement;
+  placement.ball_p_F = {0, 0};
+  placement.robots = {{TeamColor::kBlue, 1, {-0.6, 0}, 0}, {TeamColor::kBlue, 2, {2.5, 0.05}, kPi},
+                      {TeamColor::kYellow, 0, {5.5, 0}, kPi}};
+  PassOnceAi blue(p);
+  auto yellow = makeIdleAi(kYellow);
+  const MatchReport r = playMatch(config, placement, blue, *yellow);
+  REQUIRE(r.blue.passes.attempted >= 1);
+  REQUIRE_FALSE(r.kicks.empty());
+  CHECK(r.kicks.front().intent == KickIntent::kPass);
+  CHECK(r.kicks.front().id == 1);
+  CHECK(r.kicks.front().completed);
+  CHECK(r.blue.passes.completed >= 1);
+  CHECK(r.blue.passes.completed <= r.blue.passes.attempted);
 }
 
 TEST_CASE("a match needs the referee and a sane AI rate", "[match]") {
@@ -130,7 +221,7 @@ TEST_CASE("the ssltool AI plays chaser on Division B: no foul of ours in STOP, a
   for (std::uint64_t seed : {1, 2}) {
     CAPTURE(seed);
     const MatchConfig config = matchConfig(p, 60, seed);
-    auto blue = makeSsltoolAi({TeamColor::kBlue, 1}, p.field, p.robot, p.strategy);
+    auto blue = makeSsltoolAi({TeamColor::kBlue, 1}, p.field, p.robot, p.strategy, p.pass);
     auto yellow = makeChaserAi({TeamColor::kYellow, -1}, p.field, p.robot);
     const MatchReport r = playMatch(config, placement, *blue, *yellow);
     CHECK(r.blue.name == "ssltool");

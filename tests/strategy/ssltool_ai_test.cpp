@@ -78,6 +78,40 @@ TEST_CASE("the attacker shoots when open, keeps shooting within the hysteresis, 
   CHECK(skill.choose(s, TeamColor::kBlue, ball, mates, p.field, kBlue, p.strategy).branch == AttackBranch::kDribble);
 }
 
+TEST_CASE("a kick's speed leaves room for the kicker's own motion", "[strategy][ssltool]") {
+  const Params p = Params::defaults();
+  const SkillContext context{p.field, kBlue, p.robot, p.strategy, p.pass};
+  RobotState self = robot(TeamColor::kBlue, 1, {0, 0});
+  RobotOrder order;
+  CHECK(kickSpeedWithin(context, self, order, 5.0) == Approx(5.0));
+  CHECK(kickSpeedWithin(context, self, order, 9.0) == Approx(p.strategy.max_kick_speed));
+  self.vel = {1.5, 0};
+  CHECK(kickSpeedWithin(context, self, order, 9.0) == Approx(p.strategy.max_kick_speed - 1.5));
+  order.v_F = {0, 2.0};
+  order.omega = 3;
+  CHECK(kickSpeedWithin(context, self, order, 9.0) ==
+        Approx(p.strategy.max_kick_speed - 2.0 - 3 * p.field.robot_radius));
+  self.vel = {10, 0};
+  CHECK(kickSpeedWithin(context, self, order, 9.0) == 0);
+}
+
+TEST_CASE("the crash guard cuts our closing speed on a near opponent, and only that", "[strategy][ssltool]") {
+  WorldState s;
+  const RobotState self = robot(TeamColor::kBlue, 1, {0, 0});
+  s.robots = {self, robot(TeamColor::kYellow, 1, {0.4, 0}), robot(TeamColor::kBlue, 2, {0, 0.3})};
+  // Straight at the opponent at 3 m/s: 1.3 m/s left along the line.
+  CHECK(crashSafeVelocity(s, self, {3, 0}).x() == Approx(kCrashClosingSpeed_mps));
+  // Across the line: untouched; at our own team-mate: untouched.
+  CHECK(crashSafeVelocity(s, self, {0, 3}).y() == Approx(3));
+  CHECK(crashSafeVelocity(s, self, {0, 3}).x() == Approx(0).margin(1e-12));
+  // The opponent coming at us: our own approach may add only what keeps the difference within the limit.
+  s.robots[1].vel = {-1.0, 0};
+  CHECK(crashSafeVelocity(s, self, {3, 0}).x() == Approx(kCrashClosingSpeed_mps - 1.0));
+  // Far away: untouched.
+  s.robots[1].pos = {kCrashGuardDistance_m + 0.1, 0};
+  CHECK(crashSafeVelocity(s, self, {3, 0}).x() == Approx(3));
+}
+
 TEST_CASE("the goalie stays within the goal; defenders stand outside our defence area", "[strategy][ssltool]") {
   const Params p = Params::defaults();
   const Vec2 goalie = goalieSpot(BallState{{-3, 2.5}, Vec2::Zero()}, p.field, kBlue);
@@ -89,7 +123,7 @@ TEST_CASE("the goalie stays within the goal; defenders stand outside our defence
 
 TEST_CASE("in STOP every order is slow and no robot is sent at the ball; HALT stops all", "[strategy][ssltool]") {
   const Params p = Params::defaults();
-  auto ai = makeSsltoolAi(kBlue, p.field, p.robot, p.strategy);
+  auto ai = makeSsltoolAi(kBlue, p.field, p.robot, p.strategy, p.pass);
   WorldState s = withCommand(0, "STOP", {0, 0});
   s.robots = {robot(TeamColor::kBlue, 0, {-5, 0}), robot(TeamColor::kBlue, 1, {-0.3, 0}),
               robot(TeamColor::kBlue, 2, {-3, 2}), robot(TeamColor::kYellow, 0, {2, 0})};
