@@ -34,6 +34,7 @@ find_package(box2d 2.4 REQUIRED)  # the simulator's rigid-body contacts (lib/sim
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)  # flash's keys and signatures (lib/flash; privately)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)  # the Lua plays (lib/play; privately)
 if(NOT Protobuf_PROTOC_EXECUTABLE)
   message(FATAL_ERROR "protoc not found: install Debian's protobuf-compiler")
 endif()

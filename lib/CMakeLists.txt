@@ -94,6 +94,9 @@ ssl_module(synth SOURCES scripted_scene.cpp sample_log.cpp USES model imu sim pr
 ssl_module(strategy SOURCES assignment.cpp role_assignment.cpp baseline_ai.cpp strategy_params.cpp game_state.cpp
   motion.cpp roles.cpp skills.cpp ssltool_ai.cpp USES model)
 ssl_embed_params(strategy kStrategyParamsJson=data/params/strategy.json)
+# A team's AI as a Lua 5.4 play calling the skills of strategy (issue #19), on the Lua C API, privately:
+# strategy, and the fuzz build, stay free of Lua.
+ssl_module(play SOURCES lua_play.cpp USES strategy PRIVATE_LINK PkgConfig::LUA)
 # A match on the built-in simulator: the simulation, a tracker a team, the teams' AIs.
 ssl_module(match SOURCES match.cpp match_series.cpp USES sim world strategy protocol)
 # The host side of flashing (issue #21): so far the keys and signatures, on libsodium.

@@ -43,6 +43,10 @@ ssl_check_include(imu ssltool/imu/trackline_sim.hpp compiles)
 ssl_check_include(imu ssltool/logfile/ssl_log.hpp fails)
 ssl_check_include(compute ssltool/compute/heatmap.hpp compiles)
 ssl_check_include(compute ssltool/net/udp.hpp fails)
+# The Lua plays use strategy; strategy (and so match, params and the fuzzers) does not see them.
+ssl_check_include(play ssltool/play/lua_play.hpp compiles)
+ssl_check_include(play ssltool/match/match.hpp fails)
+ssl_check_include(strategy ssltool/play/lua_play.hpp fails)
 # Params composes the sections of the modules below it; no module below sees it, so each takes
 # only its own sections.
 ssl_check_include(params ssltool/params/params.hpp compiles)
