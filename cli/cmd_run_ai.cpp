@@ -17,6 +17,7 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/match/match.hpp"
 #include "ssltool/match/match_series.hpp"
+#include "ssltool/play/lua_play.hpp"
 #include "ssltool/strategy/baseline_ai.hpp"
 #include "ssltool/strategy/ssltool_ai.hpp"
 
@@ -35,10 +36,22 @@ struct Options {
   int jobs = 0;
 };
 
-constexpr const char* kFooter = R"(Teams (--blue, --yellow): chaser (every robot drives at the ball and kicks it at the
-  opponent goal), idle (every robot stands still); ssltool (the paper's strategy) and FILE.lua (a
-  play of the registered skills) have not landed yet (issue #19). Blue defends -x, yellow +x;
-  yellow kicks off. The built-in referee runs the match (fouls counted, placement by teleport).
+constexpr const char* kFooter = R"(Teams (--blue, --yellow): ssltool (the paper's strategy), chaser (every robot drives at the
+  ball and kicks it at the opponent goal), idle (every robot stands still), or FILE.lua: a Lua 5.4
+  play (data/plays/pass.lua), named after the file's stem. Blue defends -x, yellow +x; yellow kicks
+  off. The built-in referee runs the match (fouls counted, placement by teleport).
+Lua plays: each frame the global play(world) gives orders through the skills of the table ssl:
+  move_to(id, x, y [, heading]), kick_to(id, x, y, speed), pass(id, receiver_id), shoot(id),
+  receive(id [, x, y]), goalie(id), stop(id) (the last call for an id in a frame wins; a robot
+  without an order stops). world: t, phase (halt, stop, our_kickoff, their_kickoff, our_restart,
+  their_restart, play), command, color, ball {x, y, vx, vy} or nil, us and them (robots {id, x, y,
+  vx, vy, theta, goalie}), goal_ours and goal_theirs {x, y}, field {length, width, ...}; SI units,
+  the field frame. The rules hold whatever the play asks: HALT; the STOP speed; the ball's distance
+  in STOP and at their restarts (robots without an order too); no kick or dribbler but in play and
+  at our restarts; our defence area; the ball kicked at most max_kick_speed. The sandbox: base (no
+  files, text chunks only), math, string (no patterns), table; 10^7 instructions a call, 64 MiB.
+  A file that cannot be read or compiled, or lacks play, exits 2 (FILE:LINE); an error in play()
+  during the match exits 1.
 Outputs (written whole or not at all):
   --record OUT.log[.gz]  vision and referee as a team's receiver logs them (`ssltool log`, `possession
                          --log` read it)
@@ -57,9 +70,11 @@ std::unique_ptr<TeamAi> makeTeam(const std::string& name, const TeamSide& side, 
   if (name == "idle") return makeIdleAi(side);
   if (name == "ssltool") return makeSsltoolAi(side, params.field, params.robot, params.strategy);
   if (name.size() > 4 && name.ends_with(".lua")) {
-    throw NotLandedError(fmt::format("'run-ai' has not landed yet (issue #19) for {} {}: the teams that play now are "
-                                     "ssltool, chaser and idle; nothing was computed",
-                                     option, name));
+    try {
+      return makeLuaPlayAi(name, side, params.field, params.robot, params.strategy);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", option, e.what()));
+    }
   }
   throw InputError(fmt::format("{}: expected ssltool, chaser, idle or a FILE.lua, got '{}'", option, name));
 }
@@ -175,8 +190,8 @@ void run(const Options& o, const Context& ctx) {
 
 Runner attachRunAi(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  app.add_option("--blue", o->blue, "Blue's AI: ssltool | chaser | idle | FILE.lua")->capture_default_str();
-  app.add_option("--yellow", o->yellow, "Yellow's AI: ssltool | chaser | idle | FILE.lua")->capture_default_str();
+  app.add_option("--blue", o->blue, "Blue's AI: ssltool | chaser | idle | FILE.lua (a Lua play)")->capture_default_str();
+  app.add_option("--yellow", o->yellow, "Yellow's AI: ssltool | chaser | idle | FILE.lua (a Lua play)")->capture_default_str();
   app.add_option("--duration", o->duration, "Seconds of play, in (0, 3600]; default one half")
       ->transform(numberIn<double>(kAnyNumber))
       ->capture_default_str();

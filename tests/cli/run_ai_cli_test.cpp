@@ -1,6 +1,8 @@
-// ssltool run-ai end to end (issue #19, so far the baselines): a match's report on stdout and in its
-// file, the record that `log info` reads, and the refusals.
+// ssltool run-ai end to end (issue #19): a match's report on stdout and in its file, the record that
+// `log info` reads, the Lua plays, and the refusals.
 #include <catch2/catch.hpp>
+#include <fstream>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "support/files.hpp"
@@ -66,7 +68,7 @@ TEST_CASE("run-ai --matches: a report a match, seeds counted up, the summary of 
   CHECK(record.exit_code == 2);
 }
 
-TEST_CASE("run-ai refuses bad teams and durations with exit 2; Lua teams have not landed", "[cli][run-ai]") {
+TEST_CASE("run-ai refuses bad teams and durations with exit 2", "[cli][run-ai]") {
   const RunResult nosuch = runSsltool("run-ai --blue nosuch");
   CHECK(nosuch.exit_code == 2);
   CHECK(nosuch.err == "ssltool run-ai: error: --blue: expected ssltool, chaser, idle or a FILE.lua, got 'nosuch'\n");
@@ -74,8 +76,8 @@ TEST_CASE("run-ai refuses bad teams and durations with exit 2; Lua teams have no
   CHECK(zero.exit_code == 2);
   CHECK(zero.err.find("--duration") != std::string::npos);
   const RunResult lua = runSsltool("run-ai --blue team.lua");
-  CHECK(lua.exit_code == 1);
-  CHECK(lua.err.find("has not landed yet (issue #19)") != std::string::npos);
+  CHECK(lua.exit_code == 2);
+  CHECK(lua.err == "ssltool run-ai: error: --blue: team.lua: cannot read the file: No such file or directory\n");
 }
 
 TEST_CASE("run-ai plays the ssltool AI by default (blue, against chaser)", "[cli][run-ai]") {
@@ -83,6 +85,47 @@ TEST_CASE("run-ai plays the ssltool AI by default (blue, against chaser)", "[cli
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("\"ssltool\"") != std::string::npos);
   CHECK(r.out.find("\"chaser\"") != std::string::npos);
+}
+
+TEST_CASE("run-ai plays a Lua play: data/plays/pass.lua against chaser, then as yellow", "[cli][run-ai][lua]") {
+  const RunResult r = runSsltool(std::string("run-ai --blue ") + SSL_SOURCE_DIR + "/data/plays/pass.lua --duration 5 --json");
+  REQUIRE(r.exit_code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["teams"]["blue"] == "pass");  // the file's stem
+  CHECK(j["teams"]["yellow"] == "chaser");
+  CHECK(j["duration_s"] == 5.0);
+  CHECK(j["frame_ms"]["blue"]["frames"].get<int>() >= 370);  // 75 Hz over 5 s, from the first frame seen
+  CHECK(j["fouls"]["blue"]["total"].is_number_integer());
+  const RunResult text = runSsltool(std::string("run-ai --blue idle --yellow ") + SSL_SOURCE_DIR +
+                                    "/data/plays/pass.lua --duration 5 --division B");
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("idle (blue) ") == 0);
+  CHECK(text.out.find(" pass (yellow) after 5 s") != std::string::npos);
+}
+
+TEST_CASE("run-ai: a Lua play that does not compile exits 2 with its file and line; an error in play() exits 1",
+          "[cli][run-ai][lua]") {
+  const TempDir tmp("run_ai_lua");
+  const std::string dir = tmp.string();
+  {
+    std::ofstream(dir + "/bad.lua") << "function play(world)\n  ssl.stop(1\nend\n";
+    std::ofstream(dir + "/noplay.lua") << "local x = 1\n";
+    std::ofstream(dir + "/fails.lua") << "function play(world)\n  if world.t > 0.5 then error('no idea') end\nend\n";
+  }
+  const RunResult bad = runSsltool("run-ai --blue " + dir + "/bad.lua --duration 5");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err == "ssltool run-ai: error: --blue: " + dir + "/bad.lua:3: ')' expected (to close '(' at line 2) near 'end'\n");
+  CHECK(bad.out.empty());
+  const RunResult yellow = runSsltool("run-ai --yellow " + dir + "/noplay.lua --duration 5");
+  CHECK(yellow.exit_code == 2);
+  CHECK(yellow.err == "ssltool run-ai: error: --yellow: " + dir + "/noplay.lua: defines no global function play(world)\n");
+  const RunResult fails = runSsltool("run-ai --blue " + dir + "/fails.lua --duration 5");
+  CHECK(fails.exit_code == 1);
+  CHECK(fails.err.find("ssltool run-ai: error: " + dir + "/fails.lua:2: no idea (play() at t = ") == 0);
+  const RunResult help = runSsltool("run-ai --help");
+  CHECK(help.exit_code == 0);
+  CHECK(help.out.find("ssl.stop") == std::string::npos);  // the footer names the skills without the table
+  CHECK(help.out.find("kick_to(id, x, y, speed)") != std::string::npos);
 }
 
 }  // namespace
