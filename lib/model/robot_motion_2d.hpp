@@ -17,9 +17,10 @@
 // take longer (its arrival times have a gap: it must turn and come back, firstTimedArrival1D), and
 // α pinned at an end of its range, an axis that needs no motion or a jump in one axis's time can
 // leave the bisection where the axes do not meet. There the common arrival time of each split is
-// known in closed form, and the best of kScanSplits + 1 splits (evenly spaced in tan(α/2)),
-// narrowed by golden-section steps, is taken instead: a split slower in its slower axis may let
-// both arrive together sooner. Along a moving target this keeps the time from jumping by seconds where
+// known in closed form, and a split slower in its slower axis may let both arrive together
+// sooner: the nearest split on either side where they can (a root search on how far a split is
+// from fitting, in impl.hpp), or where that need not be the best, the best of kScanSplits + 1
+// splits (evenly spaced in tan(α/2)), narrowed by golden-section steps. Along a moving target this keeps the time from jumping by seconds where
 // stretching at the bisection's split alone did. Where no split fits at all, `synchronized` is false and the early axis, having
 // arrived, moves on with its target velocity component (holding its target when that component is
 // zero).

@@ -28,6 +28,22 @@ inline constexpr int kScanSplits = 32;
 // Golden-section steps that narrow the best sampled split where the axes cannot meet: the
 // bracket, two sample spacings wide, shrinks to 0.618^20 ≈ 1e-4 of that.
 inline constexpr int kGoldenSteps = 20;
+// The direct search for the split nearest the found one where the axes can arrive together
+// (nearestFittingSplit): Brent's method on fitMargin until the bracket in u is this narrow, at
+// most kMaxBoundarySteps steps. At SSL speeds a time moves by well under 1e-7 s over such a
+// bracket, while the golden-section steps it replaces stop ~1e-6 of the range in u short of it.
+inline constexpr double kBoundaryTolerance = 1e-9;
+inline constexpr int kMaxBoundarySteps = 64;
+// Where the slower axis's time changes by more than this [s] across that bracket, it jumps there.
+inline constexpr double kBoundaryJump_s = 1e-6;
+// How far into the side that fits boundaryChoice steps where the boundary's own split cannot be
+// stretched (of the range in u): at SSL speeds a time moves by under 1e-7 s.
+inline constexpr double kBoundaryBackoff = 1e-8;
+// How far outside a boundary dipsBelow looks for the slower axis's time falling (of the range in u).
+inline constexpr double kDipProbe = 1e-6;
+// A common time this close above the slower axis's (relative) is that time, up to the rounding of
+// firstTimedArrival1D's brake + (t − brake).
+inline constexpr double kCommonRounding = 1e-14;
 
 // One query: its start and target, the robot's limits and their inverses (divided once a query).
 struct Query2D {
@@ -373,6 +389,318 @@ struct SplitChoice {
   double t_common = 0;
 };
 
+// How far split s is from letting its axes arrive together at its slower axis's time, as
+// commonArrivalTime and keepsSpeedLimit judge it: ≤ 0 where the early axis can wait for the slower
+// one (its timed profile reaches the target at that time, firstTimedArrival1D's test: the distance
+// within the range its cruise velocities cover, to the same tolerance) and, from a start within
+// v_max (`check_speed`), the combined speed stays within v_max (at the ends of the axes' pieces,
+// keepsSpeedLimit's points); > 0 where not, growing with the shortfall. Unlike those tests it is
+// continuous in u where the solutions are (the shortfall in metres per metre of the distance, the
+// excess of |v|² per v_max²), so that a root search can find where a split starts to fit. At least
+// −1; ∞ where the slower axis never arrives. `waits_past_gap`, where given, receives whether only
+// the early axis's fit fails (so that it can still wait past its gap, commonArrivalTime).
+SSL_HD inline double fitMargin(const Query2D& q, const SolvedSplit& s, bool check_speed, bool* waits_past_gap = nullptr) {
+  using detail::motion_1d::BangBang1D;
+  using detail::motion_1d::sign;
+  const AxisTimes times = s.solution.times();
+  const double t_end = times.slower();
+  if (!(t_end < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+  double margin = -1.0;
+  if (std::abs(times.x - times.y) > kSyncTolerance_s) {
+    // Case: the axes do not meet. The early axis stretched to t_end (firstTimedArrivalWith's
+    // arithmetic, to the point where it tests the distance).
+    const bool x_early = times.x < times.y;
+    const SolveLimits& limits = x_early ? s.limits.x : s.limits.y;
+    double p0 = x_early ? q.p0.x() : q.p0.y(), v0 = x_early ? q.v0.x() : q.v0.y();
+    const double pt = x_early ? q.pt.x() : q.pt.y(), vt = x_early ? q.vt.x() : q.vt.y();
+    if (!(p0 == pt && v0 == 0 && vt == 0)) {
+      const double a = limits.a_max, v_max = limits.v_max;
+      double brake = 0;
+      if (std::abs(v0) > v_max) {
+        brake = (std::abs(v0) - v_max) / a;
+        p0 += 0.5 * (v0 + sign(v0) * v_max) * brake;
+        v0 = sign(v0) * v_max;
+      }
+      const double d = pt - p0;
+      const double duration = std::max(t_end - brake, std::abs(vt - v0) * limits.inv_a);
+      const detail::motion_1d::TimedDistanceRange range =
+          detail::motion_1d::timedDistanceRange(v0, vt, a, limits.inv_a, v_max, duration);
+      const double tol = detail::motion_1d::kEndPositionTolerance_m_per_m * (1.0 + std::abs(d));
+      const double shortfall = std::max(d - (range.hi + tol), (range.lo - tol) - d);
+      margin = std::max(margin, shortfall / (1.0 + std::abs(d)));
+    }
+  }
+  const double gap_margin = margin;
+  if (check_speed) {
+    // keepsSpeedLimit's points while an axis still brakes from over its share of v_max: only then
+    // can the speed exceed v_max (after its brake an axis stays within its share, and both within
+    // their shares keep |v| ≤ v_max). Leaving out the later points (a cruise of both axes at their
+    // shares is at v_max exactly, for every split) keeps the margin from being flat at 0 where
+    // the split fits; the points kept move with u, and so does the margin, continuously.
+    const double bound = (q.robot.v_max + 1e-9) * (q.robot.v_max + 1e-9);
+    const double braking_until = std::min(t_end, std::max(s.solution.x.brake, s.solution.y.brake));
+    double largest = q.v0.squaredNorm();
+    for (const BangBang1D* axis : {&s.solution.x, &s.solution.y}) {
+      if (axis->shape == Profile1DShape::kAtTarget) continue;
+      double end = 0;
+      for (double piece : {axis->brake, axis->ramp_up, axis->cruise, axis->ramp_down}) {
+        end += piece;
+        if (end > braking_until) break;
+        if (piece > 0) {
+          const double vx = velocityOn(s.solution.x, q.v0.x(), q.vt.x(), s.limits.x.a_max, end);
+          const double vy = velocityOn(s.solution.y, q.v0.y(), q.vt.y(), s.limits.y.a_max, end);
+          largest = std::max(largest, vx * vx + vy * vy);
+        }
+      }
+    }
+    margin = std::max(margin, (largest - bound) / bound);
+  }
+  // Where only the early axis's fit fails, it can still wait past its gap (commonArrivalTime).
+  if (waits_past_gap != nullptr) *waits_past_gap = gap_margin > 0 && margin == gap_margin;
+  return margin;
+}
+
+// The boundary between split `out` (does not fit: margin f_out > 0) and split `in` (fits: margin
+// f_in ≤ 0) by Brent's method (Brent–Dekker) on fitMargin, to kBoundaryTolerance in u. The margin
+// is smooth where a split does not fit but may be flat where it does (the speed touching v_max
+// along a cruise) and has kinks (where the speed limit and the early axis's fit trade places), so
+// interpolation steps alternate with bisections whenever they fail to shrink the bracket fast
+// enough. On return `in` and `out` are the bracket's ends, within the tolerance of each other.
+SSL_HD inline void boundaryBetween(const Query2D& q, bool check_speed, SolvedSplit& out, double f_out, SolvedSplit& in,
+                                   double f_in) {
+  // Brent's names: b the best estimate, c the other end of the bracket, a the previous b.
+  SolvedSplit at_a = out, at_b = in, at_c = out;
+  double a = out.u, fa = f_out, b = in.u, fb = f_in, c = out.u, fc = f_out;
+  double d = b - a, e = d;
+  for (int step = 0; step < kMaxBoundarySteps; ++step) {
+    if ((fb > 0) == (fc > 0)) {
+      c = a;
+      fc = fa;
+      at_c = at_a;
+      d = e = b - a;
+    }
+    if (std::abs(fc) < std::abs(fb)) {
+      a = b;
+      b = c;
+      c = a;
+      fa = fb;
+      fb = fc;
+      fc = fa;
+      at_a = at_b;
+      at_b = at_c;
+      at_c = at_a;
+    }
+    const double tol = 0.5 * kBoundaryTolerance;
+    const double xm = 0.5 * (c - b);
+    if (std::abs(xm) <= tol || fb == 0) break;
+    if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
+      // Case: interpolation, inverse quadratic through a, b, c where they differ, else secant.
+      const double s = fb / fa;
+      double p, r;
+      if (a == c) {
+        p = 2.0 * xm * s;
+        r = 1.0 - s;
+      } else {
+        const double t = fa / fc, w = fb / fc;
+        p = s * (2.0 * xm * t * (t - w) - (b - a) * (w - 1.0));
+        r = (t - 1.0) * (w - 1.0) * (s - 1.0);
+      }
+      if (p > 0) r = -r;
+      p = std::abs(p);
+      if (2.0 * p < std::min(3.0 * xm * r - std::abs(tol * r), std::abs(e * r))) {
+        e = d;
+        d = p / r;
+      } else {
+        d = xm;
+        e = d;
+      }
+    } else {
+      d = xm;
+      e = d;
+    }
+    a = b;
+    fa = fb;
+    at_a = at_b;
+    b += std::abs(d) > tol ? d : (xm > 0 ? tol : -tol);
+    at_b = solvedSplit(q, b);
+    fb = fitMargin(q, at_b, check_speed);
+  }
+  // [b, c] straddles the boundary: one end fits (margin ≤ 0), the other does not.
+  in = fb <= 0 ? at_b : at_c;
+  out = fb <= 0 ? at_c : at_b;
+}
+
+SSL_HD inline double stretchAxes(const Query2D& q, const SplitChoice& choice, Profile1D* x, Profile1D* y);
+
+// The boundary's split `fit` (next to `no_fit`, which does not fit; both from boundaryBetween) as
+// the choice of its side (`below` the found split or above it), where the reasoning that makes it
+// the side's best holds: the slower axis there is the one whose share shrinks outwards (else the
+// axes may cross again), its time does not jump across the bracket, commonArrivalTime agrees that
+// it fits (and keepsSpeedLimit, from a start within v_max), and the axes can be stretched to the
+// common time (stretchAxes). On a gap's edge the last may fail by rounding (a later time falls
+// into the gap): a split kBoundaryBackoff of the range further into the side is tried instead.
+SSL_HD inline bool boundaryChoice(const Query2D& q, const AlphaSearch& found, bool check_speed, bool below,
+                                  const SolvedSplit& fit, const SolvedSplit& no_fit, SplitChoice& choice) {
+  auto accept = [&](const SolvedSplit& split) {
+    const AxisTimes times = split.solution.times();
+    if (below ? !(times.y >= times.x) : !(times.x >= times.y)) return false;
+    if (check_speed && !keepsSpeedLimit(q, split.limits, split.solution)) return false;
+    const double common = commonArrivalTime(q, split.limits, times);
+    if (!(common <= times.slower() * (1.0 + kCommonRounding))) return false;
+    choice = {split.u, times, common};
+    return std::abs(times.x - times.y) <= kSyncTolerance_s || std::isfinite(stretchAxes(q, choice, nullptr, nullptr));
+  };
+  const double slower = fit.solution.times().slower();
+  if (!(std::abs(slower - no_fit.solution.times().slower()) <= kBoundaryJump_s)) return false;
+  if (accept(fit)) return true;
+  const double u = fit.u + (below ? -1.0 : 1.0) * kBoundaryBackoff * (found.range_hi - found.range_lo);
+  if (!(u >= found.range_lo && u <= found.range_hi)) return false;
+  const SolvedSplit deeper = solvedSplit(q, u);
+  return fitMargin(q, deeper, check_speed) <= 0 && accept(deeper);
+}
+
+// Whether one of the scan's splits (kScanSplits + 1, evenly spaced) from `from` outwards to `end`
+// (away from the found split: `below` it or above it) has a slower axis (y below, x above) sooner
+// than `t` [s], or falls just outside `from` (by kDipProbe of the range), where that axis starts
+// over its share of v_max (there its time need not grow outwards; elsewhere it does, and cannot
+// dip below its time at `from`). Only that axis is solved.
+SSL_HD inline bool dipsBelow(const Query2D& q, const AlphaSearch& found, double from, double end, bool below,
+                             double t) {
+  const double lo = found.range_lo, hi = found.range_hi;
+  if (!(hi > lo)) return false;
+  auto slowerAxisTime = [&](double u, double otherwise) {
+    const SplitLimits limits = splitLimits(q, u);
+    if (below) {
+      return std::abs(q.v0.y()) > limits.y.v_max
+                 ? detail::motion_1d::solveBangBang(q.p0.y(), q.v0.y(), q.pt.y(), q.vt.y(), limits.y).time
+                 : otherwise;
+    }
+    return std::abs(q.v0.x()) > limits.x.v_max
+               ? detail::motion_1d::solveBangBang(q.p0.x(), q.v0.x(), q.pt.x(), q.vt.x(), limits.x).time
+               : otherwise;
+  };
+  // Next to `from`: the time must not fall outwards (a dip may lie between the scan's splits).
+  const double step = kDipProbe * (hi - lo) * (below ? -1.0 : 1.0);
+  if (slowerAxisTime(from + step, t) < slowerAxisTime(from, t)) return true;
+  const double position = (from - lo) / (hi - lo) * kScanSplits;
+  const int first = below ? static_cast<int>(std::ceil(position)) - 1 : static_cast<int>(std::floor(position)) + 1;
+  for (int i = first; i >= 0 && i <= kScanSplits; i += below ? -1 : 1) {
+    const double u = lo + (hi - lo) * i / kScanSplits;
+    if (below ? !(u < from && u >= end) : !(u > from && u <= end)) continue;
+    if (slowerAxisTime(u, t) < t) return true;
+  }
+  return false;
+}
+
+// Where the split searchAlpha found cannot be used as it is (chooseSplit), the best split directly,
+// with the scan's answer or a better one (issue #16: the scan took 55 % of the 2D query's time for
+// 7 % of the queries). On each side of the found split u0, the split nearest it where its axes can
+// arrive together at its slower axis's time: nearer splits do not fit, and farther ones are slower
+// in their slower axis, which is the one whose share shrinks outwards (y below u0, x above it),
+// where its time grows outwards. The bracket for the boundary (boundaryBetween): the end of the
+// range where it fits, else the first of the scan's own splits (kScanSplits + 1, evenly spaced)
+// from u0 outwards that fits, leaving a side once its slower axis is no sooner than the best time
+// so far. The best of the sides is the answer. Returns false, for the scan to decide, where that
+// reasoning may not hold or finds nothing:
+// - the found split's margin says it fits (it failed by rounding) or is infinite;
+// - from a start over v_max, the early axis over its share at u0 (its gap need not shrink towards
+//   the boundary);
+// - a side where nothing fits at its slower axis's time but a split can wait past a gap (its
+//   common time, later than its slower axis's, may be the best);
+// - the boundary's split failing boundaryChoice's checks (a jump in the slower axis's time, the
+//   wrong axis slower, a split that does not fit or stretch after all);
+// - the slower axis's time falling outwards somewhere beyond the boundary, where it brakes from
+//   over its share (dipsBelow: the scan's splits, and next to the boundary);
+// - no side with a split that fits.
+SSL_HD inline bool nearestFittingSplit(const Query2D& q, const AlphaSearch& found, bool check_speed,
+                                       SplitChoice& out) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double m0 = fitMargin(q, found.split, check_speed);
+  if (!(m0 > 0 && m0 < kInf)) return false;
+  const double lo = found.range_lo, hi = found.range_hi, u0 = found.u;
+  // From a start over v_max, the early axis on each side within its share at the found split.
+  if (!check_speed && ((lo < u0 && !(std::abs(q.v0.x()) <= found.split.limits.x.v_max)) ||
+                       (hi > u0 && !(std::abs(q.v0.y()) <= found.split.limits.y.v_max)))) {
+    return false;
+  }
+  SplitChoice best{u0, found.times, kInf};
+  for (const double end : {lo, hi}) {
+    if (end == u0) continue;
+    const bool below = end < u0;
+    SolvedSplit fit = solvedSplit(q, end);
+    bool stretchable = false;  // a split on this side where the early axis can wait past its gap
+    double f_fit = fitMargin(q, fit, check_speed, &stretchable);
+    SolvedSplit no_fit = found.split;
+    double f_no_fit = m0;
+    if (!(f_fit <= 0)) {
+      // Case: the end does not fit. March the scan's splits from u0 outwards.
+      const int first = below ? static_cast<int>(std::ceil((u0 - lo) / (hi - lo) * kScanSplits)) - 1
+                              : static_cast<int>(std::floor((u0 - lo) / (hi - lo) * kScanSplits)) + 1;
+      bool found_fit = false;
+      for (int i = first; i > 0 && i < kScanSplits; i += below ? -1 : 1) {
+        const double u = lo + (hi - lo) * i / kScanSplits;
+        if (below ? !(u < u0) : !(u > u0)) continue;
+        const SolvedSplit split = solvedSplit(q, u);
+        if (!(split.solution.times().slower() < best.t_common)) {
+          // No sooner further out, where the slower axis's time grows outwards.
+          if (dipsBelow(q, found, u, below ? lo : hi, below, best.t_common)) return false;
+          break;
+        }
+        bool waits = false;
+        const double f = fitMargin(q, split, check_speed, &waits);
+        stretchable = stretchable || waits;
+        if (f <= 0) {
+          fit = split;
+          f_fit = f;
+          found_fit = true;
+          break;
+        }
+        no_fit = split;
+        f_no_fit = f;
+      }
+      // Nothing fits on this side at its slower axis's time; where a split can wait past a gap,
+      // its common time may still be the best: the scan decides.
+      if (!found_fit) {
+        if (stretchable) return false;
+        continue;
+      }
+    }
+    boundaryBetween(q, check_speed, no_fit, f_no_fit, fit, f_fit);
+    SplitChoice side;
+    if (!boundaryChoice(q, found, check_speed, below, fit, no_fit, side)) return false;
+    if (dipsBelow(q, found, side.u, end, below, side.t_common)) return false;
+    if (side.t_common < best.t_common) best = side;
+  }
+  out = best;
+  return best.t_common < kInf;
+}
+
+// In the scan (chooseSplit), where its best sample fits at its slower axis's time and the sample
+// next to it towards the found split does not: the boundary between them (boundaryBetween), which
+// the golden-section steps would narrow down to, found directly. The same checks as
+// nearestFittingSplit's, and a start within v_max (from over it an axis's time need not be
+// monotone beyond the sample); false (the golden-section steps decide) where one fails.
+SSL_HD inline bool boundaryNextTo(const Query2D& q, const AlphaSearch& found, bool check_speed, SplitChoice& best) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double lo = found.range_lo, hi = found.range_hi, u0 = found.u;
+  if (!(best.t_common < kInf && best.t_common <= best.times.slower() * (1.0 + kCommonRounding))) return false;
+  if (!check_speed || best.u == u0 || !(hi > lo)) return false;
+  const bool below = best.u < u0;
+  SolvedSplit in = solvedSplit(q, best.u);
+  const double f_in = fitMargin(q, in, check_speed);
+  if (!(f_in <= 0)) return false;
+  const double i = std::round((best.u - lo) / (hi - lo) * kScanSplits) + (below ? 1 : -1);
+  const double u_next = lo + (hi - lo) * i / kScanSplits;
+  SolvedSplit out = (below ? u_next < u0 : u_next > u0) ? solvedSplit(q, u_next) : found.split;
+  const double f_out = fitMargin(q, out, check_speed);
+  if (!(f_out > 0 && f_out < kInf)) return false;
+  boundaryBetween(q, check_speed, out, f_out, in, f_in);
+  SplitChoice choice;
+  if (!boundaryChoice(q, found, check_speed, below, in, out, choice)) return false;
+  if (choice.t_common < best.t_common) best = choice;
+  return true;
+}
+
 // The split searchAlpha found where its axes can arrive together as they are; else the best split
 // by common arrival time. Splits that leave |v| ≤ v_max from a start within it do not count.
 SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found) {
@@ -385,10 +713,14 @@ SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found
   };
   SplitChoice best{found.u, found.times, commonOf(found.split.limits, found.split.solution)};
   if (best.t_common <= found.times.slower()) return best;
+  if (nearestFittingSplit(q, found, check_speed, best)) return best;
   // The split found cannot be used as it is: the early axis cannot wait for the slower one
   // without turning back, or the split leaves the circle. Another split, slower in its slower
-  // axis, may let both arrive together sooner: take the best of kScanSplits + 1 splits evenly
-  // spaced in u, then narrow the best one's neighbourhood by golden-section steps.
+  // axis, may let both arrive together sooner: the nearest that fits on either side, found
+  // directly where that is provably the best (nearestFittingSplit); else take the best of
+  // kScanSplits + 1 splits evenly spaced in u, then narrow the best one's neighbourhood: to the
+  // boundary next to it where that is what the narrowing would find (boundaryNextTo), else by
+  // golden-section steps.
   // The common time of split u, for the golden-section steps below, where it is compared with
   // `kept`, the other point's: a split whose slower axis is already later than `kept` is the
   // worse of the two whatever its common time (which is no sooner), cannot be the best, and is
@@ -414,7 +746,7 @@ SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found
     const double common = commonOf(limits, sol);
     if (common < best.t_common) best = {u, sol.times(), common};
   }
-  if (width > 0) {
+  if (width > 0 && !boundaryNextTo(q, found, check_speed, best)) {
     // Golden-section search around the best so far: one new split a step, the other kept.
     constexpr double kGolden = 0.6180339887498949;
     double left = std::max(lo, best.u - width), right = std::min(hi, best.u + width);
