@@ -41,6 +41,10 @@ inline constexpr double kBoundaryJump_s = 1e-6;
 inline constexpr double kBoundaryBackoff = 1e-8;
 // How far outside a boundary dipsBelow looks for the slower axis's time falling (of the range in u).
 inline constexpr double kDipProbe = 1e-6;
+// A scan split whose braking slower axis comes within this (relative) of a boundary's time may
+// hide a dip below it between the scan's splits (seen beside a jump in that axis's time):
+// dipsBelow counts it as one.
+inline constexpr double kDipMargin = 0.01;
 // A common time this close above the slower axis's (relative) is that time, up to the rounding of
 // firstTimedArrival1D's brake + (t − brake).
 inline constexpr double kCommonRounding = 1e-14;
@@ -559,11 +563,11 @@ SSL_HD inline bool boundaryChoice(const Query2D& q, const AlphaSearch& found, bo
   return fitMargin(q, deeper, check_speed) <= 0 && accept(deeper);
 }
 
-// Whether one of the scan's splits (kScanSplits + 1, evenly spaced) from `from` outwards to `end`
-// (away from the found split: `below` it or above it) has a slower axis (y below, x above) sooner
-// than `t` [s], or falls just outside `from` (by kDipProbe of the range), where that axis starts
-// over its share of v_max (there its time need not grow outwards; elsewhere it does, and cannot
-// dip below its time at `from`). Only that axis is solved.
+// Whether the slower axis (y below the found split, x above it) may dip below `t` [s] outwards of
+// `from` towards `end`, where that axis starts over its share of v_max (there its time need not
+// grow outwards; elsewhere it does, and cannot dip below its time at `from`): its time falls just
+// outside `from` (by kDipProbe of the range), or at one of the scan's splits (kScanSplits + 1,
+// evenly spaced) it comes within kDipMargin of `t`. Only that axis is solved.
 SSL_HD inline bool dipsBelow(const Query2D& q, const AlphaSearch& found, double from, double end, bool below,
                              double t) {
   const double lo = found.range_lo, hi = found.range_hi;
@@ -587,7 +591,7 @@ SSL_HD inline bool dipsBelow(const Query2D& q, const AlphaSearch& found, double 
   for (int i = first; i >= 0 && i <= kScanSplits; i += below ? -1 : 1) {
     const double u = lo + (hi - lo) * i / kScanSplits;
     if (below ? !(u < from && u >= end) : !(u > from && u <= end)) continue;
-    if (slowerAxisTime(u, t) < t) return true;
+    if (slowerAxisTime(u, std::numeric_limits<double>::infinity()) < t * (1.0 + kDipMargin)) return true;
   }
   return false;
 }
@@ -597,20 +601,19 @@ SSL_HD inline bool dipsBelow(const Query2D& q, const AlphaSearch& found, double 
 // 7 % of the queries). On each side of the found split u0, the split nearest it where its axes can
 // arrive together at its slower axis's time: nearer splits do not fit, and farther ones are slower
 // in their slower axis, which is the one whose share shrinks outwards (y below u0, x above it),
-// where its time grows outwards. The bracket for the boundary (boundaryBetween): the end of the
-// range where it fits, else the first of the scan's own splits (kScanSplits + 1, evenly spaced)
-// from u0 outwards that fits, leaving a side once its slower axis is no sooner than the best time
-// so far. The best of the sides is the answer. Returns false, for the scan to decide, where that
+// where its time grows outwards. The bracket for the boundary (boundaryBetween): the first of the
+// scan's own splits (kScanSplits + 1, evenly spaced, the ends of the range included) from u0
+// outwards that fits, and the one before it, leaving a side once its slower axis is no sooner than
+// the best time so far. The best of the sides is the answer. Returns false, for the scan to decide, where that
 // reasoning may not hold or finds nothing:
 // - the found split's margin says it fits (it failed by rounding) or is infinite;
-// - from a start over v_max, the early axis over its share at u0 (its gap need not shrink towards
-//   the boundary);
 // - a side where nothing fits at its slower axis's time but a split can wait past a gap (its
 //   common time, later than its slower axis's, may be the best);
 // - the boundary's split failing boundaryChoice's checks (a jump in the slower axis's time, the
 //   wrong axis slower, a split that does not fit or stretch after all);
 // - the slower axis's time falling outwards somewhere beyond the boundary, where it brakes from
-//   over its share (dipsBelow: the scan's splits, and next to the boundary);
+//   over its share (dipsBelow: next to the boundary, and at the scan's splits to within
+//   kDipMargin);
 // - no side with a split that fits.
 SSL_HD inline bool nearestFittingSplit(const Query2D& q, const AlphaSearch& found, bool check_speed,
                                        SplitChoice& out) {
@@ -618,52 +621,45 @@ SSL_HD inline bool nearestFittingSplit(const Query2D& q, const AlphaSearch& foun
   const double m0 = fitMargin(q, found.split, check_speed);
   if (!(m0 > 0 && m0 < kInf)) return false;
   const double lo = found.range_lo, hi = found.range_hi, u0 = found.u;
-  // From a start over v_max, the early axis on each side within its share at the found split.
-  if (!check_speed && ((lo < u0 && !(std::abs(q.v0.x()) <= found.split.limits.x.v_max)) ||
-                       (hi > u0 && !(std::abs(q.v0.y()) <= found.split.limits.y.v_max)))) {
-    return false;
-  }
   SplitChoice best{u0, found.times, kInf};
   for (const double end : {lo, hi}) {
     if (end == u0) continue;
     const bool below = end < u0;
-    SolvedSplit fit = solvedSplit(q, end);
+    // March the scan's splits from u0 outwards, then the end: the first that fits brackets the
+    // boundary nearest u0 (the margin may dip below 0 and rise again between u0 and the end).
+    SolvedSplit fit, no_fit = found.split;
+    double f_fit = 0, f_no_fit = m0;
+    bool found_fit = false, pruned = false;
     bool stretchable = false;  // a split on this side where the early axis can wait past its gap
-    double f_fit = fitMargin(q, fit, check_speed, &stretchable);
-    SolvedSplit no_fit = found.split;
-    double f_no_fit = m0;
-    if (!(f_fit <= 0)) {
-      // Case: the end does not fit. March the scan's splits from u0 outwards.
-      const int first = below ? static_cast<int>(std::ceil((u0 - lo) / (hi - lo) * kScanSplits)) - 1
-                              : static_cast<int>(std::floor((u0 - lo) / (hi - lo) * kScanSplits)) + 1;
-      bool found_fit = false;
-      for (int i = first; i > 0 && i < kScanSplits; i += below ? -1 : 1) {
-        const double u = lo + (hi - lo) * i / kScanSplits;
-        if (below ? !(u < u0) : !(u > u0)) continue;
-        const SolvedSplit split = solvedSplit(q, u);
-        if (!(split.solution.times().slower() < best.t_common)) {
-          // No sooner further out, where the slower axis's time grows outwards.
-          if (dipsBelow(q, found, u, below ? lo : hi, below, best.t_common)) return false;
-          break;
-        }
-        bool waits = false;
-        const double f = fitMargin(q, split, check_speed, &waits);
-        stretchable = stretchable || waits;
-        if (f <= 0) {
-          fit = split;
-          f_fit = f;
-          found_fit = true;
-          break;
-        }
-        no_fit = split;
-        f_no_fit = f;
+    const int first = below ? static_cast<int>(std::ceil((u0 - lo) / (hi - lo) * kScanSplits)) - 1
+                            : static_cast<int>(std::floor((u0 - lo) / (hi - lo) * kScanSplits)) + 1;
+    for (int i = first; i >= 0 && i <= kScanSplits; i += below ? -1 : 1) {
+      const double u = i == 0 ? lo : i == kScanSplits ? hi : lo + (hi - lo) * i / kScanSplits;
+      if (below ? !(u < u0) : !(u > u0)) continue;
+      const SolvedSplit split = solvedSplit(q, u);
+      if (!(split.solution.times().slower() < best.t_common)) {
+        // No sooner further out, where the slower axis's time grows outwards.
+        if (dipsBelow(q, found, u, below ? lo : hi, below, best.t_common)) return false;
+        pruned = true;
+        break;
       }
-      // Nothing fits on this side at its slower axis's time; where a split can wait past a gap,
-      // its common time may still be the best: the scan decides.
-      if (!found_fit) {
-        if (stretchable) return false;
-        continue;
+      bool waits = false;
+      const double f = fitMargin(q, split, check_speed, &waits);
+      stretchable = stretchable || waits;
+      if (f <= 0) {
+        fit = split;
+        f_fit = f;
+        found_fit = true;
+        break;
       }
+      no_fit = split;
+      f_no_fit = f;
+    }
+    // Nothing fits on this side at its slower axis's time; where a split can wait past a gap,
+    // its common time may still be the best: the scan decides.
+    if (!found_fit) {
+      if (stretchable && !pruned) return false;
+      continue;
     }
     boundaryBetween(q, check_speed, no_fit, f_no_fit, fit, f_fit);
     SplitChoice side;
@@ -695,6 +691,11 @@ SSL_HD inline bool boundaryNextTo(const Query2D& q, const AlphaSearch& found, bo
   const double f_out = fitMargin(q, out, check_speed);
   if (!(f_out > 0 && f_out < kInf)) return false;
   boundaryBetween(q, check_speed, out, f_out, in, f_in);
+  // Where the split next to the boundary can wait past a gap, its common time may be the sooner
+  // (the golden-section steps weigh it).
+  bool waits = false;
+  fitMargin(q, out, check_speed, &waits);
+  if (waits) return false;
   SplitChoice choice;
   if (!boundaryChoice(q, found, check_speed, below, in, out, choice)) return false;
   if (choice.t_common < best.t_common) best = choice;
