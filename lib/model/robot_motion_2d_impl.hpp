@@ -391,6 +391,7 @@ struct SplitChoice {
   double u = 0;
   AxisTimes times;
   double t_common = 0;
+  bool stretched = false;  ///< t_common is stretchAxes's own answer for this split already
 };
 
 // How far split s is from letting its axes arrive together at its slower axis's time, as
@@ -552,7 +553,12 @@ SSL_HD inline bool boundaryChoice(const Query2D& q, const AlphaSearch& found, bo
     const double common = commonArrivalTime(q, split.limits, times);
     if (!(common <= times.slower() * (1.0 + kCommonRounding))) return false;
     choice = {split.u, times, common};
-    return std::abs(times.x - times.y) <= kSyncTolerance_s || std::isfinite(stretchAxes(q, choice, nullptr, nullptr));
+    if (std::abs(times.x - times.y) <= kSyncTolerance_s) return true;
+    const double stretched = stretchAxes(q, choice, nullptr, nullptr);
+    if (!std::isfinite(stretched)) return false;
+    choice.t_common = stretched;  // (the query need not stretch them again)
+    choice.stretched = true;
+    return true;
   };
   const double slower = fit.solution.times().slower();
   if (!(std::abs(slower - no_fit.solution.times().slower()) <= kBoundaryJump_s)) return false;
@@ -866,6 +872,7 @@ SSL_HD inline double predictRobotArrivalTime(const Vec2& p_robot_F, const Vec2& 
   if (!found.reachable) return std::numeric_limits<double>::infinity();
   const SplitChoice choice = chooseSplit(q, found);
   if (std::abs(choice.times.x - choice.times.y) <= kSyncTolerance_s) return choice.times.slower();
+  if (choice.stretched) return choice.t_common;
   const double t_common = stretchAxes(q, choice, nullptr, nullptr);
   return std::isfinite(t_common) ? t_common : choice.times.slower();
 }
