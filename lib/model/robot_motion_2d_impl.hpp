@@ -602,6 +602,11 @@ SSL_HD inline bool dipsBelow(const Query2D& q, const AlphaSearch& found, double 
   return false;
 }
 
+// What nearestFittingSplit found: the best split; nothing it can vouch for (the scan decides); or
+// that none of the scan's own splits fits or can wait past a gap (so that the scan's samples
+// would all be ∞, and only its narrowing around the found split remains).
+enum class DirectSplit { kFound, kScan, kNoneOnGrid };
+
 // Where the split searchAlpha found cannot be used as it is (chooseSplit), the best split directly,
 // with the scan's answer or a better one (issue #16: the scan took 55 % of the 2D query's time for
 // 7 % of the queries). On each side of the found split u0, the split nearest it where its axes can
@@ -620,14 +625,15 @@ SSL_HD inline bool dipsBelow(const Query2D& q, const AlphaSearch& found, double 
 // - the slower axis's time falling outwards somewhere beyond the boundary, where it brakes from
 //   over its share (dipsBelow: next to the boundary, and at the scan's splits to within
 //   kDipMargin);
-// - no side with a split that fits.
-SSL_HD inline bool nearestFittingSplit(const Query2D& q, const AlphaSearch& found, bool check_speed,
-                                       SplitChoice& out) {
+// - no side with a split that fits (kNoneOnGrid where every scan split was tried).
+SSL_HD inline DirectSplit nearestFittingSplit(const Query2D& q, const AlphaSearch& found, bool check_speed,
+                                              SplitChoice& out) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double m0 = fitMargin(q, found.split, check_speed);
-  if (!(m0 > 0 && m0 < kInf)) return false;
+  if (!(m0 > 0 && m0 < kInf)) return DirectSplit::kScan;
   const double lo = found.range_lo, hi = found.range_hi, u0 = found.u;
   SplitChoice best{u0, found.times, kInf};
+  bool none_on_grid = true;  // every scan split on every side tried, none fits or can wait
   for (const double end : {lo, hi}) {
     if (end == u0) continue;
     const bool below = end < u0;
@@ -645,7 +651,7 @@ SSL_HD inline bool nearestFittingSplit(const Query2D& q, const AlphaSearch& foun
       const SolvedSplit split = solvedSplit(q, u);
       if (!(split.solution.times().slower() < best.t_common)) {
         // No sooner further out, where the slower axis's time grows outwards.
-        if (dipsBelow(q, found, u, below ? lo : hi, below, best.t_common)) return false;
+        if (dipsBelow(q, found, u, below ? lo : hi, below, best.t_common)) return DirectSplit::kScan;
         pruned = true;
         break;
       }
@@ -664,17 +670,20 @@ SSL_HD inline bool nearestFittingSplit(const Query2D& q, const AlphaSearch& foun
     // Nothing fits on this side at its slower axis's time; where a split can wait past a gap,
     // its common time may still be the best: the scan decides.
     if (!found_fit) {
-      if (stretchable && !pruned) return false;
+      if (stretchable && !pruned) return DirectSplit::kScan;
+      none_on_grid = none_on_grid && !pruned;
       continue;
     }
+    none_on_grid = false;
     boundaryBetween(q, check_speed, no_fit, f_no_fit, fit, f_fit);
     SplitChoice side;
-    if (!boundaryChoice(q, found, check_speed, below, fit, no_fit, side)) return false;
-    if (dipsBelow(q, found, side.u, end, below, side.t_common)) return false;
+    if (!boundaryChoice(q, found, check_speed, below, fit, no_fit, side)) return DirectSplit::kScan;
+    if (dipsBelow(q, found, side.u, end, below, side.t_common)) return DirectSplit::kScan;
     if (side.t_common < best.t_common) best = side;
   }
-  out = best;
-  return best.t_common < kInf;
+  if (!(best.t_common < kInf)) return none_on_grid ? DirectSplit::kNoneOnGrid : DirectSplit::kScan;
+  out = best;  // (only then: the caller's choice holds the found split's own common time)
+  return DirectSplit::kFound;
 }
 
 // In the scan (chooseSplit), where its best sample fits at its slower axis's time and the sample
@@ -720,7 +729,8 @@ SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found
   };
   SplitChoice best{found.u, found.times, commonOf(found.split.limits, found.split.solution)};
   if (best.t_common <= found.times.slower()) return best;
-  if (nearestFittingSplit(q, found, check_speed, best)) return best;
+  const DirectSplit direct = nearestFittingSplit(q, found, check_speed, best);
+  if (direct == DirectSplit::kFound) return best;
   // The split found cannot be used as it is: the early axis cannot wait for the slower one
   // without turning back, or the split leaves the circle. Another split, slower in its slower
   // axis, may let both arrive together sooner: the nearest that fits on either side, found
@@ -743,7 +753,10 @@ SSL_HD inline SplitChoice chooseSplit(const Query2D& q, const AlphaSearch& found
   };
   const double lo = found.range_lo, hi = found.range_hi;
   const double width = (hi - lo) / kScanSplits;
-  for (int i = 0; i <= kScanSplits; ++i) {
+  // (Where no scan split fits or can wait past a gap and the found split leaves the circle, every
+  // sample would be ∞: straight to the narrowing around the found split.)
+  const bool samples_all_infinite = direct == DirectSplit::kNoneOnGrid && !std::isfinite(best.t_common);
+  for (int i = 0; i <= kScanSplits && !samples_all_infinite; ++i) {
     // A split whose slower axis is no sooner than the best common time so far cannot be better:
     // its common time is at least its slower axis's (the samples' values are not used further).
     const double u = lo + (hi - lo) * i / kScanSplits;
