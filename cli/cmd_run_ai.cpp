@@ -1,6 +1,7 @@
 // ssltool run-ai: a match on the built-in simulator with its referee (lib/match/match.hpp), each
-// team an AI: so far the baselines chaser and idle (lib/strategy/baseline_ai.hpp); the ssltool
-// strategy, Lua plays and the league's UDP come with issues #19 and #20.
+// team an AI: the ssltool strategy (lib/strategy/ssltool_ai.hpp), the baselines chaser and idle
+// (lib/strategy/baseline_ai.hpp) or a Lua play (lib/play/lua_play.hpp); the report, its series and
+// the match figure (lib/match/match_figure.hpp). The league's UDP comes with issue #20.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -17,12 +18,17 @@
 #include "ssltool/core/error.hpp"
 #include "ssltool/match/match.hpp"
 #include "ssltool/match/match_series.hpp"
+#include "ssltool/match/match_figure.hpp"
 #include "ssltool/play/lua_play.hpp"
+#include "ssltool/plot/figure.hpp"
 #include "ssltool/strategy/baseline_ai.hpp"
 #include "ssltool/strategy/ssltool_ai.hpp"
 
 namespace ssl::cli {
 namespace {
+
+/// The match figure's paths keep one truth state every this much simulated time [s].
+constexpr double kPlotInterval_s = 0.05;
 
 struct Options {
   std::string blue = "ssltool";
@@ -31,6 +37,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string record;
   std::string report;
+  std::string plot;
   bool json = false;
   int matches = 1;
   int jobs = 0;
@@ -56,6 +63,8 @@ Outputs (written whole or not at all):
   --record OUT.log[.gz]  vision and referee as a team's receiver logs them (`ssltool log`, `possession
                          --log` read it)
   --report OUT.json      the match report (the --json fields)
+  --plot OUT.png|svg     the field with the ball's and the robots' paths, each pass (dashed, the
+                         kicker's colour) and shot (red; a goal's ends in a cross)
 JSON fields: score {blue, yellow}, winner (blue, yellow or draw), teams {blue, yellow} (their names),
   duration_s, seed, fouls {blue, yellow} (each {stop_speed, stop_ball_distance, free_kick_distance,
   defender_in_defense_area, ball_speed, crash, total}), frame_ms {blue, yellow} (each AI's time per
@@ -157,6 +166,10 @@ void run(const Options& o, const Context& ctx) {
   auto blue = makeTeam(o.blue, TeamSide{TeamColor::kBlue, 1}, params, "--blue");
   auto yellow = makeTeam(o.yellow, TeamSide{TeamColor::kYellow, -1}, params, "--yellow");
   if (o.matches > 1 && !o.record.empty()) throw InputError("--record: one match only (not with --matches)");
+  if (o.matches > 1 && !o.plot.empty()) throw InputError("--plot: one match only (not with --matches)");
+  if (!o.plot.empty() && !figureFormatOf(o.plot)) {
+    throw InputError(fmt::format("--plot {}: expected a .png or .svg file name", o.plot));
+  }
   MatchConfig config;
   config.simulation.sim = params.sim;
   config.simulation.robot = params.robot;
@@ -192,15 +205,16 @@ void run(const Options& o, const Context& ctx) {
     }
     return;
   }
-  SimFileSink record(o.record, "", false, 0);
+  SimFileSink record(o.record, "", !o.plot.empty(), kPlotInterval_s);
   ProgressLine progress(ProgressLine::Finish::kErase, {std::chrono::milliseconds(500), std::chrono::milliseconds(100)});
   const MatchReport report =
       playMatch(config, placement, *blue, *yellow,
-                o.record.empty() ? nullptr : &record, [&](double t) {
+                o.record.empty() && o.plot.empty() ? nullptr : &record, [&](double t) {
                   if (progress.due()) progress.draw(fmt::format("run-ai: {:.1f} / {:.1f} s", t, o.duration));
                 });
   progress.finish();
   record.commit();
+  if (!o.plot.empty() && !record.states().empty()) writeMatchFigure(params.field, record.states(), report, o.plot);
   const nlohmann::json j = reportJson(report, o.seed);
   writeReport(o.report, j);
   if (o.json) {
@@ -237,6 +251,7 @@ Runner attachRunAi(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--record", o->record, "The SSL log to write (gzip when it ends in .gz)");
   app.add_option("--report", o->report, "The match report to write (JSON)");
+  app.add_option("--plot", o->plot, "A figure of the match (.png or .svg): paths, passes, shots, goals");
   app.add_flag("--json", o->json, "Print the match report as JSON");
   app.add_option("--matches", o->matches, "Matches to play, seeds --seed and on")
       ->transform(numberIn<int>(NumberRange{1, kMaxMatches}))

@@ -98,7 +98,7 @@ ssl_embed_params(strategy kStrategyParamsJson=data/params/strategy.json)
 # strategy, and the fuzz build, stay free of Lua.
 ssl_module(play SOURCES lua_play.cpp USES strategy pass PRIVATE_LINK PkgConfig::LUA)
 # A match on the built-in simulator: the simulation, a tracker a team, the teams' AIs.
-ssl_module(match SOURCES match.cpp match_series.cpp USES sim world strategy protocol predict)
+ssl_module(match SOURCES match.cpp match_series.cpp match_figure.cpp USES sim world strategy protocol predict plot)
 # The host side of flashing (issue #21): so far the keys and signatures, on libsodium.
 ssl_module(flash SOURCES signing.cpp USES core PRIVATE_LINK PkgConfig::SODIUM)
 # The composition root of the parameters: Params, made of the sections the modules declare.

@@ -72,7 +72,7 @@ ssl_add_test(world_test world/tracker_params_test.cpp world/tracker_test.cpp wor
 ssl_add_test(flash_test flash/signing_test.cpp)
 target_link_libraries(flash_test PRIVATE ssl::firmware)  # the robot's verification, beside the host's signing
 ssl_add_test(strategy_test strategy/assignment_test.cpp strategy/ssltool_ai_test.cpp)
-ssl_add_test(match_test match/match_test.cpp)
+ssl_add_test(match_test match/match_test.cpp match/match_figure_test.cpp)
 ssl_add_test(play_test play/lua_play_test.cpp)
 ssl_add_test(sim_test sim/camera_model_test.cpp sim/physics_test.cpp sim/referee_test.cpp sim/simulation_test.cpp
   sim/sim_script_json_test.cpp sim/wheel_kinematics_test.cpp)

@@ -42,6 +42,10 @@ Vec2 outOfBox(const Vec2& p, const AreaBox& b) {
   return {p.x(), std::copysign(b.half_width, p.y() == 0 ? 1.0 : p.y())};
 }
 
+/// A target pushed onto the ball's rim lies this far outside it [m], found among this many points of it.
+constexpr double kRimMargin_m = 0.02;
+constexpr int kRimSamples = 32;
+
 }  // namespace
 
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -89,7 +93,27 @@ Vec2 legalTarget(const Vec2& target, const FieldGeometry& field, const TeamSide&
   if (limits.avoid_opponent_area && inBox(t, areaBox(field, side.attack_sign, grow)))
     t = outOfBox(t, areaBox(field, side.attack_sign, grow));
   const double hx = 0.5 * field.length - kFieldInset_m, hy = 0.5 * field.width - kFieldInset_m;
-  return {std::clamp(t.x(), -hx, hx), std::clamp(t.y(), -hy, hy)};
+  const Vec2 clamped(std::clamp(t.x(), -hx, hx), std::clamp(t.y(), -hy, hy));
+  if (limits.ball_clearance > 0 && ball && (clamped - ball->pos).norm() < limits.ball_clearance) {
+    // The field's edge took the target back into the ball's disc (a ball near a corner or a line):
+    // the point of the disc's rim inside the field (and outside our area where asked) nearest the target.
+    Vec2 best = clamped;
+    double best_d = std::numeric_limits<double>::infinity();
+    const double rim = limits.ball_clearance + kRimMargin_m;
+    for (int k = 0; k < kRimSamples; ++k) {
+      const double a = 2 * kPi * k / kRimSamples;
+      const Vec2 p = ball->pos + rim * Vec2(std::cos(a), std::sin(a));
+      if (std::abs(p.x()) > hx || std::abs(p.y()) > hy) continue;
+      if (limits.avoid_defense_area && inBox(p, areaBox(field, -side.attack_sign, grow))) continue;
+      const double d = (p - target).norm();
+      if (d < best_d) {
+        best_d = d;
+        best = p;
+      }
+    }
+    return best;
+  }
+  return clamped;
 }
 
 Vec2 crashSafeVelocity(const WorldState& state, const RobotState& self, const Vec2& v_F) {

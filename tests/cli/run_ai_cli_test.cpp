@@ -30,12 +30,49 @@ TEST_CASE("run-ai: the chaser beats a team standing still; the report, its file 
   CHECK(j["fouls"]["yellow"]["total"].is_number_integer());
   CHECK(j["frame_ms"]["blue"]["frames"].get<int>() >= 2240);  // 75 Hz over 30 s, from the first frame seen
   CHECK(j["frame_ms"]["blue"]["p50"].get<double>() <= j["frame_ms"]["blue"]["p99"].get<double>());
+  // Possession, passes and shots: the chaser's every kick is a shot; its goals are among them.
+  CHECK(j["possession"]["blue"].get<double>() > j["possession"]["yellow"].get<double>());
+  CHECK(j["possession"]["blue"].get<double>() <= 1.0);
+  CHECK(j["shots"]["blue"]["completed"].get<int>() >= 1);
+  CHECK(j["shots"]["blue"]["completed"].get<int>() <= j["score"]["blue"].get<int>());
+  CHECK(j["shots"]["blue"]["attempted"].get<int>() >= j["shots"]["blue"]["completed"].get<int>());
+  CHECK(j["passes"]["blue"]["attempted"] == 0);
+  CHECK(j["shots"]["yellow"]["attempted"] == 0);
+  REQUIRE(j["kicks"].is_array());
+  CHECK(j["kicks"].size() == j["shots"]["blue"]["attempted"].get<std::size_t>());
+  for (const json& k : j["kicks"]) {
+    CHECK(k["team"] == "blue");
+    CHECK(k["intent"] == "shot");
+    CHECK(k["from"].size() == 2);
+  }
   json file = json::parse(readFile(dir + "/report.json"));
   CHECK(file["score"] == j["score"]);
   CHECK(file["fouls"] == j["fouls"]);
+  CHECK(file["shots"] == j["shots"]);
   // The record: vision (4 cameras at 75 Hz) and the referee's messages, as a team's receiver logs them.
   const json info = json::parse(runSsltool("log info --json " + dir + "/match.log.gz").out);
   CHECK(info["messages"].get<int>() > 30 * 4 * 70);
+}
+
+TEST_CASE("run-ai --plot draws the match: a PNG and an SVG with the paths and the shots", "[cli][run-ai]") {
+  const TempDir tmp("run_ai_plot");
+  const std::string dir = tmp.string();
+  RunResult r = runSsltool("run-ai --blue chaser --yellow idle --duration 20 --seed 2 --division B --plot " + dir +
+                           "/match.png");
+  REQUIRE(r.exit_code == 0);
+  const std::string png = readFile(dir + "/match.png");
+  REQUIRE(png.size() > 1000);
+  CHECK(png.substr(1, 3) == "PNG");
+  r = runSsltool("run-ai --blue chaser --yellow idle --duration 20 --seed 2 --division B --plot " + dir + "/match.svg");
+  REQUIRE(r.exit_code == 0);
+  const std::string svg = readFile(dir + "/match.svg");
+  CHECK(svg.find("<svg") != std::string::npos);
+  // Refused: another format, or with --matches.
+  r = runSsltool("run-ai --duration 5 --plot " + dir + "/match.jpg");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--plot") != std::string::npos);
+  r = runSsltool("run-ai --duration 5 --matches 2 --plot " + dir + "/m.png");
+  CHECK(r.exit_code == 2);
 }
 
 TEST_CASE("run-ai --matches: a report a match, seeds counted up, the summary of blue's results", "[cli][run-ai]") {
