@@ -112,6 +112,26 @@ TEST_CASE("the crash guard cuts our closing speed on a near opponent, and only t
   CHECK(crashSafeVelocity(s, self, {3, 0}).x() == Approx(3));
 }
 
+TEST_CASE("a target the field's edge pulls into the ball's disc goes to the disc's rim inside the field",
+          "[strategy][ssltool]") {
+  const Params p = Params::defaults();
+  MotionLimits limits;
+  limits.ball_clearance = 0.74;
+  // A corner kick's ball 0.2 m from the goal line and the touch line; the target behind it, off the field.
+  const Vec2 corner(0.5 * p.field.length - 0.2, -0.5 * p.field.width + 0.2);
+  const BallState ball{corner, Vec2::Zero()};
+  const Vec2 wanted = corner + Vec2(0.79, 0);
+  const Vec2 t = legalTarget(wanted, p.field, kBlue, limits, ball, p.strategy.defense_margin);
+  CHECK((t - corner).norm() >= limits.ball_clearance);
+  CHECK(std::abs(t.x()) <= 0.5 * p.field.length);
+  CHECK(std::abs(t.y()) <= 0.5 * p.field.width);
+  // Nowhere near an edge: the disc's rule alone, the target moved straight out.
+  const BallState mid{{0, 0}, Vec2::Zero()};
+  const Vec2 m = legalTarget({0.3, 0}, p.field, kBlue, limits, mid, p.strategy.defense_margin);
+  CHECK(m.x() == Approx(limits.ball_clearance));
+  CHECK(m.y() == Approx(0).margin(1e-12));
+}
+
 TEST_CASE("the goalie stays within the goal; defenders stand outside our defence area", "[strategy][ssltool]") {
   const Params p = Params::defaults();
   const Vec2 goalie = goalieSpot(BallState{{-3, 2.5}, Vec2::Zero()}, p.field, kBlue);
