@@ -538,17 +538,7 @@ class LuaPlayAi final : public TeamAi {
       give(kickThrough(c, *state_, self, aim, std::min(speed, c.params.max_kick_speed), limits));
       return true;
     }
-    const Vec2 to_aim = aim - ball;
-    const Vec2 dir = to_aim.norm() > 1e-6 ? Vec2(to_aim.normalized()) : Vec2(c.side.attack_sign, 0);
-    Vec2 target = ball - std::max(c.params.behind_ball, limits.ball_clearance + kWaitMargin_m) * dir;
-    if (phase_ == GamePhase::kOurKickoff) {
-      limits.ball_clearance = c.params.behind_ball - kWaitMargin_m;
-      target = ball - c.params.behind_ball * dir;
-      if (c.side.attack_sign * target.x() > -c.field.robot_radius) target.x() = -c.side.attack_sign * c.field.robot_radius;
-    } else if (phase_ == GamePhase::kTheirKickoff) {
-      target = kickoffSpot(target, c.field, c.side, kKickoffMargin_m);
-    }
-    give(moveTo(*state_, self, target, headingOf(dir), c.field, c.side, c.robot, c.params, limits));
+    give(waitBehindBall(c, *state_, self, aim, phase_, limits));
     return true;
   }
 
@@ -602,9 +592,6 @@ class LuaPlayAi final : public TeamAi {
     if (message.empty()) return path_;
     return fmt::format("{}: {}", path_, message);
   }
-
-  /// The kick skills' wait keeps this beyond the ball clearance (ssltool_ai.cpp's) [m].
-  static constexpr double kWaitMargin_m = 0.05;
 
   std::string path_, name_, chunk_name_;
   SkillContext context_;

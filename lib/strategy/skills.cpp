@@ -58,6 +58,24 @@ RobotOrder kickThrough(const SkillContext& context, const WorldState& state, con
   return moveTo(state, self, target, headingOf(dir), context.field, context.side, context.robot, params, limits);
 }
 
+RobotOrder waitBehindBall(const SkillContext& context, const WorldState& state, const RobotState& self,
+                          const Vec2& aim, GamePhase phase, MotionLimits limits) {
+  const StrategyParams& params = context.params;
+  const Vec2 ball = state.ball ? state.ball->pos : self.pos;
+  const Vec2 to_aim = aim - ball;
+  const Vec2 dir = to_aim.norm() > 1e-6 ? Vec2(to_aim.normalized()) : Vec2(context.side.attack_sign, 0);
+  Vec2 target = ball - std::max(params.behind_ball, limits.ball_clearance + kWaitMargin_m) * dir;
+  if (phase == GamePhase::kOurKickoff) {
+    limits.ball_clearance = params.behind_ball - kWaitMargin_m;
+    target = ball - params.behind_ball * dir;
+    const double r = context.field.robot_radius;
+    if (context.side.attack_sign * target.x() > -r) target.x() = -context.side.attack_sign * r;
+  } else if (phase == GamePhase::kTheirKickoff) {
+    target = kickoffSpot(target, context.field, context.side, kKickoffMargin_m);
+  }
+  return moveTo(state, self, target, headingOf(dir), context.field, context.side, context.robot, params, limits);
+}
+
 RobotOrder receiveBall(const SkillContext& context, const WorldState& state, const RobotState& self, const Vec2& wait,
                        const MotionLimits& limits) {
   Vec2 target = wait;

@@ -17,6 +17,7 @@
 #include "ssltool/core/world_state.hpp"
 #include "ssltool/model/robot_params.hpp"
 #include "ssltool/pass/pass_params.hpp"
+#include "ssltool/strategy/game_state.hpp"
 #include "ssltool/strategy/motion.hpp"
 #include "ssltool/strategy/strategy_params.hpp"
 #include "ssltool/strategy/team_ai.hpp"
@@ -47,6 +48,17 @@ inline constexpr double kAligned_m = 0.08;
 /// may enter the opponents' defence area (the ball may lie at its edge).
 RobotOrder kickThrough(const SkillContext& context, const WorldState& state, const RobotState& self, const Vec2& aim,
                        double kick_speed, MotionLimits limits);
+
+/// A kick-off's positions keep this much more than the rules (own half, centre circle) [m].
+inline constexpr double kKickoffMargin_m = 0.1;
+/// The wait skill's spot keeps this much beyond the ball's disc [m].
+inline constexpr double kWaitMargin_m = 0.05;
+
+/// The wait skill, where the game does not let `self` touch the ball: behind it on the line from
+/// `aim` through it, outside the ball's disc (limits.ball_clearance) by kWaitMargin_m; at our
+/// kick-off at behind_ball, in our half; at theirs in our half outside the centre circle.
+RobotOrder waitBehindBall(const SkillContext& context, const WorldState& state, const RobotState& self,
+                          const Vec2& aim, GamePhase phase, MotionLimits limits);
 
 /// A ball slower than this is not coming: the receiver waits at its spot [m/s].
 inline constexpr double kReceiveMinSpeed_mps = 0.3;

@@ -112,22 +112,9 @@ class SsltoolAi final : public TeamAi {
                       const std::vector<RobotState>& mates, MotionLimits limits) {
     const Vec2 ball = state.ball->pos;
     const AttackChoice choice = attack_.choose(state, side_.us, ball, mates, field_, side_, params_);
-    const Vec2 to_aim = choice.aim - ball;
-    const Vec2 dir = to_aim.norm() > 1e-6 ? Vec2(to_aim.normalized()) : Vec2(side_.attack_sign, 0);
     const bool may_touch = phase == GamePhase::kPlay || phase == GamePhase::kOurRestart;
     const bool ball_in_our_area = inDefenseArea(ball, field_, side_, true, field_.robot_radius);
-    if (!may_touch || ball_in_our_area) {
-      // Wait behind the ball on the kick line (outside the ball's disc where the game asks).
-      Vec2 target = ball - std::max(params_.behind_ball, limits.ball_clearance + 0.05) * dir;
-      if (phase == GamePhase::kOurKickoff) {
-        limits.ball_clearance = params_.behind_ball - 0.05;
-        target = ball - params_.behind_ball * dir;
-        if (side_.attack_sign * target.x() > -field_.robot_radius) target.x() = -side_.attack_sign * field_.robot_radius;
-      } else if (phase == GamePhase::kTheirKickoff) {
-        target = kickoffSpot(target, field_, side_, kKickoffMargin_m);
-      }
-      return moveTo(state, r, target, headingOf(dir), field_, side_, robot_, params_, limits);
-    }
+    if (!may_touch || ball_in_our_area) return waitBehindBall(context_, state, r, choice.aim, phase, limits);
     RobotOrder o = kickThrough(context_, state, r, choice.aim, choice.kick_speed, limits);
     o.dribbler = choice.branch == AttackBranch::kDribble;
     o.intent = choice.branch == AttackBranch::kPass ? KickIntent::kPass : KickIntent::kShot;

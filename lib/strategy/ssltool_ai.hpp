@@ -18,9 +18,6 @@
 
 namespace ssl {
 
-/// A kick-off's positions keep this much more than the rules (own half, centre circle) [m].
-inline constexpr double kKickoffMargin_m = 0.1;
-
 std::unique_ptr<TeamAi> makeSsltoolAi(const TeamSide& side, const FieldGeometry& field, const RobotParams& robot,
                                       const StrategyParams& params, const PassParams& pass);
 
