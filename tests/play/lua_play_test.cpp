@@ -20,6 +20,7 @@
 #include "ssltool/strategy/motion.hpp"
 #include "ssltool/strategy/skills.hpp"
 #include "support/input_error.hpp"
+#include "support/robot_state.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ssl {
@@ -40,15 +41,7 @@ std::unique_ptr<TeamAi> loadPlay(const std::string& path, const Params& p, const
   return makeLuaPlayAi(path, kBlue, p.field, p.robot, p.strategy, p.pass, limits);
 }
 
-RobotState robot(TeamColor team, int id, Vec2 pos, Vec2 vel = Vec2::Zero(), double theta = 0) {
-  RobotState r;
-  r.team = team;
-  r.id = id;
-  r.pos = pos;
-  r.vel = vel;
-  r.orientation = theta;
-  return r;
-}
+using test::robot;
 
 /// Blue's goalie 0 and players 1, 2, yellow's 0 and 3; the ball 0.3 m ahead of blue 1 (no referee: play).
 WorldState handMadeState() {

@@ -13,21 +13,14 @@
 #include "support/property.hpp"
 #include "support/random_scenarios.hpp"
 #include "support/random_world_states.hpp"
+#include "support/robot_state.hpp"
 
 namespace ssl {
 namespace {
 
 using test::approx;
 
-RobotState robot(TeamColor team, int id, Vec2 pos, Vec2 vel = Vec2::Zero(), double orientation = 0.0) {
-  RobotState r;
-  r.team = team;
-  r.id = id;
-  r.pos = pos;
-  r.vel = vel;
-  r.orientation = orientation;
-  return r;
-}
+using test::robot;
 
 WorldState stateWith(Vec2 ball_pos, Vec2 ball_vel, std::vector<RobotState> robots, TeamColor ours = TeamColor::kBlue) {
   WorldState s;

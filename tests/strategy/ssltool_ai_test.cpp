@@ -7,19 +7,14 @@
 #include "ssltool/strategy/motion.hpp"
 #include "ssltool/strategy/skills.hpp"
 #include "ssltool/strategy/ssltool_ai.hpp"
+#include "support/robot_state.hpp"
 
 namespace ssl {
 namespace {
 
 constexpr TeamSide kBlue{TeamColor::kBlue, 1};
 
-RobotState robot(TeamColor team, int id, Vec2 pos) {
-  RobotState r;
-  r.team = team;
-  r.id = id;
-  r.pos = pos;
-  return r;
-}
+using test::robot;
 
 WorldState withCommand(double t, const std::string& command, Vec2 ball) {
   WorldState s;
